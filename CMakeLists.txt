@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.25)
+project(gaitlab VERSION 0.1.0 LANGUAGES C CXX)
+
+# Dependency order, bottom up: model <- trajectory <- io <- cli. Each folder
+# of src/ is one library; the executable, tests and benchmarks link them.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GAITLAB_BENCHMARKS "Build the Google Benchmark executables" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
+find_package(NLopt 2.7 REQUIRED CONFIG)
+# Debian ships two NLoptConfig.cmake files (toolchain notes); take whichever
+# target was found, never both.
+if(TARGET NLopt::nlopt)
+  set(GAITLAB_NLOPT NLopt::nlopt)
+else()
+  set(GAITLAB_NLOPT NLopt::nlopt_cxx)
+endif()
+
+add_library(gaitlab_warnings INTERFACE)
+target_compile_options(gaitlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(GAITLAB_SANITIZE)
+  target_compile_options(gaitlab_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(gaitlab_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The version header, regenerated at every build from `git describe`.
+set(GAITLAB_GENERATED "${CMAKE_BINARY_DIR}/generated")
+add_custom_target(gaitlab_version
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DINPUT=${CMAKE_SOURCE_DIR}/src/version.hpp.in
+    -DOUTPUT=${GAITLAB_GENERATED}/version.hpp
+    -DPROJECT_VERSION=${PROJECT_VERSION}
+    -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${GAITLAB_GENERATED}/version.hpp
+  COMMENT "version.hpp")
+
+function(gaitlab_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC gaitlab_warnings)
+endfunction()
+
+gaitlab_library(gaitlab_model
+  src/model/parameters.cpp
+  src/model/five_link_model.cpp
+  src/model/kinematics.cpp
+  src/model/dynamics.cpp)
+target_link_libraries(gaitlab_model PUBLIC Eigen3::Eigen)
+
+gaitlab_library(gaitlab_trajectory
+  src/trajectory/trajectory.cpp
+  src/trajectory/sample_motion.cpp)
+target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
+
+gaitlab_library(gaitlab_io
+  src/io/atomic_file.cpp
+  src/io/numeric_csv.cpp
+  src/io/trajectory_csv.cpp
+  src/io/parameter_file.cpp)
+target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory PRIVATE Boost::program_options)
+
+# Everything the executable, tests and benchmarks build on.
+add_library(gaitlab_core INTERFACE)
+target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io)
+
+add_executable(gaitlab
+  src/cli/main.cpp
+  src/cli/config_file.cpp
+  src/cli/model_options.cpp
+  src/cli/inverse_command.cpp
+  src/cli/sample_command.cpp)
+add_dependencies(gaitlab gaitlab_version)
+target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
+target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)
+
+enable_testing()
+add_subdirectory(tests)
+if(GAITLAB_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

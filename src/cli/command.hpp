@@ -1,0 +1,47 @@
+// A gaitlab subcommand: its options (with defaults) and the function that
+// runs it. main() owns parsing and error reporting; commands own nothing else.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/five_link_model.hpp"
+
+namespace gaitlab::cli {
+
+namespace po = boost::program_options;
+
+// Exit statuses shared by every command (README, "Exit status").
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  // bad input, unreadable or unwritable file
+inline constexpr int kExitUsage = 2;    // unknown command or option, bad option value
+
+// What every command may need beyond its own options.
+struct Context {
+  std::optional<std::filesystem::path> config;  // --config FILE, if given
+};
+
+struct Command {
+  const char* name;
+  const char* summary;
+  po::options_description (*options)();
+  // Returns the exit status; throws std::exception for errors (main reports them).
+  int (*run)(const po::variables_map& options, const Context& context);
+};
+
+const std::vector<Command>& commands();
+
+// The --params option shared by commands that use the model.
+po::options_description model_options();
+// The model from --params FILE if given, else from the [model] section of the
+// --config file if it has one, else the paper's parameters.
+FiveLinkModel model_from(const po::variables_map& options, const Context& context);
+
+// Declared here, defined in one file per command.
+Command inverse_command();
+Command sample_command();
+
+}  // namespace gaitlab::cli

@@ -1,0 +1,52 @@
+#include "io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace gaitlab {
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write) {
+  namespace fs = std::filesystem;
+  const fs::path parent = path.parent_path();
+  std::error_code ec;
+  if (!parent.empty()) {
+    fs::create_directories(parent, ec);
+    if (ec) {
+      throw std::runtime_error("cannot create directory " + parent.string() + ": " + ec.message());
+    }
+  }
+  // The pid keeps concurrent writers (parallel runs into one directory) apart.
+  fs::path temporary = path;
+  temporary += ".tmp." + std::to_string(::getpid());
+
+  const auto fail = [&](const std::string& why) {
+    fs::remove(temporary, ec);
+    throw std::runtime_error("cannot write " + path.string() + ": " + why);
+  };
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) fail(std::strerror(errno));
+    try {
+      write(out);
+    } catch (...) {
+      out.close();
+      fs::remove(temporary, ec);
+      throw;
+    }
+    out.flush();
+    if (!out) fail("write failed (disk full?)");
+    out.close();
+    if (!out) fail("close failed");
+  }
+  fs::rename(temporary, path, ec);
+  if (ec) fail(ec.message());
+}
+
+}  // namespace gaitlab

@@ -1,0 +1,60 @@
+#include "io/parameter_file.hpp"
+
+#include <boost/program_options.hpp>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace gaitlab {
+
+namespace po = boost::program_options;
+
+ModelParameters read_parameter_file(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(file + ": cannot open parameter file");
+
+  po::options_description description;
+  description.add_options()("model.defaults", po::value<std::string>()->default_value("paper"));
+  for (const ParameterField& f : parameter_fields()) {
+    description.add_options()(("model." + std::string(f.key)).c_str(), po::value<double>(),
+                              f.meaning);
+  }
+
+  ModelParameters p;
+  try {
+    const po::parsed_options parsed =
+        po::parse_config_file(in, description, /*allow_unregistered=*/true);
+    for (const po::option& o : parsed.options) {
+      if (o.unregistered && o.string_key.rfind("model.", 0) == 0) {
+        throw std::runtime_error("unknown model parameter '" + o.string_key +
+                                 "' (known: L0-L5, D1-D4, D6, M1-M4, M6, I1-I4, I6, g, defaults)");
+      }
+    }
+    po::variables_map vm;
+    po::store(parsed, vm);
+    po::notify(vm);
+
+    const std::string defaults = vm["model.defaults"].as<std::string>();
+    if (defaults != "paper" && defaults != "none") {
+      throw std::runtime_error("model.defaults = " + defaults + ": expected 'paper' or 'none'");
+    }
+    for (const ParameterField& f : parameter_fields()) {
+      const std::string key = "model." + std::string(f.key);
+      if (vm.count(key)) {
+        p.*f.member = vm[key].as<double>();
+      } else if (defaults == "none") {
+        throw std::runtime_error("missing key " + key + " (" + f.meaning + ", " + f.unit +
+                                 "), required because model.defaults = none");
+      }
+    }
+    validate(p);
+  } catch (const po::error& e) {
+    throw std::runtime_error(file + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file + ": " + e.what());
+  }
+  return p;
+}
+
+}  // namespace gaitlab

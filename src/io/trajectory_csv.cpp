@@ -1,0 +1,156 @@
+#include "io/trajectory_csv.hpp"
+
+#include <array>
+#include <stdexcept>
+
+#include "io/numeric_csv.hpp"
+
+namespace gaitlab {
+namespace {
+
+std::vector<std::string> names_for(const std::string& prefix) {
+  std::vector<std::string> names;
+  for (int n : kLinkNumber) names.push_back(prefix + std::to_string(n));
+  return names;
+}
+
+// Column positions of the schema's fields in a file read by name.
+struct ColumnMap {
+  std::size_t t;
+  std::array<std::size_t, 5> q, qd, qdd, torque;
+};
+
+std::size_t require_column(const NumericTable& table, const std::filesystem::path& path,
+                           const std::string& name) {
+  if (const auto i = table.column_index(name)) return *i;
+  throw std::runtime_error(path.string() + ":1: missing column '" + name + "'");
+}
+
+std::array<std::size_t, 5> require_columns(const NumericTable& table,
+                                           const std::filesystem::path& path,
+                                           const std::string& prefix) {
+  std::array<std::size_t, 5> index{};
+  const std::vector<std::string> names = names_for(prefix);
+  for (std::size_t j = 0; j < 5; ++j) index[j] = require_column(table, path, names[j]);
+  return index;
+}
+
+Vector5 gather(const std::vector<double>& row, const std::array<std::size_t, 5>& index) {
+  Vector5 v;
+  for (std::size_t j = 0; j < 5; ++j) v(static_cast<Eigen::Index>(j)) = row[index[j]];
+  return v;
+}
+
+// Reads the table and checks what every trajectory needs: the kinematic
+// columns, at least one row, strictly increasing time.
+NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, bool torques) {
+  NumericTable table = read_numeric_csv(path);
+  map.t = require_column(table, path, "t");
+  map.q = require_columns(table, path, "th");
+  map.qd = require_columns(table, path, "thd");
+  map.qdd = require_columns(table, path, "thdd");
+  if (torques) map.torque = require_columns(table, path, "T");
+  if (table.rows.empty()) throw std::runtime_error(path.string() + ": no data rows");
+  for (std::size_t r = 1; r < table.rows.size(); ++r) {
+    const double previous = table.rows[r - 1][map.t];
+    const double current = table.rows[r][map.t];
+    if (!(current > previous)) {
+      throw std::runtime_error(path.string() + ":" + std::to_string(table.line_numbers[r]) +
+                               ": t = " + format_double(current) +
+                               " does not increase (previous row: t = " +
+                               format_double(previous) + ")");
+    }
+  }
+  return table;
+}
+
+KinematicSample kinematic_sample(const std::vector<double>& row, const ColumnMap& map) {
+  return {row[map.t], gather(row, map.q), gather(row, map.qd), gather(row, map.qdd)};
+}
+
+void append_kinematics(std::vector<double>& row, const KinematicSample& s) {
+  row.push_back(s.t);
+  for (const Vector5* v : {&s.q, &s.qd, &s.qdd}) row.insert(row.end(), v->begin(), v->end());
+}
+
+}  // namespace
+
+const std::vector<std::string>& kinematics_column_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"t"};
+    for (const char* prefix : {"th", "thd", "thdd"}) {
+      const std::vector<std::string> group = names_for(prefix);
+      n.insert(n.end(), group.begin(), group.end());
+    }
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& trajectory_column_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = kinematics_column_names();
+    const std::vector<std::string> torques = names_for("T");
+    n.insert(n.end(), torques.begin(), torques.end());
+    return n;
+  }();
+  return names;
+}
+
+Kinematics read_kinematics_csv(const std::filesystem::path& path) {
+  ColumnMap map{};
+  const NumericTable table = read_checked(path, map, /*torques=*/false);
+  Kinematics out;
+  out.reserve(table.rows.size());
+  for (const std::vector<double>& row : table.rows) out.push_back(kinematic_sample(row, map));
+  return out;
+}
+
+Trajectory read_trajectory_csv(const std::filesystem::path& path) {
+  ColumnMap map{};
+  const NumericTable table = read_checked(path, map, /*torques=*/true);
+  Trajectory out;
+  out.reserve(table.rows.size());
+  for (const std::vector<double>& row : table.rows) {
+    out.push_back({kinematic_sample(row, map), gather(row, map.torque)});
+  }
+  return out;
+}
+
+void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics) {
+  NumericTable table{kinematics_column_names(), {}, {}};
+  table.rows.reserve(kinematics.size());
+  for (const KinematicSample& s : kinematics) {
+    std::vector<double>& row = table.rows.emplace_back();
+    append_kinematics(row, s);
+  }
+  write_numeric_csv(path, table);
+}
+
+void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
+                          const std::vector<ExtraColumn>& extras) {
+  NumericTable table{trajectory_column_names(), {}, {}};
+  for (const ExtraColumn& e : extras) {
+    if (table.column_index(e.name)) {
+      throw std::logic_error("extra column '" + e.name + "' repeats a column name");
+    }
+    if (e.values.size() != trajectory.size()) {
+      throw std::logic_error("extra column '" + e.name + "' has " +
+                             std::to_string(e.values.size()) + " values for " +
+                             std::to_string(trajectory.size()) + " samples");
+    }
+    table.columns.push_back(e.name);
+  }
+  table.rows.reserve(trajectory.size());
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const TrajectorySample& s = trajectory[i];
+    std::vector<double>& row = table.rows.emplace_back();
+    row.reserve(table.columns.size());
+    append_kinematics(row, s);
+    row.insert(row.end(), s.torque.begin(), s.torque.end());
+    for (const ExtraColumn& e : extras) row.push_back(e.values[i]);
+  }
+  write_numeric_csv(path, table);
+}
+
+}  // namespace gaitlab

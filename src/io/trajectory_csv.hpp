@@ -1,0 +1,37 @@
+// The lab's exchange format (spec: "Trajectory file"): reading kinematics or
+// full trajectories by column name and writing the schema's columns in order,
+// followed by any extra columns.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "trajectory/trajectory.hpp"
+
+namespace gaitlab {
+
+// The schema's column names, in the schema's order.
+const std::vector<std::string>& kinematics_column_names();  // t, th*, thd*, thdd*
+const std::vector<std::string>& trajectory_column_names();  // the above, then T1..T6
+
+// Reads the columns t, th*, thd*, thdd* by header name (others are ignored).
+// Throws std::runtime_error "FILE:LINE: ..." for a missing column, a cell that
+// is not a finite number, times that do not increase, or no data rows.
+Kinematics read_kinematics_csv(const std::filesystem::path& path);
+// The same, plus the torque columns T1, T2, T3, T4, T6.
+Trajectory read_trajectory_csv(const std::filesystem::path& path);
+
+// An optional column that follows the schema's own (X1, Y1, ...).
+struct ExtraColumn {
+  std::string name;
+  std::vector<double> values;  // one per sample
+};
+
+// Writes atomically, at full precision. Throws if an extra column's length
+// differs from the number of samples or its name clashes with the schema.
+void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics);
+void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
+                          const std::vector<ExtraColumn>& extras = {});
+
+}  // namespace gaitlab

@@ -1,0 +1,84 @@
+#include "model/parameters.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gaitlab {
+namespace {
+
+using P = ModelParameters;
+constexpr std::array<ParameterField, 22> kFields{{
+    {"L0", &P::L0, "m", "stance foot length"},
+    {"L1", &P::L1, "m", "stance shank length (ankle to knee)"},
+    {"L2", &P::L2, "m", "stance thigh length (knee to hip)"},
+    {"L3", &P::L3, "m", "swing thigh length (hip to knee)"},
+    {"L4", &P::L4, "m", "swing shank length (knee to ankle)"},
+    {"L5", &P::L5, "m", "swing foot length (ankle to toe)"},
+    {"D1", &P::D1, "m", "stance shank COM distance from the ankle"},
+    {"D2", &P::D2, "m", "stance thigh COM distance from the knee"},
+    {"D3", &P::D3, "m", "swing thigh COM distance from the hip"},
+    {"D4", &P::D4, "m", "swing shank COM distance from the knee"},
+    {"D6", &P::D6, "m", "HAT COM distance from the hip"},
+    {"M1", &P::M1, "kg", "stance shank mass"},
+    {"M2", &P::M2, "kg", "stance thigh mass"},
+    {"M3", &P::M3, "kg", "swing thigh mass"},
+    {"M4", &P::M4, "kg", "swing shank mass"},
+    {"M6", &P::M6, "kg", "HAT mass"},
+    {"I1", &P::I1, "kg m^2", "stance shank inertia about its COM"},
+    {"I2", &P::I2, "kg m^2", "stance thigh inertia about its COM"},
+    {"I3", &P::I3, "kg m^2", "swing thigh inertia about its COM"},
+    {"I4", &P::I4, "kg m^2", "swing shank inertia about its COM"},
+    {"I6", &P::I6, "kg m^2", "HAT inertia about its COM"},
+    {"g", &P::g, "m/s^2", "gravitational acceleration"},
+}};
+
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+[[noreturn]] void reject(const char* key, double value, const std::string& why) {
+  throw std::invalid_argument("model." + std::string(key) + " = " + shortest(value) +
+                              ": " + why);
+}
+
+}  // namespace
+
+std::span<const ParameterField> parameter_fields() { return kFields; }
+
+void validate(const ModelParameters& p) {
+  for (const ParameterField& f : kFields) {
+    const double v = p.*f.member;
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument("model." + std::string(f.key) + " is not a finite number");
+    }
+    const bool may_be_zero = f.key[0] == 'g';  // g = 0 is a legitimate test setting
+    if (may_be_zero ? v < 0.0 : v <= 0.0) {
+      reject(f.key, v, may_be_zero ? "must not be negative" : "must be positive");
+    }
+  }
+  // A COM must lie on its link; the HAT's length is not modelled, so D6 is
+  // only required to be positive.
+  const struct {
+    const char* key;
+    double distance;
+    double length;
+    const char* link;
+  } com_on_link[] = {{"D1", p.D1, p.L1, "L1"},
+                     {"D2", p.D2, p.L2, "L2"},
+                     {"D3", p.D3, p.L3, "L3"},
+                     {"D4", p.D4, p.L4, "L4"}};
+  for (const auto& c : com_on_link) {
+    if (c.distance > c.length) {
+      reject(c.key, c.distance,
+             std::string("COM distance beyond its link (") + c.link + " = " +
+                 shortest(c.length) + ")");
+    }
+  }
+}
+
+}  // namespace gaitlab

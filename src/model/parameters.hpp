@@ -1,0 +1,58 @@
+// The five-link model's physical parameters (spec: "Links"), with the paper's
+// Appendix values as the default set, and the one place they are validated.
+#pragma once
+
+#include <span>
+
+namespace gaitlab {
+
+// Every field is in SI units. Names follow the paper's nomenclature: L_i the
+// length of link i, D_i the distance from the joint link i shares with link
+// i-1 to its centre of mass (for the HAT, from the hip), M_i the mass, I_i the
+// moment of inertia about the centre of mass. The feet (links 0 and 5) are
+// massless; only their lengths appear.
+struct ModelParameters {
+  double L0 = 0.20;  // m, stance foot length (the stance foot is pinned; kept for completeness)
+  double L1 = 0.55;  // m, stance shank (ankle to knee)
+  double L2 = 0.40;  // m, stance thigh (knee to hip)
+  double L3 = 0.40;  // m, swing thigh (hip to knee)
+  double L4 = 0.55;  // m, swing shank (knee to ankle)
+  double L5 = 0.20;  // m, swing foot (ankle to toe)
+
+  double D1 = 0.290;  // m, stance-shank COM from the ankle
+  double D2 = 0.227;  // m, stance-thigh COM from the knee
+  double D3 = 0.173;  // m, swing-thigh COM from the hip
+  double D4 = 0.260;  // m, swing-shank COM from the knee
+  double D6 = 0.325;  // m, HAT COM from the hip
+
+  double M1 = 4.876;  // kg
+  double M2 = 7.994;  // kg
+  double M3 = 7.994;  // kg
+  double M4 = 4.876;  // kg
+  double M6 = 54.200;  // kg
+
+  double I1 = 0.135;  // kg m^2 (the paper prints kg-m^4; spec: it is kg m^2)
+  double I2 = 0.133;  // kg m^2
+  double I3 = 0.133;  // kg m^2
+  double I4 = 0.135;  // kg m^2
+  double I6 = 3.591;  // kg m^2
+
+  double g = 9.81;  // m/s^2, along -y
+};
+
+// One row per field: how files, the CLI and perturbation studies address a
+// parameter by the name users see ("L1", "M6", "g") without a string switch.
+struct ParameterField {
+  const char* key;
+  double ModelParameters::*member;
+  const char* unit;
+  const char* meaning;
+};
+std::span<const ParameterField> parameter_fields();
+
+// Throws std::invalid_argument naming the offending key (e.g. "model.D2")
+// when a value is not finite, a length, mass or inertia is not positive, a
+// COM distance lies outside its link, or gravity is negative.
+void validate(const ModelParameters& parameters);
+
+}  // namespace gaitlab

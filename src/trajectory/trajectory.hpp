@@ -1,0 +1,44 @@
+// Sampled motions of the model: kinematics alone (what a motion-capture file
+// or a plan provides) and full trajectories with the joint torques, the two
+// halves of the spec's CSV schema ("Trajectory file").
+#pragma once
+
+#include <vector>
+
+#include "model/five_link_model.hpp"
+#include "model/types.hpp"
+
+namespace gaitlab {
+
+// One instant: time (s), angles (rad), rates (rad/s), accelerations (rad/s^2),
+// each in q order (th1, th2, th3, th4, th6).
+struct KinematicSample {
+  double t;
+  Vector5 q;
+  Vector5 qd;
+  Vector5 qdd;
+};
+
+// A kinematic sample with the joint torques (N m) in T order (T1, T2, T3, T4, T6).
+struct TrajectorySample : KinematicSample {
+  Vector5 torque;
+};
+
+using Kinematics = std::vector<KinematicSample>;
+using Trajectory = std::vector<TrajectorySample>;
+
+// The inverse-dynamics approach on a sampled motion: each sample's torques
+// from the model's equations of motion (spec: "Equations of motion").
+Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinematics& kinematics);
+
+// The paper's displacements at every sample (X1, X2, Y1, swing-toe height),
+// as the optional columns that follow the schema's own.
+struct GaitColumns {
+  std::vector<double> X1;
+  std::vector<double> X2;
+  std::vector<double> Y1;
+  std::vector<double> toe_height;
+};
+GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory);
+
+}  // namespace gaitlab

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable; sources mirror src/ (tests/model for src/model, ...).
+add_executable(gaitlab_tests
+  model/parameters_test.cpp
+  model/kinematics_test.cpp
+  model/dynamics_test.cpp
+  trajectory/trajectory_test.cpp
+  trajectory/sample_motion_test.cpp
+  io/atomic_file_test.cpp
+  io/numeric_csv_test.cpp
+  io/trajectory_csv_test.cpp
+  io/parameter_file_test.cpp
+  cli/cli_test.cpp)
+target_include_directories(gaitlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaitlab_tests PRIVATE gaitlab_core GTest::gtest_main)
+# The CLI tests run the real executable.
+add_dependencies(gaitlab_tests gaitlab)
+target_compile_definitions(gaitlab_tests PRIVATE
+  GAITLAB_EXECUTABLE="$<TARGET_FILE:gaitlab>"
+  GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# PRE_TEST: discovery runs the binary at test time, not build time, so
+# sanitizer builds and slow starts do not break the build.
+gtest_discover_tests(gaitlab_tests DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,171 @@
+// The gaitlab executable as a user meets it: exit statuses, one-line errors,
+// help, config files, and files written whole or not at all.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "io/trajectory_csv.hpp"
+#include "model/dynamics.hpp"
+#include "support/temp_dir.hpp"
+#include "trajectory/sample_motion.hpp"
+
+namespace gaitlab {
+namespace {
+
+using test::read_text;
+using test::TempDir;
+using test::write_text;
+
+struct CommandResult {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+CommandResult gaitlab(const TempDir& dir, const std::string& args) {
+  const std::string command = std::string(GAITLAB_EXECUTABLE) + " " + args + " >" +
+                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(dir / "stdout"),
+          read_text(dir / "stderr")};
+}
+
+int lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  TempDir dir;
+  const CommandResult r = gaitlab(dir, "--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("inverse"), std::string::npos);
+  EXPECT_NE(r.out.find("sample"), std::string::npos);
+  EXPECT_NE(r.out.find("--config"), std::string::npos);
+}
+
+TEST(Cli, CommandHelpListsOptionsWithDefaults) {
+  TempDir dir;
+  const CommandResult r = gaitlab(dir, "sample --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("--rate arg (=100)"), std::string::npos) << r.out;
+  EXPECT_NE(gaitlab(dir, "inverse --help").out.find("--params"), std::string::npos);
+}
+
+TEST(Cli, NoCommandIsAUsageError) {
+  TempDir dir;
+  EXPECT_EQ(gaitlab(dir, "").status, 2);
+}
+
+TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
+  TempDir dir;
+  CommandResult r = gaitlab(dir, "frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "gaitlab: unknown command 'frobnicate' (commands: inverse, sample)\n");
+  r = gaitlab(dir, "sample --out x.csv --bogus 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  r = gaitlab(dir, "sample --out x.csv --rate fast");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("rate"), std::string::npos) << r.err;
+  r = gaitlab(dir, "inverse --out x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'--in' is required"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SampleThenInverseGivesTheModelsTorquesAtFullPrecision) {
+  TempDir dir;
+  const auto kin = dir / "kin.csv";
+  const auto out = dir / "out.csv";
+  ASSERT_EQ(gaitlab(dir, "sample --out " + kin.string()).status, 0);
+  const CommandResult r = gaitlab(dir, "inverse --in " + kin.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = read_text(out);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
+            "T1,T2,T3,T4,T6,X1,X2,Y1");
+  // Bit-identical to the library on the same motion: nothing lost in the files.
+  const Trajectory written = read_trajectory_csv(out);
+  const Kinematics motion = sample_motion({});
+  ASSERT_EQ(written.size(), motion.size());
+  const FiveLinkModel model;
+  for (std::size_t i = 0; i < motion.size(); ++i) {
+    EXPECT_EQ(written[i].torque, inverse_dynamics(model, motion[i].q, motion[i].qd, motion[i].qdd));
+  }
+}
+
+TEST(Cli, MalformedInputIsRefusedWithItsLineAndNoOutput) {
+  TempDir dir;
+  const auto kin = dir / "kin.csv";
+  const auto out = dir / "out.csv";
+  ASSERT_EQ(gaitlab(dir, "sample --out " + kin.string()).status, 0);
+  std::string text = read_text(kin);
+  const auto third_line = text.find('\n', text.find('\n') + 1) + 1;
+  text[text.find(',', third_line) + 1] = 'x';  // corrupt th1 of data row 2
+  write_text(kin, text);
+  const CommandResult r = gaitlab(dir, "inverse --in " + kin.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(kin.string() + ":3: column 'th1'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, ConfigFileGivesOptionsAndTheCommandLineWins) {
+  TempDir dir;
+  write_text(dir / "exp.ini", "[sample]\nout = " + (dir / "from_config.csv").string() +
+                                  "\nrate = 10\n[inverse]\nin = unused.csv\n");
+  CommandResult r = gaitlab(dir, "--config " + (dir / "exp.ini").string() + " sample");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_kinematics_csv(dir / "from_config.csv").size(), 11u);
+  // A global option may follow the command; the command line overrides the file.
+  r = gaitlab(dir, "sample --rate 20 --config " + (dir / "exp.ini").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_kinematics_csv(dir / "from_config.csv").size(), 21u);
+}
+
+TEST(Cli, UnknownConfigKeyIsNamed) {
+  TempDir dir;
+  write_text(dir / "exp.ini", "[sample]\nout = x.csv\nrat = 10\n");
+  const CommandResult r = gaitlab(dir, "--config " + (dir / "exp.ini").string() + " sample");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("[sample] rat: not an option of 'sample'"), std::string::npos) << r.err;
+}
+
+TEST(Cli, InvalidParameterFileIsNamedWithTheKey) {
+  TempDir dir;
+  const auto kin = dir / "kin.csv";
+  ASSERT_EQ(gaitlab(dir, "sample --out " + kin.string()).status, 0);
+  write_text(dir / "p.ini", "[model]\nM4 = -3\n");
+  const CommandResult r = gaitlab(dir, "inverse --in " + kin.string() + " --out " +
+                                 (dir / "o.csv").string() + " --params " +
+                                 (dir / "p.ini").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err,
+            "gaitlab: error: " + (dir / "p.ini").string() + ": model.M4 = -3: must be positive\n");
+}
+
+TEST(Cli, ModelSectionOfTheConfigFileIsUsed) {
+  TempDir dir;
+  const auto kin = dir / "kin.csv";
+  ASSERT_EQ(gaitlab(dir, "sample --out " + kin.string()).status, 0);
+  write_text(dir / "exp.ini", "[model]\ng = 0\n");
+  ASSERT_EQ(gaitlab(dir, "--config " + (dir / "exp.ini").string() + " inverse --in " +
+                             kin.string() + " --out " + (dir / "o.csv").string())
+                .status,
+            0);
+  ModelParameters weightless;
+  weightless.g = 0;
+  const Trajectory written = read_trajectory_csv(dir / "o.csv");
+  // Row 50 is far from upright, where gravity loads every joint.
+  const KinematicSample s = sample_motion({})[50];
+  EXPECT_EQ(written[50].torque, inverse_dynamics(FiveLinkModel(weightless), s.q, s.qd, s.qdd));
+  EXPECT_NE(written[50].torque, inverse_dynamics(FiveLinkModel(), s.q, s.qd, s.qdd));
+}
+
+}  // namespace
+}  // namespace gaitlab
