@@ -28,9 +28,9 @@ int run(const po::variables_map& vm, const Context& context) {
 
   const Trajectory trajectory = with_inverse_dynamics_torques(model, read_kinematics_csv(in));
   GaitColumns gait = gait_columns(model, trajectory);
-  write_trajectory_csv(out, trajectory,
-                       {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)}});
+  write_trajectory_csv(
+      out, trajectory,
+      {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)}, {"Y1", std::move(gait.Y1)}});
 
   std::printf("inverse: %zu samples, t = %g .. %g s\n", trajectory.size(), trajectory.front().t,
               trajectory.back().t);

@@ -35,8 +35,7 @@ void print_usage(std::ostream& out) {
       << ": inverse and direct dynamics of a five-link walking model\n\n"
          "usage: gaitlab [--config FILE] COMMAND [options]\n\ncommands:\n";
   for (const Command& c : commands()) {
-    out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary
-        << '\n';
+    out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary << '\n';
   }
   out << '\n' << global_options() << "\nRun 'gaitlab COMMAND --help' for a command's options.\n";
 }
@@ -58,8 +57,11 @@ int run_main(int argc, char** argv) {
   po::positional_options_description positional;
   positional.add("command", 1).add("subargs", -1);
 
-  const po::parsed_options parsed =
-      po::command_line_parser(argc, argv).options(all).positional(positional).allow_unregistered().run();
+  const po::parsed_options parsed = po::command_line_parser(argc, argv)
+                                        .options(all)
+                                        .positional(positional)
+                                        .allow_unregistered()
+                                        .run();
   po::variables_map global_vm;
   po::store(parsed, global_vm);
 
@@ -97,8 +99,7 @@ int run_main(int argc, char** argv) {
     if (context.config) store_config_section(*context.config, name, options, vm);
     po::notify(vm);
   } catch (const po::error& e) {
-    std::cerr << "gaitlab " << name << ": " << e.what() << " (see gaitlab " << name
-              << " --help)\n";
+    std::cerr << "gaitlab " << name << ": " << e.what() << " (see gaitlab " << name << " --help)\n";
     return kExitUsage;
   }
   return command->run(vm, context);

@@ -54,7 +54,8 @@ NumericTable read_numeric_csv(const std::filesystem::path& path) {
     const std::vector<std::string_view> cells = split_cells(line);
     if (!have_header) {
       for (std::string_view c : cells) {
-        if (c.empty()) throw std::runtime_error(where(line_number) + ": empty column name in header");
+        if (c.empty())
+          throw std::runtime_error(where(line_number) + ": empty column name in header");
         if (table.column_index(std::string(c))) {
           throw std::runtime_error(where(line_number) + ": column '" + std::string(c) +
                                    "' appears twice in the header");
@@ -82,7 +83,8 @@ NumericTable read_numeric_csv(const std::filesystem::path& path) {
     table.line_numbers.push_back(line_number);
   }
   if (in.bad()) throw std::runtime_error(path.string() + ": read error");
-  if (!have_header) throw std::runtime_error(path.string() + ": empty file, expected a header line");
+  if (!have_header)
+    throw std::runtime_error(path.string() + ": empty file, expected a header line");
   return table;
 }
 
@@ -103,8 +105,8 @@ void write_numeric_csv(const std::filesystem::path& path, const NumericTable& ta
     for (std::size_t i = 0; i < table.columns.size(); ++i) {
       if (!std::isfinite(table.rows[r][i])) {
         throw std::runtime_error("cannot write " + path.string() + ": row " +
-                                 std::to_string(r + 1) + ", column '" + table.columns[i] +
-                                 "' is " + format_double(table.rows[r][i]));
+                                 std::to_string(r + 1) + ", column '" + table.columns[i] + "' is " +
+                                 format_double(table.rows[r][i]));
       }
     }
   }

@@ -24,8 +24,8 @@ struct NumericTable {
 // number, or a column name repeats. Blank lines are skipped; CRLF accepted.
 NumericTable read_numeric_csv(const std::filesystem::path& path);
 
-// Writes header and rows atomically (refusing a non-finite cell), numbers in their shortest form that
-// reads back to the same double (spec: "full double precision").
+// Writes header and rows atomically (refusing a non-finite cell), numbers in their shortest form
+// that reads back to the same double (spec: "full double precision").
 void write_numeric_csv(const std::filesystem::path& path, const NumericTable& table);
 
 // The shortest decimal text that parses back to exactly v.

@@ -57,8 +57,8 @@ NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, boo
     if (!(current > previous)) {
       throw std::runtime_error(path.string() + ":" + std::to_string(table.line_numbers[r]) +
                                ": t = " + format_double(current) +
-                               " does not increase (previous row: t = " +
-                               format_double(previous) + ")");
+                               " does not increase (previous row: t = " + format_double(previous) +
+                               ")");
     }
   }
   return table;

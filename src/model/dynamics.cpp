@@ -45,11 +45,11 @@ Vector5 bias_terms(const FiveLinkModel& model, const Trig& t, const Vector5& qd)
 }
 
 // Solves M x = b for the SPD M whose lower triangle is given (the upper is
-// never read), by Cholesky M = L L^T, overwriting that triangle with L. Written out for the fixed 5x5 case because this is the ODE
-// right-hand side's inner loop: Eigen::LLT<Matrix5> also estimates the L1
-// norm and runs dynamic-size loops, 70-85 ns against 48 ns here (measured on
-// the lab machine); reciprocal pivots keep divisions out of the solves. A
-// non-positive pivot yields NaN, which callers treat as a failed step.
+// never read), by Cholesky M = L L^T, overwriting that triangle with L. Written out for the fixed
+// 5x5 case because this is the ODE right-hand side's inner loop: Eigen::LLT<Matrix5> also estimates
+// the L1 norm and runs dynamic-size loops, 70-85 ns against 48 ns here (measured on the lab
+// machine); reciprocal pivots keep divisions out of the solves. A non-positive pivot yields NaN,
+// which callers treat as a failed step.
 Vector5 cholesky_solve(Matrix5& L, Vector5 x) {
   Vector5 inverse_pivot;
   for (Eigen::Index j = 0; j < 5; ++j) {

@@ -22,12 +22,12 @@ class FiveLinkModel {
   explicit FiveLinkModel(const ModelParameters& parameters);
 
   const ModelParameters& parameters() const { return parameters_; }
-  double total_mass() const { return total_mass_; }  // kg
-  const Vector5& masses() const { return masses_; }  // kg, bodies in q order
-  const Vector5& inertias() const { return inertias_; }  // kg m^2, about each COM
-  const Matrix5& com_levers() const { return com_levers_; }  // m
+  double total_mass() const { return total_mass_; }                      // kg
+  const Vector5& masses() const { return masses_; }                      // kg, bodies in q order
+  const Vector5& inertias() const { return inertias_; }                  // kg m^2, about each COM
+  const Matrix5& com_levers() const { return com_levers_; }              // m
   const Matrix5& inertia_coupling() const { return inertia_coupling_; }  // kg m^2
-  const Vector5& gravity_moments() const { return gravity_moments_; }  // N m
+  const Vector5& gravity_moments() const { return gravity_moments_; }    // N m
 
  private:
   ModelParameters parameters_;

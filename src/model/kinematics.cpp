@@ -59,14 +59,13 @@ Vector2 body_com_velocity(const FiveLinkModel& model, const Vector5& q, const Ve
 
 GaitMeasures gait_measures(const FiveLinkModel& model, const Vector5& q) {
   const Landmarks x = landmark_positions(model, q);
-  return {x.hip.x(), x.swing_ankle.x() - x.stance_ankle.x(), x.swing_ankle.y(),
-          x.swing_toe.y()};
+  return {x.hip.x(), x.swing_ankle.x() - x.stance_ankle.x(), x.swing_ankle.y(), x.swing_toe.y()};
 }
 
 double kinetic_energy(const FiveLinkModel& model, const Vector5& q, const Vector5& qd) {
   const BodyPoints v = com_velocities(model, q, qd);
-  return 0.5 * (v.colwise().squaredNorm().dot(model.masses()) +
-                qd.cwiseAbs2().dot(model.inertias()));
+  return 0.5 *
+         (v.colwise().squaredNorm().dot(model.masses()) + qd.cwiseAbs2().dot(model.inertias()));
 }
 
 double potential_energy(const FiveLinkModel& model, const Vector5& q) {

@@ -36,10 +36,10 @@ Vector2 body_com_velocity(const FiveLinkModel& model, const Vector5& q, const Ve
 
 // The paper's displacements (spec: "The paper's displacements"), in metres.
 struct GaitMeasures {
-  double X1;           // hip forward position H.x
-  double X2;           // distance between the feet A2.x - A1.x
-  double Y1;           // swing-ankle height A2.y
-  double toe_height;   // swing-toe height T2.y
+  double X1;          // hip forward position H.x
+  double X2;          // distance between the feet A2.x - A1.x
+  double Y1;          // swing-ankle height A2.y
+  double toe_height;  // swing-toe height T2.y
 };
 GaitMeasures gait_measures(const FiveLinkModel& model, const Vector5& q);
 

@@ -42,8 +42,7 @@ std::string shortest(double v) {
 }
 
 [[noreturn]] void reject(const char* key, double value, const std::string& why) {
-  throw std::invalid_argument("model." + std::string(key) + " = " + shortest(value) +
-                              ": " + why);
+  throw std::invalid_argument("model." + std::string(key) + " = " + shortest(value) + ": " + why);
 }
 
 }  // namespace
@@ -75,8 +74,8 @@ void validate(const ModelParameters& p) {
   for (const auto& c : com_on_link) {
     if (c.distance > c.length) {
       reject(c.key, c.distance,
-             std::string("COM distance beyond its link (") + c.link + " = " +
-                 shortest(c.length) + ")");
+             std::string("COM distance beyond its link (") + c.link + " = " + shortest(c.length) +
+                 ")");
     }
   }
 }

@@ -25,10 +25,10 @@ struct ModelParameters {
   double D4 = 0.260;  // m, swing-shank COM from the knee
   double D6 = 0.325;  // m, HAT COM from the hip
 
-  double M1 = 4.876;  // kg
-  double M2 = 7.994;  // kg
-  double M3 = 7.994;  // kg
-  double M4 = 4.876;  // kg
+  double M1 = 4.876;   // kg
+  double M2 = 7.994;   // kg
+  double M3 = 7.994;   // kg
+  double M4 = 4.876;   // kg
   double M6 = 54.200;  // kg
 
   double I1 = 0.135;  // kg m^2 (the paper prints kg-m^4; spec: it is kg m^2)

@@ -5,8 +5,7 @@
 
 namespace gaitlab {
 
-Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model,
-                                         const Kinematics& kinematics) {
+Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinematics& kinematics) {
   Trajectory out;
   out.reserve(kinematics.size());
   for (const KinematicSample& k : kinematics) {

@@ -141,9 +141,9 @@ TEST(Cli, InvalidParameterFileIsNamedWithTheKey) {
   const auto kin = dir / "kin.csv";
   ASSERT_EQ(gaitlab(dir, "sample --out " + kin.string()).status, 0);
   write_text(dir / "p.ini", "[model]\nM4 = -3\n");
-  const CommandResult r = gaitlab(dir, "inverse --in " + kin.string() + " --out " +
-                                 (dir / "o.csv").string() + " --params " +
-                                 (dir / "p.ini").string());
+  const CommandResult r =
+      gaitlab(dir, "inverse --in " + kin.string() + " --out " + (dir / "o.csv").string() +
+                       " --params " + (dir / "p.ini").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err,
             "gaitlab: error: " + (dir / "p.ini").string() + ": model.M4 = -3: must be positive\n");

@@ -41,8 +41,8 @@ TEST(AtomicFile, AnUnwritableTargetIsReportedWithItsPath) {
   write_text(dir / "file", "x");
   // A path below a regular file cannot be created.
   const auto path = dir / "file/out.txt";
-  const std::string message = test::error_of(
-      [&] { write_file_atomically(path, [](std::ostream& out) { out << "x"; }); });
+  const std::string message =
+      test::error_of([&] { write_file_atomically(path, [](std::ostream& out) { out << "x"; }); });
   EXPECT_NE(message.find((dir / "file").string()), std::string::npos) << message;
 }
 

@@ -39,8 +39,9 @@ TEST(ParameterFile, NonNumberIsNamed) {
 TEST(ParameterFile, InvalidValueIsNamedWithTheFile) {
   TempDir dir;
   write_text(dir / "p.ini", "[model]\nD4 = 0.6\n");
-  EXPECT_EQ(error_of([&] { read_parameter_file(dir / "p.ini"); }),
-            (dir / "p.ini").string() + ": model.D4 = 0.6: COM distance beyond its link (L4 = 0.55)");
+  EXPECT_EQ(
+      error_of([&] { read_parameter_file(dir / "p.ini"); }),
+      (dir / "p.ini").string() + ": model.D4 = 0.6: COM distance beyond its link (L4 = 0.55)");
   write_text(dir / "p.ini", "[model]\nM2 = nan\n");
   EXPECT_EQ(error_of([&] { read_parameter_file(dir / "p.ini"); }),
             (dir / "p.ini").string() + ": model.M2 is not a finite number");

@@ -56,7 +56,7 @@ TEST(TrajectoryCsv, KinematicsAreReadByNameInAnyColumnOrder) {
   write_text(dir / "k.csv", header + "\n" + row + "\n");
   const Kinematics k = read_kinematics_csv(dir / "k.csv");
   ASSERT_EQ(k.size(), 1u);
-  EXPECT_EQ(k[0].t, 1.0);        // column 1 of the schema
+  EXPECT_EQ(k[0].t, 1.0);  // column 1 of the schema
   EXPECT_EQ(k[0].q(kLink6), 6.0);
   EXPECT_EQ(k[0].qdd(kLink6), 16.0);
 }

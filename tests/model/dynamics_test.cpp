@@ -60,7 +60,8 @@ TEST(Dynamics, VelocityTermsMatchTheLagrangianByFiniteDifferences) {
   const auto momentum = [&](const Vector5& q, const Vector5& qd) {
     Vector5 p;
     for (Eigen::Index j = 0; j < 5; ++j) {
-      p(j) = 0.5 * (kinetic_energy(model, q, qd + unit(j)) - kinetic_energy(model, q, qd - unit(j)));
+      p(j) =
+          0.5 * (kinetic_energy(model, q, qd + unit(j)) - kinetic_energy(model, q, qd - unit(j)));
     }
     return p;
   };
@@ -151,7 +152,8 @@ TEST(Dynamics, InverseDynamicsIsMassMatrixPlusBiasTerms) {
   const FiveLinkModel model;
   RandomStates states(27);
   const Vector5 q = states.angles(), qd = states.rates(), qdd = states.accelerations();
-  const Vector5 Q = mass_matrix(model, q) * qdd + velocity_terms(model, q, qd) + gravity_terms(model, q);
+  const Vector5 Q =
+      mass_matrix(model, q) * qdd + velocity_terms(model, q, qd) + gravity_terms(model, q);
   EXPECT_TRUE(matrices_near(inverse_dynamics_generalized(model, q, qd, qdd), Q, 1e-10));
 }
 

@@ -70,7 +70,9 @@ TEST(Kinematics, VelocitiesAreTimeDerivativesOfPositions) {
     const Landmarks plus = landmark_positions(model, q + h * qd);
     const Landmarks minus = landmark_positions(model, q - h * qd);
     const Landmarks v = landmark_velocities(model, q, qd);
-    const auto fd = [&](const Vector2& a, const Vector2& b) -> Vector2 { return (a - b) / (2 * h); };
+    const auto fd = [&](const Vector2& a, const Vector2& b) -> Vector2 {
+      return (a - b) / (2 * h);
+    };
     EXPECT_TRUE(matrices_near(v.stance_knee, fd(plus.stance_knee, minus.stance_knee), tolerance));
     EXPECT_TRUE(matrices_near(v.hip, fd(plus.hip, minus.hip), tolerance));
     EXPECT_TRUE(matrices_near(v.swing_knee, fd(plus.swing_knee, minus.swing_knee), tolerance));

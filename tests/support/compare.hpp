@@ -51,7 +51,9 @@ template <typename A, typename B>
 class RandomStates {
  public:
   explicit RandomStates(std::uint64_t seed) : rng_(seed) {}
-  Vector5 angles() { return Vector5::Constant(std::numbers::pi / 2) + uniform(std::numbers::pi / 3); }
+  Vector5 angles() {
+    return Vector5::Constant(std::numbers::pi / 2) + uniform(std::numbers::pi / 3);
+  }
   Vector5 rates() { return uniform(5.0); }
   Vector5 accelerations() { return uniform(50.0); }
   Vector5 torques() { return uniform(200.0); }
