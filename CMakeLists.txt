@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(gaitlab VERSION 0.1.0 LANGUAGES C CXX)
 
-# Dependency order, bottom up: model <- trajectory <- io <- cli. Each folder
+# Dependency order, bottom up: model <- trajectory <- {io, optim} <- cli. Each folder
 # of src/ is one library; the executable, tests and benchmarks link them.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -56,13 +56,17 @@ endfunction()
 gaitlab_library(gaitlab_model
   src/model/parameters.cpp
   src/model/five_link_model.cpp
+  src/model/link_trig.cpp
   src/model/kinematics.cpp
   src/model/dynamics.cpp)
 target_link_libraries(gaitlab_model PUBLIC Eigen3::Eigen)
 
 gaitlab_library(gaitlab_trajectory
   src/trajectory/trajectory.cpp
-  src/trajectory/sample_motion.cpp)
+  src/trajectory/sample_motion.cpp
+  src/trajectory/quintic_fourier.cpp
+  src/trajectory/planned_motion.cpp
+  src/trajectory/quadrature.cpp)
 target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 
 gaitlab_library(gaitlab_io
@@ -72,9 +76,18 @@ gaitlab_library(gaitlab_io
   src/io/parameter_file.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory PRIVATE Boost::program_options)
 
+gaitlab_library(gaitlab_optim
+  src/optim/nlp_problem.cpp
+  src/optim/nlopt_solver.cpp
+  src/optim/starts.cpp
+  src/optim/coordinate_weights.cpp
+  src/optim/first_step_problem.cpp
+  src/optim/kirk_problem.cpp)
+target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_NLOPT})
+
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
-target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io)
+target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim)
 
 add_executable(gaitlab
   src/cli/main.cpp

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "model/five_link_model.hpp"
+#include "model/link_trig.hpp"
 #include "model/types.hpp"
 
 namespace gaitlab {
@@ -29,6 +30,32 @@ Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const Vector5& 
 // (q, qd, qdd) -> joint torques T (T1, T2, T3, T4, T6), N m.
 Vector5 inverse_dynamics(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
                          const Vector5& qdd);
+
+// The same three from precomputed link_trig(q), for callers that also need
+// kinematics at the state.
+Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const LinkTrig& trig,
+                                     const Vector5& qd, const Vector5& qdd);
+Vector5 inverse_dynamics(const FiveLinkModel& model, const LinkTrig& trig, const Vector5& qd,
+                         const Vector5& qdd);
+// Partial derivatives of Q = M qdd + c + g, for gradient-based optimizers:
+// dQ/dq, dQ/dqd and dQ/dqdd = M (entry (j, k) = dQ_j / d(.)_k).
+struct InverseDynamicsDerivatives {
+  Vector5 generalized;  // Q itself
+  Matrix5 d_angles;
+  Matrix5 d_rates;
+  Matrix5 d_accelerations;
+};
+InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& model,
+                                                        const Vector5& q, const Vector5& qd,
+                                                        const Vector5& qdd);
+InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& model,
+                                                        const LinkTrig& trig, const Vector5& qd,
+                                                        const Vector5& qdd);
+
+// dT/dQ of joint_torques(): the constant lower-triangular summation matrix,
+// so that dT/dx = torque_map() * dQ/dx.
+const Matrix5& torque_map();
+
 // (q, qd, T) -> qdd by a Cholesky solve of M qdd = Q(T) - c - g, rad/s^2.
 // Non-finite inputs give non-finite output (no throw), so an integrator can
 // treat them as a failed step.

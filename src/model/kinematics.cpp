@@ -37,6 +37,43 @@ Landmarks landmark_velocities(const FiveLinkModel& model, const Vector5& q, cons
   return v;
 }
 
+ChainPoint hip_point(const FiveLinkModel& model) {
+  const ModelParameters& p = model.parameters();
+  return {(Vector5() << p.L1, p.L2, 0, 0, 0).finished()};
+}
+
+ChainPoint swing_ankle_point(const FiveLinkModel& model) {
+  const ModelParameters& p = model.parameters();
+  return {(Vector5() << p.L1, p.L2, -p.L3, -p.L4, 0).finished()};
+}
+
+Vector2 position(const ChainPoint& point, const LinkTrig& t) {
+  return {point.lever.dot(t.cos_q), point.lever.dot(t.sin_q)};
+}
+
+Vector2 position(const ChainPoint& point, const Vector5& q) {
+  return position(point, link_trig(q));
+}
+
+Eigen::Matrix<double, 2, 5> jacobian(const ChainPoint& point, const LinkTrig& t) {
+  Eigen::Matrix<double, 2, 5> J;
+  J.row(0) = -point.lever.cwiseProduct(t.sin_q).transpose();
+  J.row(1) = point.lever.cwiseProduct(t.cos_q).transpose();
+  return J;
+}
+
+Eigen::Matrix<double, 2, 5> jacobian(const ChainPoint& point, const Vector5& q) {
+  return jacobian(point, link_trig(q));
+}
+
+Eigen::Matrix<double, 2, 5> velocity_angle_derivative(const ChainPoint& point, const Vector5& q,
+                                                      const Vector5& qd) {
+  // d/dth of lever thd u'(th) is -lever thd u(th).
+  Eigen::Matrix<double, 2, 5> D;
+  for (Eigen::Index j = 0; j < 5; ++j) D.col(j) = -point.lever(j) * qd(j) * unit(q(j));
+  return D;
+}
+
 BodyPoints com_positions(const FiveLinkModel& model, const Vector5& q) {
   Eigen::Matrix<double, 2, 5> u;
   for (Eigen::Index j = 0; j < 5; ++j) u.col(j) = unit(q(j));
@@ -72,16 +109,20 @@ double potential_energy(const FiveLinkModel& model, const Vector5& q) {
   return model.parameters().g * com_positions(model, q).row(1).dot(model.masses());
 }
 
-Vector5 actuator_powers(const Vector5& qd, const Vector5& torques) {
+Vector5 actuator_rates(const Vector5& qd) {
   // Each actuator turns its second body relative to its first
   // (spec: T1 ground->1, T2 1->2, T6 2->6, T3 6->3, T4 3->4).
-  Vector5 relative_rate;
-  relative_rate(kLink1) = qd(kLink1);
-  relative_rate(kLink2) = qd(kLink2) - qd(kLink1);
-  relative_rate(kLink6) = qd(kLink6) - qd(kLink2);
-  relative_rate(kLink3) = qd(kLink3) - qd(kLink6);
-  relative_rate(kLink4) = qd(kLink4) - qd(kLink3);
-  return torques.cwiseProduct(relative_rate);
+  Vector5 rate;
+  rate(kLink1) = qd(kLink1);
+  rate(kLink2) = qd(kLink2) - qd(kLink1);
+  rate(kLink6) = qd(kLink6) - qd(kLink2);
+  rate(kLink3) = qd(kLink3) - qd(kLink6);
+  rate(kLink4) = qd(kLink4) - qd(kLink3);
+  return rate;
+}
+
+Vector5 actuator_powers(const Vector5& qd, const Vector5& torques) {
+  return torques.cwiseProduct(actuator_rates(qd));
 }
 
 }  // namespace gaitlab

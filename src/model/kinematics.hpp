@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "model/five_link_model.hpp"
+#include "model/link_trig.hpp"
 #include "model/types.hpp"
 
 namespace gaitlab {
@@ -20,6 +21,24 @@ struct Landmarks {
   Vector2 swing_ankle;   // A2 = K2 - L4 u(th4)
   Vector2 swing_toe;     // T2 = A2 + L5 (sin th4, -cos th4)
 };
+
+// A point fixed on the chain, p(q) = sum_j lever_j u(th_j) from the stance
+// ankle (m): the hip has levers (L1, L2, 0, 0, 0), the swing ankle
+// (L1, L2, -L3, -L4, 0). What the optimizer's touchdown conditions need.
+struct ChainPoint {
+  Vector5 lever;
+};
+ChainPoint hip_point(const FiveLinkModel& model);
+ChainPoint swing_ankle_point(const FiveLinkModel& model);
+
+Vector2 position(const ChainPoint& point, const Vector5& q);
+Vector2 position(const ChainPoint& point, const LinkTrig& trig);
+// dp/dq (2x5, m/rad): the velocity is jacobian * qd.
+Eigen::Matrix<double, 2, 5> jacobian(const ChainPoint& point, const Vector5& q);
+Eigen::Matrix<double, 2, 5> jacobian(const ChainPoint& point, const LinkTrig& trig);
+// d(jacobian * qd)/dq (2x5): how the point's velocity changes with the angles.
+Eigen::Matrix<double, 2, 5> velocity_angle_derivative(const ChainPoint& point, const Vector5& q,
+                                                      const Vector5& qd);
 
 // COM of each body as the columns of a 2x5 matrix, bodies in q order.
 using BodyPoints = Eigen::Matrix<double, 2, 5>;
@@ -49,9 +68,13 @@ double kinetic_energy(const FiveLinkModel& model, const Vector5& q, const Vector
 // Potential energy (J), zero at ground level y = 0.
 double potential_energy(const FiveLinkModel& model, const Vector5& q);
 
-// Power (W) of each actuator, in T order (T1, T2, T3, T4, T6): its torque
-// times the rate of its joint angle, second body relative to first
-// (spec: "Joint torques"). The sum equals Q . qd.
+// Rate (rad/s) of each actuator's joint, in T order (T1, T2, T3, T4, T6): its
+// second body's angular velocity relative to its first (spec: "Joint
+// torques"). Linear in qd; its transpose is the map from T to Q.
+Vector5 actuator_rates(const Vector5& qd);
+
+// Power (W) of each actuator, in T order: torque times actuator rate. The sum
+// equals Q . qd.
 Vector5 actuator_powers(const Vector5& qd, const Vector5& torques);
 
 }  // namespace gaitlab
