@@ -19,6 +19,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
 find_package(NLopt 2.7 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED)
 # Debian ships two NLoptConfig.cmake files (toolchain notes); take whichever
 # target was found, never both.
 if(TARGET NLopt::nlopt)
@@ -29,6 +30,11 @@ endif()
 
 add_library(gaitlab_warnings INTERFACE)
 target_compile_options(gaitlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string`
+# at -O2 and above (GCC PR 105329, fixed in 13); nothing in our code triggers it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(gaitlab_warnings INTERFACE -Wno-restrict)
+endif()
 if(GAITLAB_SANITIZE)
   target_compile_options(gaitlab_warnings INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -69,12 +75,7 @@ gaitlab_library(gaitlab_trajectory
   src/trajectory/quadrature.cpp)
 target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 
-gaitlab_library(gaitlab_io
-  src/io/atomic_file.cpp
-  src/io/numeric_csv.cpp
-  src/io/trajectory_csv.cpp
-  src/io/parameter_file.cpp)
-target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory PRIVATE Boost::program_options)
+
 
 gaitlab_library(gaitlab_optim
   src/optim/nlp_problem.cpp
@@ -82,8 +83,19 @@ gaitlab_library(gaitlab_optim
   src/optim/starts.cpp
   src/optim/coordinate_weights.cpp
   src/optim/first_step_problem.cpp
-  src/optim/kirk_problem.cpp)
+  src/optim/kirk_problem.cpp
+  src/optim/first_step_solution.cpp)
 target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_NLOPT})
+
+gaitlab_library(gaitlab_io
+  src/io/atomic_file.cpp
+  src/io/numeric_csv.cpp
+  src/io/trajectory_csv.cpp
+  src/io/parameter_file.cpp
+  src/io/json_file.cpp
+  src/io/first_step_summary.cpp)
+target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory gaitlab_optim nlohmann_json::nlohmann_json
+                      PRIVATE Boost::program_options)
 
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
@@ -94,7 +106,10 @@ add_executable(gaitlab
   src/cli/config_file.cpp
   src/cli/model_options.cpp
   src/cli/inverse_command.cpp
-  src/cli/sample_command.cpp)
+  src/cli/sample_command.cpp
+  src/cli/first_step_options.cpp
+  src/cli/optimize_command.cpp
+  src/cli/sweep_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

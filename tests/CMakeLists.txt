@@ -8,6 +8,12 @@ add_executable(gaitlab_tests
   model/dynamics_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/sample_motion_test.cpp
+  trajectory/quintic_fourier_test.cpp
+  trajectory/quadrature_test.cpp
+  optim/nlopt_solver_test.cpp
+  optim/kirk_problem_test.cpp
+  optim/first_step_problem_test.cpp
+  optim/first_step_solution_test.cpp
   io/atomic_file_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp

@@ -18,6 +18,7 @@ namespace po = boost::program_options;
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;  // bad input, unreadable or unwritable file
 inline constexpr int kExitUsage = 2;    // unknown command or option, bad option value
+// 3: an optimization's best point is infeasible (cli/first_step_options.hpp)
 
 // What every command may need beyond its own options.
 struct Context {
@@ -34,6 +35,10 @@ struct Command {
 
 const std::vector<Command>& commands();
 
+// A double option with its default shown in shortest form ("2.3", not
+// Boost's "2.2999999999999998").
+po::typed_value<double>* number_with_default(double value);
+
 // The --params option shared by commands that use the model.
 po::options_description model_options();
 // The model from --params FILE if given, else from the [model] section of the
@@ -42,6 +47,8 @@ FiveLinkModel model_from(const po::variables_map& options, const Context& contex
 
 // Declared here, defined in one file per command.
 Command inverse_command();
+Command optimize_command();
 Command sample_command();
+Command sweep_command();
 
 }  // namespace gaitlab::cli

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,8 @@
 namespace gaitlab::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all{inverse_command(), sample_command()};
+  static const std::vector<Command> all{inverse_command(), optimize_command(), sample_command(),
+                                        sweep_command()};
   return all;
 }
 
@@ -102,7 +104,14 @@ int run_main(int argc, char** argv) {
     std::cerr << "gaitlab " << name << ": " << e.what() << " (see gaitlab " << name << " --help)\n";
     return kExitUsage;
   }
-  return command->run(vm, context);
+  try {
+    return command->run(vm, context);
+  } catch (const std::invalid_argument& e) {
+    // Library preconditions on option values ("--starts must be at least 1");
+    // errors in files arrive as std::runtime_error (status 1).
+    std::cerr << "gaitlab " << name << ": " << e.what() << '\n';
+    return kExitUsage;
+  }
 }
 
 }  // namespace

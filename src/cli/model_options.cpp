@@ -1,8 +1,13 @@
 #include "cli/command.hpp"
 #include "cli/config_file.hpp"
+#include "io/numeric_csv.hpp"
 #include "io/parameter_file.hpp"
 
 namespace gaitlab::cli {
+
+po::typed_value<double>* number_with_default(double value) {
+  return po::value<double>()->default_value(value, format_double(value));
+}
 
 po::options_description model_options() {
   po::options_description o("Model");

@@ -17,9 +17,9 @@ po::options_description options() {
       "  A = (15, 20, 25, 30, 5) deg, phi = (0, 45, 90, 135, 180) deg for th1, th2, th3, th4, th6");
   o.add_options()("out", po::value<std::string>()->required()->value_name("KIN.csv"),
                   "output kinematics file (t, th*, thd*, thdd*)")(
-      "duration", po::value<double>()->default_value(d.duration), "time span, s")(
-      "rate", po::value<double>()->default_value(d.rate), "samples per second, Hz")(
-      "period", po::value<double>()->default_value(d.period), "period of the sinusoids, s");
+      "duration", number_with_default(d.duration), "time span, s")(
+      "rate", number_with_default(d.rate), "samples per second, Hz")(
+      "period", number_with_default(d.period), "period of the sinusoids, s");
   return o;
 }
 

@@ -1,6 +1,5 @@
 #include "optim/coordinate_weights.hpp"
 
-
 namespace gaitlab {
 
 Eigen::VectorXd CoordinateWeights::weights(std::span<const double> x,

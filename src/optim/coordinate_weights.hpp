@@ -16,8 +16,7 @@ namespace gaitlab {
 // tf^p and d(tf^p)/dtf for p = 0, 1, 2: computed once per evaluation, not
 // per gradient entry.
 struct DurationPowers {
-  explicit DurationPowers(double tf)
-      : power{1.0, tf, tf * tf}, derivative{0.0, 1.0, 2.0 * tf} {}
+  explicit DurationPowers(double tf) : power{1.0, tf, tf * tf}, derivative{0.0, 1.0, 2.0 * tf} {}
   double power[3];
   double derivative[3];
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -28,8 +29,8 @@ E parse_named(const Named<E> (&table)[N], const std::string& name, const char* w
     if (name == n.name) return n.value;
     known += (known.empty() ? "" : ", ") + std::string(n.name);
   }
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + name + "' (choices: " +
-                              known + ")");
+  throw std::invalid_argument("unknown " + std::string(what) + " '" + name +
+                              "' (choices: " + known + ")");
 }
 
 template <typename E, std::size_t N>
@@ -99,9 +100,7 @@ HipCondition parse_hip_condition(const std::string& n) {
   return parse_named(kHips, n, "hip condition");
 }
 std::string hip_condition_name(HipCondition h) { return name_of(kHips, h); }
-Clearance parse_clearance(const std::string& n) {
-  return parse_named(kClearances, n, "clearance");
-}
+Clearance parse_clearance(const std::string& n) { return parse_named(kClearances, n, "clearance"); }
 std::string clearance_name(Clearance c) { return name_of(kClearances, c); }
 
 void validate(const FirstStepDefinition& d, const FiveLinkModel& model) {
@@ -131,7 +130,8 @@ void validate(const FirstStepDefinition& d, const FiveLinkModel& model) {
 }
 
 FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition definition)
-    : model_(std::move(model)), definition_(std::move(definition)),
+    : model_(std::move(model)),
+      definition_(std::move(definition)),
       basis_(definition_.fourier_terms) {
   validate(definition_, model_);
   const FirstStepDefinition& d = definition_;
@@ -153,8 +153,10 @@ FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition defi
     s[3] = {add("th" + n + "(tf)", d.bounds.terminal_angle), 0, 0};
     s[4] = {add("thd" + n + "(tf)", d.bounds.terminal_rate), 0, 1};
     s[5] = {add("thdd" + n + "(tf)", d.bounds.acceleration), 0, 2};
-    for (int k = 0; k < K; ++k) s[6 + k] = {add("a" + n + "," + std::to_string(k + 1), d.bounds.fourier), 0, 0};
-    for (int k = 0; k < K; ++k) s[6 + K + k] = {add("b" + n + "," + std::to_string(k + 1), d.bounds.fourier), 0, 0};
+    for (int k = 0; k < K; ++k)
+      s[6 + k] = {add("a" + n + "," + std::to_string(k + 1), d.bounds.fourier), 0, 0};
+    for (int k = 0; k < K; ++k)
+      s[6 + K + k] = {add("b" + n + "," + std::to_string(k + 1), d.bounds.fourier), 0, 0};
     coordinates_[j] = CoordinateWeights(std::move(s));
   }
   // The HAT is held upright for the whole step (constraint 2).
@@ -185,7 +187,8 @@ FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition defi
   }
   constraint_basis_.resize(constraint_points(), nb);
   for (int c = 0; c < constraint_points(); ++c) {
-    basis_.evaluate(static_cast<double>(c + 1) / (d.intervals * d.constraint_refinement), v, d1, d2);
+    basis_.evaluate(static_cast<double>(c + 1) / (d.intervals * d.constraint_refinement), v, d1,
+                    d2);
     constraint_basis_.row(c) = v;
   }
   const std::vector<double> w = simpson_weights(d.intervals, 1.0);
@@ -195,6 +198,17 @@ FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition defi
 std::size_t FirstStepProblem::inequality_count() const {
   const std::size_t per_node = definition_.clearance == Clearance::ankle_and_toe ? 4 : 3;
   return per_node * constraint_points() + 1;
+}
+
+std::string FirstStepProblem::inequality_name(std::size_t i, std::span<const double> x) const {
+  const std::size_t per_point = definition_.clearance == Clearance::ankle_and_toe ? 4 : 3;
+  if (i >= per_point * constraint_points()) return "hip travel X1(tf) >= min-hip-travel";
+  static const char* const kinds[] = {"th2 >= th1", "th3 >= th4", "Y1 >= 0", "toe height >= 0"};
+  const double t = duration(x) * static_cast<double>(i / per_point + 1) /
+                   (definition_.intervals * definition_.constraint_refinement);
+  char when[32];
+  std::snprintf(when, sizeof when, " at t = %.4g s", t);
+  return kinds[i % per_point] + std::string(when);
 }
 
 double FirstStepProblem::duration(std::span<const double> x) const {
@@ -249,7 +263,7 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
   std::vector<LinkTrig> node_trig(n);
   double integral = 0;
   Eigen::Matrix<double, Eigen::Dynamic, 5> GQ, GQD, GQDD;  // s_i dphi_i/d(q, qd, qdd)
-  double d_integral_d_tf = 0;  // through qd and qdd at fixed weights
+  double d_integral_d_tf = 0;                              // through qd and qdd at fixed weights
   if (gradients) {
     GQ.resize(n, 5);
     GQD.resize(n, 5);
@@ -313,9 +327,8 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
     // Every r-th constraint point is a quadrature node: reuse its trig.
     const int r = d.constraint_refinement;
     const bool at_node = (c + 1) % r == 0;
-    const Vector5 q =
-        at_node ? Vector5(Q.row((c + 1) / r).transpose())
-                : Vector5((constraint_basis_.row(c) * W).transpose());
+    const Vector5 q = at_node ? Vector5(Q.row((c + 1) / r).transpose())
+                              : Vector5((constraint_basis_.row(c) * W).transpose());
     const LinkTrig& trig = constraint_trig[c] = at_node ? node_trig[(c + 1) / r] : link_trig(q);
     out.inequality.push_back(q(kLink1) - q(kLink2));
     out.inequality.push_back(q(kLink4) - q(kLink3));
@@ -327,7 +340,9 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
   if (!gradients) return;
 
   // --- Gradients -----------------------------------------------------------
-  const auto variable = [&](Eigen::Index j, int m) { return coordinates_[j].sources()[m].variable; };
+  const auto variable = [&](Eigen::Index j, int m) {
+    return coordinates_[j].sources()[m].variable;
+  };
 
   // Cost: dI/dW per coordinate, then through the weights to x.
   out.cost_gradient.assign(dim, 0.0);

@@ -5,6 +5,7 @@
 // from named parts so that configs vary the problem without code changes.
 #pragma once
 
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,8 +33,8 @@ enum class HipCondition {
   velocity_vector,   // hip velocity = (v, 0) at tf
 };
 enum class Clearance {
-  ankle,           // Y1 >= 0 (spec)
-  ankle_and_toe,   // and the swing toe's height >= 0
+  ankle,          // Y1 >= 0 (spec)
+  ankle_and_toe,  // and the swing toe's height >= 0
 };
 
 PerformanceIndex parse_performance_index(const std::string& name);
@@ -45,6 +46,8 @@ std::string hip_condition_name(HipCondition h);
 Clearance parse_clearance(const std::string& name);
 std::string clearance_name(Clearance c);
 
+inline constexpr double kRadPerDeg = std::numbers::pi / 180;
+
 struct Range {
   double lower;
   double upper;
@@ -52,17 +55,17 @@ struct Range {
 
 // The search box (docs/optimizer.md, "Decision vector"). Angles in rad.
 struct SearchBounds {
-  Range duration{0.2, 1.5};              // tf, s
-  Range terminal_angle{0.35, 2.79};      // th1..th4 at tf, rad (20 .. 160 deg)
-  Range terminal_rate{-20.0, 20.0};      // thd1..thd4 at tf, rad/s
-  Range acceleration{-300.0, 300.0};     // thdd1..thdd4 at 0 and tf, rad/s^2
-  Range fourier{-0.5, 0.5};              // a_ik, b_ik, rad
+  Range duration{0.2, 1.5};                                 // tf, s
+  Range terminal_angle{20 * kRadPerDeg, 160 * kRadPerDeg};  // th1..th4 at tf, rad
+  Range terminal_rate{-20.0, 20.0};                         // thd1..thd4 at tf, rad/s
+  Range acceleration{-300.0, 300.0};                        // thdd1..thdd4 at 0 and tf, rad/s^2
+  Range fourier{-0.5, 0.5};                                 // a_ik, b_ik, rad
 };
 
 struct FirstStepDefinition {
-  double speed = 2.3;       // v, m/s: the hip's speed at touchdown
-  int fourier_terms = 2;    // K
-  int intervals = 100;      // N, even: Simpson intervals, the path constraints' nodes
+  double speed = 2.3;     // v, m/s: the hip's speed at touchdown
+  int fourier_terms = 2;  // K
+  int intervals = 100;    // N, even: Simpson intervals, the path constraints' nodes
   // Path-constraint points per quadrature interval: 1 checks the nodes only;
   // r > 1 adds r - 1 points inside each interval (docs/optimizer.md).
   int constraint_refinement = 1;
@@ -72,8 +75,8 @@ struct FirstStepDefinition {
   HipCondition hip = HipCondition::horizontal_speed;
   Clearance clearance = Clearance::ankle;
   std::optional<double> fixed_duration;  // tf, s; free when empty
-  double min_hip_travel = 0.05;  // m: d >= this (keeps J = E/d defined)
-  double constraint_tolerance = 1e-6;  // m, rad, m/s alike
+  double min_hip_travel = 0.05;          // m: d >= this (keeps J = E/d defined)
+  double constraint_tolerance = 1e-6;    // m, rad, m/s alike
   SearchBounds bounds;
 };
 
@@ -100,6 +103,8 @@ class FirstStepProblem final : public NlpProblem {
 
   // Names of the terminal equality constraints, in order ("Y1(tf)", ...).
   const std::vector<std::string>& equality_names() const { return equality_names_; }
+  // What inequality i constrains, e.g. "Y1 >= 0 at t = 0.41 s" (x gives tf).
+  std::string inequality_name(std::size_t i, std::span<const double> x) const;
 
   double duration(std::span<const double> x) const;
   PlannedMotion motion(std::span<const double> x) const;
@@ -121,7 +126,9 @@ class FirstStepProblem final : public NlpProblem {
   std::vector<std::string> names_;
   std::vector<std::string> equality_names_;
   std::vector<double> lower_, upper_;
-  int constraint_points() const { return definition_.intervals * definition_.constraint_refinement - 1; }
+  int constraint_points() const {
+    return definition_.intervals * definition_.constraint_refinement - 1;
+  }
 
   // Basis functions and tau-derivatives at the nodes: rows nodes, columns
   // basis size; the basis at the interior path-constraint points; and

@@ -14,11 +14,11 @@ KirkProblem::KirkProblem(int fourier_terms, int intervals)
     upper_.push_back(bound);
     return static_cast<int>(names_.size()) - 1;
   };
-  s[0] = {-1, 0.0, 0};                 // x(0)
-  s[1] = {-1, 0.0, 1};                 // xd(0)
+  s[0] = {-1, 0.0, 0};  // x(0)
+  s[1] = {-1, 0.0, 1};  // xd(0)
   s[2] = {add("xdd(0)", 100.0), 0, 2};
-  s[3] = {-1, 5.0, 0};                 // x(2)
-  s[4] = {-1, 2.0, 1};                 // xd(2)
+  s[3] = {-1, 5.0, 0};  // x(2)
+  s[4] = {-1, 2.0, 1};  // xd(2)
   s[5] = {add("xdd(2)", 100.0), 0, 2};
   // append(), not "a" + s: GCC 12 warns falsely (-Wrestrict, PR 105329) on the latter.
   for (int k = 0; k < K; ++k) {

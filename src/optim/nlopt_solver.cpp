@@ -1,7 +1,6 @@
 #include "optim/nlopt_solver.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -9,7 +8,8 @@
 #include <limits>
 #include <nlopt.hpp>
 #include <stdexcept>
-#include <thread>
+
+#include "parallel/parallel_for.hpp"
 
 namespace gaitlab {
 
@@ -60,9 +60,11 @@ class ScaledProblem {
     }
     return y;
   }
+  // y outside [0, 1] (the penalty mode's unbounded simplex) maps to the
+  // nearest point of the box.
   std::vector<double> to_problem(const double* y) const {
     std::vector<double> x(n());
-    for (std::size_t i = 0; i < n(); ++i) x[i] = lower_[i] + width_[i] * y[i];
+    for (std::size_t i = 0; i < n(); ++i) x[i] = lower_[i] + width_[i] * std::clamp(y[i], 0.0, 1.0);
     return x;
   }
 
@@ -96,10 +98,21 @@ class ScaledProblem {
     return std::isfinite(e.cost) ? e.cost / self.cost_scale_ : std::numeric_limits<double>::max();
   }
 
+  // Exact L1 penalty, with the box as one more constraint: the simplex runs
+  // unbounded and a point outside the box is evaluated at its projection plus
+  // the distance. NLopt's own bound handling projects the simplex's vertices
+  // onto the box, which flattens the simplex against a bound for good.
   static double penalized_cost(unsigned, const double* y, double*, void* data) {
     auto& self = *static_cast<ScaledProblem*>(data);
-    const NlpEvaluation& e = self.at(y, false);
+    std::vector<double>& inside = self.projected_;
+    inside.assign(y, y + self.n());
     double violation = 0;
+    for (double& v : inside) {
+      const double clipped = std::clamp(v, 0.0, 1.0);
+      violation += std::abs(v - clipped);
+      v = clipped;
+    }
+    const NlpEvaluation& e = self.at(inside.data(), false);
     for (double h : e.equality) violation += std::abs(h);
     for (double g : e.inequality) violation += std::max(g, 0.0);
     const double p = e.cost / self.cost_scale_ + self.options_.penalty_weight * violation;
@@ -129,6 +142,7 @@ class ScaledProblem {
   std::vector<double> width_;
   std::vector<double> y_;
   std::vector<double> x_;
+  std::vector<double> projected_;
   NlpEvaluation evaluation_;
   bool have_ = false;
   bool have_gradients_ = false;
@@ -138,10 +152,14 @@ class ScaledProblem {
 
 nlopt::algorithm nlopt_algorithm(Algorithm a) {
   switch (a) {
-    case Algorithm::nelder_mead: return nlopt::LN_NELDERMEAD;
-    case Algorithm::sbplx: return nlopt::LN_SBPLX;
-    case Algorithm::cobyla: return nlopt::LN_COBYLA;
-    case Algorithm::slsqp: return nlopt::LD_SLSQP;
+    case Algorithm::nelder_mead:
+      return nlopt::LN_NELDERMEAD;
+    case Algorithm::sbplx:
+      return nlopt::LN_SBPLX;
+    case Algorithm::cobyla:
+      return nlopt::LN_COBYLA;
+    case Algorithm::slsqp:
+      return nlopt::LD_SLSQP;
   }
   throw std::logic_error("unknown algorithm");
 }
@@ -155,17 +173,28 @@ void set_stopping(nlopt::opt& o, const SolverOptions& options, std::size_t n) {
 
 std::string nlopt_reason(int code) {
   switch (code) {
-    case NLOPT_SUCCESS: return "success";
-    case NLOPT_STOPVAL_REACHED: return "stopval reached";
-    case NLOPT_FTOL_REACHED: return "ftol reached";
-    case NLOPT_XTOL_REACHED: return "xtol reached";
-    case NLOPT_MAXEVAL_REACHED: return "evaluation limit reached";
-    case NLOPT_MAXTIME_REACHED: return "time limit reached";
-    case NLOPT_ROUNDOFF_LIMITED: return "roundoff-limited";
-    case NLOPT_FORCED_STOP: return "forced stop";
-    case NLOPT_OUT_OF_MEMORY: return "out of memory";
-    case NLOPT_INVALID_ARGS: return "invalid arguments";
-    default: return "failure";
+    case NLOPT_SUCCESS:
+      return "success";
+    case NLOPT_STOPVAL_REACHED:
+      return "stopval reached";
+    case NLOPT_FTOL_REACHED:
+      return "ftol reached";
+    case NLOPT_XTOL_REACHED:
+      return "xtol reached";
+    case NLOPT_MAXEVAL_REACHED:
+      return "evaluation limit reached";
+    case NLOPT_MAXTIME_REACHED:
+      return "time limit reached";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "roundoff-limited";
+    case NLOPT_FORCED_STOP:
+      return "forced stop";
+    case NLOPT_OUT_OF_MEMORY:
+      return "out of memory";
+    case NLOPT_INVALID_ARGS:
+      return "invalid arguments";
+    default:
+      return "failure";
   }
 }
 
@@ -199,29 +228,28 @@ std::string constraint_handling_name(ConstraintHandling c) {
 
 std::string status_name(SolveStatus s) {
   switch (s) {
-    case SolveStatus::converged: return "converged";
-    case SolveStatus::evaluation_limit: return "evaluation_limit";
-    case SolveStatus::time_limit: return "time_limit";
-    case SolveStatus::roundoff_limited: return "roundoff_limited";
-    case SolveStatus::infeasible: return "infeasible";
-    case SolveStatus::failed: return "failed";
+    case SolveStatus::converged:
+      return "converged";
+    case SolveStatus::evaluation_limit:
+      return "evaluation_limit";
+    case SolveStatus::time_limit:
+      return "time_limit";
+    case SolveStatus::roundoff_limited:
+      return "roundoff_limited";
+    case SolveStatus::infeasible:
+      return "infeasible";
+    case SolveStatus::failed:
+      return "failed";
   }
   return "?";
 }
 
-bool is_feasible(SolveStatus s) {
-  return s != SolveStatus::infeasible && s != SolveStatus::failed;
-}
+bool is_feasible(SolveStatus s) { return s != SolveStatus::infeasible && s != SolveStatus::failed; }
 
-SolveResult solve(const NlpProblem& problem, std::span<const double> start,
-                  const SolverOptions& options) {
-  if (start.size() != problem.dimension()) {
-    throw std::invalid_argument("start has " + std::to_string(start.size()) +
-                                " entries, the problem " + std::to_string(problem.dimension()));
-  }
-  if (options.algorithm == Algorithm::slsqp && !problem.has_gradients()) {
-    throw std::invalid_argument("slsqp needs gradients, which this problem does not provide");
-  }
+namespace {
+
+SolveResult solve_once(const NlpProblem& problem, std::span<const double> start,
+                       const SolverOptions& options) {
   const auto began = std::chrono::steady_clock::now();
   ScaledProblem scaled(problem, options);
   const std::size_t n = scaled.n();
@@ -232,8 +260,10 @@ SolveResult solve(const NlpProblem& problem, std::span<const double> start,
 
   nlopt::opt o(auglag ? nlopt::AUGLAG : nlopt_algorithm(options.algorithm),
                static_cast<unsigned>(n));
-  o.set_lower_bounds(std::vector<double>(n, 0.0));
-  o.set_upper_bounds(std::vector<double>(n, 1.0));
+  if (!penalty) {  // the penalty carries the box itself (penalized_cost)
+    o.set_lower_bounds(std::vector<double>(n, 0.0));
+    o.set_upper_bounds(std::vector<double>(n, 1.0));
+  }
   set_stopping(o, options, n);
   if (penalty) {
     o.set_min_objective(&ScaledProblem::penalized_cost, &scaled);
@@ -278,6 +308,7 @@ SolveResult solve(const NlpProblem& problem, std::span<const double> start,
   }
   // After a throw y still holds NLopt's last point; re-evaluate it rather
   // than trust the solver's word (toolchain notes: a -4 can be infeasible).
+  // A penalty-mode point outside the box is taken at its projection.
   r.x = scaled.to_problem(y.data());
   NlpEvaluation final_point;
   problem.evaluate(r.x, false, final_point);
@@ -304,41 +335,71 @@ SolveResult solve(const NlpProblem& problem, std::span<const double> start,
   return r;
 }
 
+// The order in which results are preferred: feasible first, then by cost, an
+// infeasible one by its violation.
+bool better(const SolveResult& a, const SolveResult& b) {
+  const bool fa = is_feasible(a.status), fb = is_feasible(b.status);
+  if (fa != fb) return fa;
+  return fa ? a.cost < b.cost : a.violation < b.violation;
+}
+
+}  // namespace
+
+SolveResult solve(const NlpProblem& problem, std::span<const double> start,
+                  const SolverOptions& options) {
+  if (start.size() != problem.dimension()) {
+    throw std::invalid_argument("start has " + std::to_string(start.size()) +
+                                " entries, the problem " + std::to_string(problem.dimension()));
+  }
+  if (options.algorithm == Algorithm::slsqp && !problem.has_gradients()) {
+    throw std::invalid_argument("slsqp needs gradients, which this problem does not provide");
+  }
+  SolveResult best = solve_once(problem, start, options);
+  const bool simplex =
+      options.algorithm == Algorithm::nelder_mead || options.algorithm == Algorithm::sbplx;
+  if (!simplex) return best;
+  long evaluations = best.evaluations;
+  double seconds = best.seconds;
+  for (int k = 1; k <= options.restarts; ++k) {
+    const bool out_of_budget = best.nlopt_code == NLOPT_MAXEVAL_REACHED ||
+                               best.nlopt_code == NLOPT_MAXTIME_REACHED ||
+                               evaluations >= options.max_evaluations ||
+                               (options.max_seconds > 0 && seconds >= options.max_seconds);
+    if (out_of_budget) break;
+    SolverOptions remaining = options;
+    remaining.max_evaluations = static_cast<int>(options.max_evaluations - evaluations);
+    if (options.max_seconds > 0) remaining.max_seconds = options.max_seconds - seconds;
+    SolveResult next = solve_once(problem, best.x, remaining);
+    evaluations += next.evaluations;
+    seconds += next.seconds;
+    // Improved: now feasible, or a cost change beyond ftol_rel, or half the violation.
+    const bool improved =
+        better(next, best) &&
+        (is_feasible(next.status) != is_feasible(best.status) ||
+         std::abs(next.cost - best.cost) > options.ftol_rel * std::abs(best.cost) ||
+         next.violation < 0.5 * best.violation);
+    if (better(next, best)) best = std::move(next);
+    best.restarts = k;
+    if (!improved) break;
+  }
+  best.evaluations = evaluations;
+  best.seconds = seconds;
+  // Restarts that used up the budget leave the search unfinished.
+  if (is_feasible(best.status) && evaluations >= options.max_evaluations) {
+    best.status = SolveStatus::evaluation_limit;
+  }
+  return best;
+}
+
 MultiStartResult solve_multistart(const NlpProblem& problem,
                                   const std::vector<std::vector<double>>& starts,
                                   const SolverOptions& options, unsigned threads) {
   if (starts.empty()) throw std::invalid_argument("multi-start needs at least one start");
   MultiStartResult out;
   out.runs.resize(starts.size());
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(starts.size()));
+  parallel_for(starts.size(), threads,
+               [&](std::size_t i) { out.runs[i] = solve(problem, starts[i], options); });
 
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(threads);
-  const auto work = [&](unsigned worker) {
-    try {
-      for (std::size_t i; (i = next.fetch_add(1)) < starts.size();) {
-        out.runs[i] = solve(problem, starts[i], options);
-      }
-    } catch (...) {
-      errors[worker] = std::current_exception();
-      next = starts.size();  // stop the others early
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned w = 1; w < threads; ++w) pool.emplace_back(work, w);
-    work(0);
-  }
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-
-  const auto better = [](const SolveResult& a, const SolveResult& b) {
-    const bool fa = is_feasible(a.status), fb = is_feasible(b.status);
-    if (fa != fb) return fa;
-    return fa ? a.cost < b.cost : a.violation < b.violation;
-  };
   for (std::size_t i = 1; i < out.runs.size(); ++i) {
     if (better(out.runs[i], out.runs[out.best_start])) out.best_start = i;
   }

@@ -42,8 +42,13 @@ struct SolverOptions {
   double xtol = 1e-10;
   double ftol_rel = 1e-12;
   int max_evaluations = 20000;
-  double max_seconds = 0;  // 0: no time limit
+  double max_seconds = 0;      // 0: no time limit
   double initial_step = 0.05;  // simplex size as a fraction of each variable's range
+  // Nelder-Mead and Sbplx only: restart from the point reached with a fresh
+  // simplex, up to this many times, while the result still improves. A
+  // collapsed simplex in 30+ dimensions otherwise ends the search early.
+  // max_evaluations and max_seconds bound all restarts together.
+  int restarts = 0;
 };
 
 enum class SolveStatus {
@@ -65,6 +70,7 @@ struct SolveResult {
   int nlopt_code = 0;    // nlopt_result
   std::string message;   // NLopt's reason, for reports
   long evaluations = 0;  // problem evaluations (cost and constraints at one x count once)
+  int restarts = 0;      // simplex restarts used
   double seconds = 0;    // wall time
 };
 
@@ -73,7 +79,7 @@ SolveResult solve(const NlpProblem& problem, std::span<const double> start,
                   const SolverOptions& options);
 
 struct MultiStartResult {
-  SolveResult best;      // lowest cost among feasible results, else lowest violation
+  SolveResult best;  // lowest cost among feasible results, else lowest violation
   std::size_t best_start = 0;
   std::vector<SolveResult> runs;  // one per start, in start order
 };

@@ -7,9 +7,8 @@
 namespace gaitlab {
 
 std::vector<std::vector<double>> perturbed_starts(const NlpProblem& problem,
-                                                  std::span<const double> first,
-                                                  std::size_t count, double spread,
-                                                  std::uint64_t seed) {
+                                                  std::span<const double> first, std::size_t count,
+                                                  double spread, std::uint64_t seed) {
   if (first.size() != problem.dimension()) {
     throw std::invalid_argument("start point has the wrong dimension");
   }

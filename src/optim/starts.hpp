@@ -14,8 +14,7 @@ namespace gaitlab {
 // clipped, drawn from a generator seeded by (seed, i) alone, so each start
 // is the same whatever the count or order.
 std::vector<std::vector<double>> perturbed_starts(const NlpProblem& problem,
-                                                  std::span<const double> first,
-                                                  std::size_t count, double spread,
-                                                  std::uint64_t seed);
+                                                  std::span<const double> first, std::size_t count,
+                                                  double spread, std::uint64_t seed);
 
 }  // namespace gaitlab

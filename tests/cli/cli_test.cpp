@@ -64,7 +64,8 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   TempDir dir;
   CommandResult r = gaitlab(dir, "frobnicate");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "gaitlab: unknown command 'frobnicate' (commands: inverse, sample)\n");
+  EXPECT_EQ(r.err,
+            "gaitlab: unknown command 'frobnicate' (commands: inverse, optimize, sample, sweep)\n");
   r = gaitlab(dir, "sample --out x.csv --bogus 3");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;

@@ -181,6 +181,43 @@ TEST(Dynamics, EnergyRateEqualsActuatorPowerAlongTheSampleMotion) {
   EXPECT_GT(largest_power, 50.0);  // the check is not on a motionless body
 }
 
+TEST(Dynamics, InverseDynamicsDerivativesMatchCentralDifferences) {
+  // h = 1e-6 on Q of size ~1e3 N m: truncation h^2/6 times Q's third
+  // derivative ~ 1e-9, roundoff eps |Q| / h ~ 2e-7; bound 1e-5 N m per unit.
+  const FiveLinkModel model;
+  RandomStates states(28);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vector5 q = states.angles(), qd = states.rates(), qdd = states.accelerations();
+    const InverseDynamicsDerivatives d = inverse_dynamics_derivatives(model, q, qd, qdd);
+    EXPECT_TRUE(
+        matrices_near(d.generalized, inverse_dynamics_generalized(model, q, qd, qdd), 1e-10));
+    Matrix5 dq, dqd, dqdd;
+    for (Eigen::Index k = 0; k < 5; ++k) {
+      const Vector5 e = h * unit(k);
+      dq.col(k) = (inverse_dynamics_generalized(model, q + e, qd, qdd) -
+                   inverse_dynamics_generalized(model, q - e, qd, qdd)) /
+                  (2 * h);
+      dqd.col(k) = (inverse_dynamics_generalized(model, q, qd + e, qdd) -
+                    inverse_dynamics_generalized(model, q, qd - e, qdd)) /
+                   (2 * h);
+      dqdd.col(k) = (inverse_dynamics_generalized(model, q, qd, qdd + e) -
+                     inverse_dynamics_generalized(model, q, qd, qdd - e)) /
+                    (2 * h);
+    }
+    EXPECT_TRUE(matrices_near(d.d_angles, dq, 1e-5));
+    EXPECT_TRUE(matrices_near(d.d_rates, dqd, 1e-5));
+    EXPECT_TRUE(matrices_near(d.d_accelerations, dqdd, 1e-5));
+    EXPECT_TRUE(matrices_near(d.d_accelerations, mass_matrix(model, q), 1e-12));
+  }
+}
+
+TEST(Dynamics, TorqueMapIsTheDerivativeOfJointTorques) {
+  RandomStates states(29);
+  const Vector5 Q = states.torques();
+  EXPECT_TRUE(matrices_near(torque_map() * Q, joint_torques(Q), 1e-12));
+}
+
 TEST(Dynamics, NonFiniteInputGivesNonFiniteOutputWithoutThrowing) {
   const FiveLinkModel model;
   Vector5 q = Vector5::Constant(1.5);

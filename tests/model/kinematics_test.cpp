@@ -86,6 +86,38 @@ TEST(Kinematics, VelocitiesAreTimeDerivativesOfPositions) {
   }
 }
 
+TEST(Kinematics, ChainPointsAreTheHipAndSwingAnkle) {
+  const FiveLinkModel model;
+  RandomStates states(15);
+  const Vector5 q = states.angles();
+  const Landmarks x = landmark_positions(model, q);
+  EXPECT_TRUE(matrices_near(position(hip_point(model), q), x.hip, 1e-15));
+  EXPECT_TRUE(matrices_near(position(swing_ankle_point(model), q), x.swing_ankle, 1e-15));
+}
+
+TEST(Kinematics, ChainPointJacobiansMatchFiniteDifferences) {
+  // h = 1e-6: truncation h^2/6 L |qd| ~ 1e-12, roundoff eps / h ~ 2e-10.
+  const FiveLinkModel model;
+  RandomStates states(16);
+  const double h = 1e-6;
+  const Vector5 q = states.angles(), qd = states.rates();
+  const Landmarks v = landmark_velocities(model, q, qd);
+  const ChainPoint points[] = {hip_point(model), swing_ankle_point(model)};
+  const Vector2 velocities[] = {v.hip, v.swing_ankle};
+  for (int p = 0; p < 2; ++p) {
+    const ChainPoint& point = points[p];
+    Eigen::Matrix<double, 2, 5> J_fd, dv_fd;
+    for (Eigen::Index k = 0; k < 5; ++k) {
+      const Vector5 e = h * Vector5::Unit(k);
+      J_fd.col(k) = (position(point, q + e) - position(point, q - e)) / (2 * h);
+      dv_fd.col(k) = (jacobian(point, q + e) * qd - jacobian(point, q - e) * qd) / (2 * h);
+    }
+    EXPECT_TRUE(matrices_near(jacobian(point, q), J_fd, 1e-8));
+    EXPECT_TRUE(matrices_near(velocity_angle_derivative(point, q, qd), dv_fd, 1e-8));
+    EXPECT_TRUE(matrices_near(jacobian(point, q) * qd, velocities[p], 1e-14));
+  }
+}
+
 TEST(Kinematics, PotentialEnergyIsWeightTimesComHeight) {
   const FiveLinkModel model;
   RandomStates states(13);

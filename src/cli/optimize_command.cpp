@@ -1,0 +1,97 @@
+// gaitlab optimize: the paper's suboptimal first step at one speed.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/first_step_options.hpp"
+#include "io/first_step_summary.hpp"
+#include "io/trajectory_csv.hpp"
+#include "version.hpp"
+
+namespace gaitlab::cli {
+namespace {
+
+po::options_description options() {
+  po::options_description o("gaitlab optimize: the paper's first step at one speed");
+  o.add_options()("out", po::value<std::string>()->default_value("results/first_step"),
+                  "output directory: trajectory.csv and summary.json")(
+      "samples", po::value<int>()->default_value(201), "rows of trajectory.csv");
+  o.add(first_step_problem_options()).add(solver_options());
+  return o;
+}
+
+void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, double seconds) {
+  const FirstStepReport& r = s.report;
+  const SolveResult& best = s.search.best;
+  long evaluations = 0;
+  for (const SolveResult& run : s.search.runs) evaluations += run.evaluations;
+  std::printf("optimize: v = %.3g m/s, %zu starts (best #%zu), %ld evaluations, %.2f s\n",
+              problem.definition().speed, s.search.runs.size(), s.search.best_start, evaluations,
+              seconds);
+  std::printf("  status %s (%s), J = %.6g, max violation %.2g\n", status_name(best.status).c_str(),
+              best.message.c_str(), best.cost, best.violation);
+  std::printf("  tf = %.4g s, step length X2(tf) = %.4g m, hip travel %.4g m, lowest hip %.4g m at %.3g s\n",
+              r.duration, r.step_length, r.hip_travel, r.lowest_hip.minimum, r.lowest_hip.time);
+  std::printf("  peak |T| (N m):");
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    std::printf("  T%d %.1f at %.3g s", kLinkNumber[j], r.peak_torque[j].magnitude,
+                r.peak_torque[j].time);
+  }
+  std::printf("\n  margins on %d points: th2-th1 %.2g rad, th3-th4 %.2g rad, Y1 %.2g m, toe %.2g m\n",
+              r.fine_points, r.stance_knee.minimum, r.swing_knee.minimum,
+              r.ankle_clearance.minimum, r.toe_clearance.minimum);
+  std::printf("  active bounds:");
+  if (r.active_bounds.empty()) std::printf(" none");
+  for (const ActiveBound& b : r.active_bounds) {
+    std::printf(" %s=%.4g (%s)", b.variable.c_str(), b.value, b.at_lower ? "lower" : "upper");
+  }
+  std::printf("\n");
+}
+
+int run(const po::variables_map& vm, const Context& context) {
+  const auto began = std::chrono::steady_clock::now();
+  const FirstStepProblem problem(model_from(vm, context), first_step_definition_from(vm));
+  const SolverOptions solver = solver_options_from(vm);
+  const MultiStartSettings starts = multistart_settings_from(vm);
+  const int samples = vm["samples"].as<int>();
+  if (samples < 2) throw std::invalid_argument("--samples must be at least 2");
+  const std::filesystem::path out = vm["out"].as<std::string>();
+
+  const FirstStepSolution solution = solve_first_step(problem, solver, starts);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+
+  const std::span<const double> x = solution.search.best.x;
+  const Trajectory plan = planned_trajectory(problem, x, samples);
+  GaitColumns gait = gait_columns(problem.model(), plan);
+  write_trajectory_csv(out / "trajectory.csv", plan,
+                       {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)}, {"Ytoe", std::move(gait.toe_height)}});
+  Json summary = {{"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", options_json(vm)}};
+  if (context.config) summary["config_file"] = context.config->string();
+  summary.update(first_step_summary(problem, solution, solver, starts, seconds));
+  write_json_file(out / "summary.json", summary);
+
+  print_summary(problem, solution, seconds);
+  std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(), (out / "summary.json").c_str());
+  if (solution.search.best.status == SolveStatus::failed) {
+    std::cerr << "gaitlab optimize: the solver failed (" << solution.search.best.message << ")\n";
+    return kExitFailure;
+  }
+  if (!is_feasible(solution.search.best.status)) {
+    std::cerr << "gaitlab optimize: infeasible at v = " << problem.definition().speed
+              << " m/s: " << worst_violation(problem, x) << '\n';
+    return kExitInfeasible;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command optimize_command() {
+  return {"optimize", "the paper's suboptimal first step at one speed (inverse dynamics)", options,
+          run};
+}
+
+}  // namespace gaitlab::cli

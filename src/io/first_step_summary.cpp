@@ -1,0 +1,126 @@
+#include "io/first_step_summary.hpp"
+
+namespace gaitlab {
+namespace {
+
+Json range_json(const Range& r) { return Json::array({r.lower, r.upper}); }
+
+Json margin_json(const PathMargin& m) { return {{"minimum", m.minimum}, {"time", m.time}}; }
+
+Json run_json(const SolveResult& r) {
+  return {{"status", status_name(r.status)}, {"cost", r.cost},        {"violation", r.violation},
+          {"evaluations", r.evaluations},    {"restarts", r.restarts}, {"seconds", r.seconds},
+          {"nlopt", r.message}};
+}
+
+}  // namespace
+
+Json model_json(const ModelParameters& p) {
+  Json j = Json::object();
+  for (const ParameterField& f : parameter_fields()) j[f.key] = p.*f.member;
+  return j;
+}
+
+Json problem_json(const FirstStepDefinition& d) {
+  return {{"speed", d.speed},
+          {"fourier_terms", d.fourier_terms},
+          {"intervals", d.intervals},
+          {"constraint_refinement", d.constraint_refinement},
+          {"index", performance_index_name(d.index)},
+          {"power_smoothing", d.power_smoothing},
+          {"touchdown", touchdown_name(d.touchdown)},
+          {"hip", hip_condition_name(d.hip)},
+          {"clearance", clearance_name(d.clearance)},
+          {"tf", d.fixed_duration ? Json(*d.fixed_duration) : Json("free")},
+          {"min_hip_travel", d.min_hip_travel},
+          {"constraint_tolerance", d.constraint_tolerance},
+          {"bounds",
+           {{"tf", range_json(d.bounds.duration)},
+            {"terminal_angle", range_json(d.bounds.terminal_angle)},
+            {"terminal_rate", range_json(d.bounds.terminal_rate)},
+            {"acceleration", range_json(d.bounds.acceleration)},
+            {"fourier", range_json(d.bounds.fourier)}}}};
+}
+
+Json solver_json(const SolverOptions& s, const MultiStartSettings& m) {
+  return {{"name", algorithm_name(s.algorithm)},
+          {"constraints", constraint_handling_name(s.constraints)},
+          {"penalty_weight", s.penalty_weight},
+          {"xtol", s.xtol},
+          {"ftol_rel", s.ftol_rel},
+          {"max_evaluations", s.max_evaluations},
+          {"max_seconds", s.max_seconds},
+          {"initial_step", s.initial_step},
+          {"restarts", s.restarts},
+          {"starts", m.starts},
+          {"start_spread", m.spread},
+          {"seed", m.seed},
+          {"threads", m.threads}};
+}
+
+Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution& solution,
+                        const SolverOptions& solver, const MultiStartSettings& starts,
+                        double wall_seconds) {
+  const SolveResult& best = solution.search.best;
+  const FirstStepReport& r = solution.report;
+  long evaluations = 0;
+  Json runs = Json::array();
+  for (const SolveResult& run : solution.search.runs) {
+    evaluations += run.evaluations;
+    runs.push_back(run_json(run));
+  }
+  Json peaks = Json::object();
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    peaks["T" + std::to_string(kLinkNumber[j])] = {{"magnitude", r.peak_torque[j].magnitude},
+                                                   {"time", r.peak_torque[j].time}};
+  }
+  Json residuals = Json::object();
+  for (const auto& [name, value] : r.terminal_residuals) residuals[name] = value;
+  Json active = Json::array();
+  for (const ActiveBound& b : r.active_bounds) {
+    active.push_back({{"variable", b.variable}, {"value", b.value},
+                      {"bound", b.at_lower ? "lower" : "upper"}});
+  }
+  const NlpProblem& nlp = problem;
+  return {
+      {"problem", problem_json(problem.definition())},
+      {"model", model_json(problem.model().parameters())},
+      {"solver", solver_json(solver, starts)},
+      {"result",
+       {{"status", status_name(best.status)},
+        {"feasible", is_feasible(best.status)},
+        {"best_start", solution.search.best_start},
+        {"cost", best.cost},
+        {"violation", best.violation},
+        {"evaluations", evaluations},
+        {"wall_time_s", wall_seconds},
+        {"nlopt", best.message}}},
+      {"step",
+       {{"tf", r.duration},
+        {"speed", problem.definition().speed},
+        {"step_length", r.step_length},
+        {"hip_travel", r.hip_travel},
+        {"J", r.cost},
+        {"lowest_hip_height", margin_json(r.lowest_hip)},
+        {"peak_torque", peaks},
+        {"straight_stance_knee_fraction", r.straight_stance_knee_fraction}}},
+      {"constraints",
+       {{"fine_points", r.fine_points},
+        {"margins",
+         {{"stance_knee_th2_minus_th1", margin_json(r.stance_knee)},
+          {"swing_knee_th3_minus_th4", margin_json(r.swing_knee)},
+          {"ankle_clearance_Y1", margin_json(r.ankle_clearance)},
+          {"toe_clearance", margin_json(r.toe_clearance)}}},
+        {"interpolation_bound", {{"knee", r.interpolation_bound_knee},
+                                 {"clearance", r.interpolation_bound_clearance}}},
+        {"terminal_residuals", residuals},
+        {"active_bounds", active}}},
+      {"decision_vector",
+       {{"names", nlp.variable_names()},
+        {"values", best.x},
+        {"lower", nlp.lower_bounds()},
+        {"upper", nlp.upper_bounds()}}},
+      {"starts", runs}};
+}
+
+}  // namespace gaitlab

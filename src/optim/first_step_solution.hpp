@@ -1,0 +1,85 @@
+// Solving the paper's first step and describing the result: the quantities a
+// researcher compares with the paper's Figures 2-4 (tf, step length, peak
+// torques), the constraint margins on a fine grid, and the bounds the optimum
+// presses against.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "optim/first_step_problem.hpp"
+#include "optim/nlopt_solver.hpp"
+
+namespace gaitlab {
+
+struct MultiStartSettings {
+  int starts = 8;            // the nominal start plus starts - 1 perturbed ones
+  double spread = 0.1;       // perturbation, fraction of each variable's range
+  std::uint64_t seed = 1;    // the perturbations' seed
+  unsigned threads = 0;      // 0: all cores
+};
+
+struct PeakTorque {
+  double magnitude = 0;  // max |T|, N m
+  double time = 0;       // s
+};
+
+// Smallest value of each path quantity over the interior of the fine grid
+// (positive: satisfied), and where it occurs.
+struct PathMargin {
+  double minimum = 0;
+  double time = 0;
+};
+
+struct ActiveBound {
+  std::string variable;
+  double value;
+  bool at_lower;
+};
+
+struct FirstStepReport {
+  double duration = 0;     // tf, s
+  double cost = 0;         // J in the problem's index
+  double step_length = 0;  // X2(tf), m
+  double hip_travel = 0;   // X1(tf) - X1(0), m
+  PathMargin lowest_hip;   // the hip's height, m
+  std::array<PeakTorque, 5> peak_torque;  // T order (T1, T2, T3, T4, T6)
+  int fine_points = 0;
+  PathMargin stance_knee;      // th2 - th1, rad
+  PathMargin swing_knee;       // th3 - th4, rad
+  PathMargin ankle_clearance;  // Y1, m
+  PathMargin toe_clearance;    // swing toe height, m
+  // The largest violation of a path constraint between the nodes that the
+  // quadrature grid allows (docs/optimizer.md): h^2/8 times the largest
+  // second derivative of each path quantity on the fine grid.
+  double interpolation_bound_knee = 0;       // rad
+  double interpolation_bound_clearance = 0;  // m
+  std::vector<std::pair<std::string, double>> terminal_residuals;
+  std::vector<ActiveBound> active_bounds;  // within 1e-6 of the range
+  // Fraction of the step with |th2 - th1| < 1 deg (the paper: "more than half").
+  double straight_stance_knee_fraction = 0;
+};
+
+FirstStepReport describe(const FirstStepProblem& problem, std::span<const double> x,
+                         int fine_points = 2001);
+
+struct FirstStepSolution {
+  MultiStartResult search;
+  FirstStepReport report;
+};
+
+// The starts (nominal plus perturbed, from the seed) and the multi-start solve.
+FirstStepSolution solve_first_step(const FirstStepProblem& problem, const SolverOptions& solver,
+                                   const MultiStartSettings& starts);
+
+// The most violated constraint at x and by how much, e.g.
+// "hip vx(tf) - v = -0.31"; empty when every constraint holds.
+std::string worst_violation(const FirstStepProblem& problem, std::span<const double> x);
+
+// The plan at `points` equally spaced times with inverse-dynamics torques.
+Trajectory planned_trajectory(const FirstStepProblem& problem, std::span<const double> x,
+                              int points);
+
+}  // namespace gaitlab

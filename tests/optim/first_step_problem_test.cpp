@@ -1,0 +1,166 @@
+#include "optim/first_step_problem.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "model/dynamics.hpp"
+#include "support/temp_dir.hpp"
+#include "trajectory/quadrature.hpp"
+
+namespace gaitlab {
+namespace {
+
+// A point near the nominal start, perturbed by up to 5 % of each range
+// (seeded), so no constraint sits exactly at a kink.
+std::vector<double> near_nominal(const FirstStepProblem& p, std::uint64_t seed) {
+  std::vector<double> x = p.nominal_start();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] += u(rng) * (p.upper_bounds()[i] - p.lower_bounds()[i]);
+  }
+  return x;
+}
+
+// Compares every analytic derivative with a central difference. Step h_j =
+// 1e-6 of variable j's range: truncation ~(h/range)^2 relative, ~1e-12;
+// roundoff ~ eps |f| / h_j, allowed 100 times over.
+void expect_gradients_match(const FirstStepProblem& p, const std::vector<double>& x) {
+  NlpEvaluation e, plus, minus;
+  p.evaluate(x, true, e);
+  const std::size_t n = x.size();
+  ASSERT_EQ(e.cost_gradient.size(), n);
+  ASSERT_EQ(e.equality_jacobian.size(), n * p.equality_count());
+  ASSERT_EQ(e.inequality_jacobian.size(), n * p.inequality_count());
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = 1e-6 * (p.upper_bounds()[j] - p.lower_bounds()[j]);
+    std::vector<double> xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    p.evaluate(xp, false, plus);
+    p.evaluate(xm, false, minus);
+    const auto check = [&](double analytic, double f_plus, double f_minus, double f,
+                           const std::string& what) {
+      const double fd = (f_plus - f_minus) / (2 * h);
+      const double tolerance = 1e-6 * std::abs(fd) + 100 * eps * (std::abs(f) + 1) / h;
+      EXPECT_NEAR(analytic, fd, tolerance) << what << " by " << p.variable_names()[j];
+    };
+    check(e.cost_gradient[j], plus.cost, minus.cost, e.cost, "cost");
+    for (std::size_t r = 0; r < p.equality_count(); ++r) {
+      check(e.equality_jacobian[r * n + j], plus.equality[r], minus.equality[r], 1.0,
+            p.equality_names()[r]);
+    }
+    for (std::size_t r = 0; r < p.inequality_count(); ++r) {
+      check(e.inequality_jacobian[r * n + j], plus.inequality[r], minus.inequality[r], 1.0,
+            p.inequality_name(r, x));
+    }
+  }
+}
+
+TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForTheSpecProblem) {
+  const FirstStepProblem p(FiveLinkModel(), FirstStepDefinition{});
+  expect_gradients_match(p, near_nominal(p, 41));
+}
+
+TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForEveryVariant) {
+  FirstStepDefinition d;
+  d.intervals = 20;  // smaller, for speed; the code path is the same
+  d.index = PerformanceIndex::absolute_work_per_distance;
+  d.touchdown = Touchdown::vertical_velocity;
+  d.hip = HipCondition::velocity_vector;
+  d.clearance = Clearance::ankle_and_toe;
+  d.constraint_refinement = 3;
+  expect_gradients_match(FirstStepProblem(FiveLinkModel(), d),
+                         near_nominal(FirstStepProblem(FiveLinkModel(), d), 42));
+  d.index = PerformanceIndex::torque_squared;
+  d.touchdown = Touchdown::none;
+  d.fixed_duration = 0.7;
+  const FirstStepProblem fixed(FiveLinkModel(), d);
+  EXPECT_EQ(fixed.dimension(), 32u);  // no tf
+  expect_gradients_match(fixed, near_nominal(fixed, 43));
+}
+
+TEST(FirstStepProblem, DecisionVectorAndConstraintCounts) {
+  const FirstStepProblem p(FiveLinkModel(), FirstStepDefinition{});
+  // Per joint th1..th4: thdd(0), th(tf), thd(tf), thdd(tf), 2K Fourier; then tf.
+  EXPECT_EQ(p.dimension(), 4u * (4 + 2 * 2) + 1);
+  EXPECT_EQ(p.variable_names().front(), "thdd1(0)");
+  EXPECT_EQ(p.variable_names()[1], "th1(tf)");
+  EXPECT_EQ(p.variable_names()[4], "a1,1");
+  EXPECT_EQ(p.variable_names().back(), "tf");
+  // Y1(tf), ankle velocity (x, y), hip speed.
+  EXPECT_EQ(p.equality_count(), 4u);
+  // th2 >= th1, th3 >= th4, Y1 >= 0 at the 99 interior nodes, and hip travel.
+  EXPECT_EQ(p.inequality_count(), 3u * 99 + 1);
+  EXPECT_EQ(p.inequality_name(0, p.nominal_start()), "th2 >= th1 at t = 0.006 s");
+}
+
+TEST(FirstStepProblem, CostIsSimpsonsRuleOnTheExactPlan) {
+  // The evaluation's fast node arithmetic against the plan evaluated
+  // point by point through QuinticFourier, the model and simpson_integral.
+  FirstStepDefinition d;
+  for (PerformanceIndex index :
+       {PerformanceIndex::torque_squared, PerformanceIndex::torque_squared_per_distance}) {
+    d.index = index;
+    const FirstStepProblem p(FiveLinkModel(), d);
+    const std::vector<double> x = near_nominal(p, 44);
+    const PlannedMotion motion = p.motion(x);
+    std::vector<double> integrand;
+    for (const KinematicSample& s : motion.sample(d.intervals + 1)) {
+      integrand.push_back(inverse_dynamics(p.model(), s.q, s.qd, s.qdd).squaredNorm());
+    }
+    double expected = simpson_integral(integrand, motion.duration());
+    if (index == PerformanceIndex::torque_squared_per_distance) {
+      const KinematicSample end = motion.at(motion.duration());
+      const ModelParameters& m = p.model().parameters();
+      expected /= m.L1 * std::cos(end.q(kLink1)) + m.L2 * std::cos(end.q(kLink2));
+    }
+    NlpEvaluation e;
+    p.evaluate(x, false, e);
+    EXPECT_NEAR(e.cost, expected, 1e-10 * expected);
+  }
+}
+
+TEST(FirstStepProblem, NominalStartTouchesDownAtTheSpeed) {
+  const FirstStepProblem p(FiveLinkModel(), FirstStepDefinition{});
+  NlpEvaluation e;
+  p.evaluate(p.nominal_start(), false, e);
+  EXPECT_NEAR(e.equality[0], 0.0, 1e-12);  // Y1(tf): mirrored straight legs
+  EXPECT_NEAR(e.equality[3], 0.0, 1e-12);  // hip vx = v
+}
+
+TEST(FirstStepProblem, RefusesAnUnsolvableDefinition) {
+  const auto message = [](FirstStepDefinition d, ModelParameters m = {}) {
+    return test::error_of([&] { FirstStepProblem(FiveLinkModel(m), d); });
+  };
+  FirstStepDefinition d;
+  d.intervals = 7;
+  EXPECT_EQ(message(d), "intervals N must be even and at least 2 (Simpson's rule)");
+  d = {};
+  d.speed = -1;
+  EXPECT_EQ(message(d), "speed must be a positive number (m/s)");
+  d = {};
+  d.bounds.fourier = {1, -1};
+  EXPECT_EQ(message(d), "Fourier coefficient bounds: lower bound must not exceed upper bound");
+  ModelParameters m;
+  m.L3 = 0.45;
+  EXPECT_NE(message({}, m).find("model.L1 + model.L2 = model.L3 + model.L4"), std::string::npos);
+}
+
+TEST(FirstStepProblem, VariantNamesRoundTrip) {
+  for (const char* n : {"torque_squared_per_distance", "torque_squared", "absolute_work_per_distance"}) {
+    EXPECT_EQ(performance_index_name(parse_performance_index(n)), n);
+  }
+  for (const char* n : {"ankle_velocity", "vertical_velocity", "none"}) {
+    EXPECT_EQ(touchdown_name(parse_touchdown(n)), n);
+  }
+  EXPECT_EQ(hip_condition_name(parse_hip_condition("velocity_vector")), "velocity_vector");
+  EXPECT_EQ(clearance_name(parse_clearance("ankle_and_toe")), "ankle_and_toe");
+  EXPECT_EQ(test::error_of([] { parse_touchdown("heel"); }),
+            "unknown touchdown condition 'heel' (choices: ankle_velocity, vertical_velocity, none)");
+}
+
+}  // namespace
+}  // namespace gaitlab

@@ -1,0 +1,75 @@
+#include "optim/first_step_solution.hpp"
+
+#include <gtest/gtest.h>
+
+#include "model/kinematics.hpp"
+
+namespace gaitlab {
+namespace {
+
+// The default `gaitlab optimize --speed 2.3`: the spec's problem, SLSQP,
+// 8 starts from seed 1.
+const FirstStepSolution& default_solution() {
+  static const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
+  static const FirstStepSolution solution =
+      solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
+  return solution;
+}
+
+TEST(FirstStepSolution, DefaultOptimumHoldsEveryConstraintOnAFineGrid) {
+  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
+  const FirstStepSolution& s = default_solution();
+  ASSERT_TRUE(is_feasible(s.search.best.status)) << status_name(s.search.best.status);
+  const FirstStepReport& r = s.report;
+  const double tol = problem.constraint_tolerance();
+  // On 2001 points, not only the 101 nodes. Between two nodes where a
+  // constraint g >= 0 holds, g can dip by at most h^2/8 max|g''| (the error
+  // of linear interpolation), h the node spacing; the report measures max|g''|
+  // on the same fine grid. A constraint enforced at the wrong times, or a
+  // foot passing through the ground between nodes, exceeds this bound.
+  EXPECT_EQ(r.fine_points, 2001);
+  EXPECT_GE(r.stance_knee.minimum, -(tol + r.interpolation_bound_knee));
+  EXPECT_GE(r.swing_knee.minimum, -(tol + r.interpolation_bound_knee));
+  EXPECT_GE(r.ankle_clearance.minimum, -(tol + r.interpolation_bound_clearance));
+  for (const auto& [name, residual] : r.terminal_residuals) {
+    EXPECT_LE(std::abs(residual), tol) << name;
+  }
+  EXPECT_GE(r.hip_travel, problem.definition().min_hip_travel - tol);
+  // The bound is meaningful: well below a visible violation (1 mm, 0.1 deg).
+  EXPECT_LT(r.interpolation_bound_clearance, 1e-3);
+  EXPECT_LT(r.interpolation_bound_knee, 0.1 * kRadPerDeg * 10);
+}
+
+TEST(FirstStepSolution, ReportDescribesTheTouchdown) {
+  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
+  const FirstStepSolution& s = default_solution();
+  const FirstStepReport& r = s.report;
+  const PlannedMotion m = problem.motion(s.search.best.x);
+  const KinematicSample end = m.at(m.duration());
+  EXPECT_DOUBLE_EQ(r.duration, m.duration());
+  EXPECT_NEAR(r.step_length, gait_measures(problem.model(), end.q).X2, 1e-12);
+  EXPECT_NEAR(landmark_velocities(problem.model(), end.q, end.qd).hip.x(), 2.3, 1e-6);
+  for (const PeakTorque& p : r.peak_torque) {
+    EXPECT_GT(p.magnitude, 0);
+    EXPECT_GE(p.time, 0);
+    EXPECT_LE(p.time, r.duration);
+  }
+}
+
+TEST(FirstStepSolution, AnImpossibleStepIsReportedInfeasible) {
+  // tf fixed at 0.3 s with terminal rates within +-0.5 rad/s: the hip's speed
+  // at touchdown is at most (L1 + L2) * 2 * 0.5 < 1 m/s, far from 2.3.
+  FirstStepDefinition d;
+  d.fixed_duration = 0.3;
+  d.bounds.terminal_rate = {-0.5, 0.5};
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  MultiStartSettings starts;
+  starts.starts = 2;
+  const FirstStepSolution s = solve_first_step(problem, SolverOptions{}, starts);
+  EXPECT_EQ(s.search.best.status, SolveStatus::infeasible);
+  EXPECT_GT(s.search.best.violation, 1.0);
+  EXPECT_NE(worst_violation(problem, s.search.best.x).find("hip vx(tf) - v"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gaitlab
