@@ -9,9 +9,10 @@ RESULTS   ?= results
 .PHONY: demo test deps build sanitize bench format clean
 
 demo: build
+	$(GAITLAB) --config experiments/first_step.ini optimize
 	$(GAITLAB) --config experiments/sample_inverse.ini sample
 	$(GAITLAB) --config experiments/sample_inverse.ini inverse
-	@echo "demo: results in $(RESULTS)/sample/"
+	@echo "demo: the paper's first step in $(RESULTS)/first_step/, the sample motion in $(RESULTS)/sample/"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "optim/first_step_problem.hpp"
+#include "optim/first_step_solution.hpp"
 
 namespace gaitlab {
 namespace {
@@ -21,6 +22,38 @@ void BM_FirstStepEvaluation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FirstStepEvaluation)->ArgNames({"N", "gradients"})->Args({100, 0})->Args({100, 1});
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// The whole `gaitlab optimize --speed 2.3` search (8 starts on the machine's
+// cores) per solver; issue goals: SLSQP under 1 s, Nelder-Mead under 10 s.
+// Nelder-Mead runs as experiments/first_step_neldermead.ini does (exact
+// penalty, 20 restarts, 100000 evaluations per start), since with the
+// 20000-evaluation default it stops infeasible.
+void BM_OptimizeFirstStep(benchmark::State& state) {
+  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
+  SolverOptions solver;
+  solver.algorithm = static_cast<Algorithm>(state.range(0));
+  if (solver.algorithm == Algorithm::nelder_mead) {
+    solver.restarts = 20;
+    solver.max_evaluations = 100000;
+  }
+  double cost = 0;
+  for (auto _ : state) {
+    cost = solve_first_step(problem, solver, MultiStartSettings{}).search.best.cost;
+  }
+  state.SetLabel(algorithm_name(solver.algorithm) + ", J = " + std::to_string(cost));
+}
+BENCHMARK(BM_OptimizeFirstStep)
+    ->Arg(static_cast<int>(Algorithm::slsqp))
+    ->Arg(static_cast<int>(Algorithm::nelder_mead))
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace gaitlab

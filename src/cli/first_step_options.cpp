@@ -34,8 +34,9 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-std::string range_text(const Range& r) { return format_double(r.lower) + ":" + format_double(r.upper); }
-
+std::string range_text(const Range& r) {
+  return format_double(r.lower) + ":" + format_double(r.upper);
+}
 
 }  // namespace
 
@@ -67,7 +68,13 @@ std::vector<double> parse_steps(const std::string& text, const std::string& opti
   // Index-based, with a half-step allowance for roundoff at the last value.
   const long count = static_cast<long>(std::floor((last - first) / step + 1e-9)) + 1;
   if (count > 10000) throw std::invalid_argument("--" + option + ": more than 10000 values");
-  for (long i = 0; i < count; ++i) values.push_back(first + i * step);
+  // Rounded to 12 significant digits, so that 1.0 + 13 * 0.1 is the 2.3 a
+  // user types, not 2.3000000000000003 (the optimizer would see another speed).
+  for (long i = 0; i < count; ++i) {
+    const double v = first + i * step;
+    const double scale = std::pow(10.0, 11 - std::floor(std::log10(std::abs(v) + 1e-300)));
+    values.push_back(v == 0 ? 0.0 : std::round(v * scale) / scale);
+  }
   return values;
 }
 
@@ -75,36 +82,39 @@ po::options_description first_step_problem_options() {
   const FirstStepDefinition d;
   const SearchBounds& b = d.bounds;
   po::options_description o("First-step problem (docs/optimizer.md)");
-  o.add_options()
-      ("speed", number_with_default(d.speed), "desired hip speed at touchdown, m/s")
-      ("fourier-terms", po::value<int>()->default_value(d.fourier_terms), "K, Fourier terms per joint")
-      ("intervals", po::value<int>()->default_value(d.intervals), "N, Simpson intervals (even); path constraints at every node")
-      ("constraint-refinement", po::value<int>()->default_value(d.constraint_refinement),
-       "path-constraint points per interval (1: the nodes only)")
-      ("index", po::value<std::string>()->default_value(performance_index_name(d.index)),
-       "performance index: torque_squared_per_distance, torque_squared, absolute_work_per_distance")
-      ("power-smoothing", number_with_default(d.power_smoothing),
-       "W, smoothing of |power| in absolute_work_per_distance")
-      ("touchdown", po::value<std::string>()->default_value(touchdown_name(d.touchdown)),
-       "swing-ankle condition at tf: ankle_velocity, vertical_velocity, none")
-      ("hip", po::value<std::string>()->default_value(hip_condition_name(d.hip)),
-       "hip condition at tf: horizontal_speed, velocity_vector")
-      ("clearance", po::value<std::string>()->default_value(clearance_name(d.clearance)),
-       "swing-foot clearance: ankle, ankle_and_toe")
-      ("tf", po::value<std::string>()->default_value("free"), "step duration: free, or a fixed value in s")
-      ("min-hip-travel", number_with_default(d.min_hip_travel), "m, least forward hip travel")
-      ("constraint-tolerance", number_with_default(d.constraint_tolerance),
-       "feasibility tolerance (m, rad, m/s)")
-      ("tf-bounds", po::value<std::string>()->default_value(range_text(b.duration)), "s, LOWER:UPPER")
-      ("angle-bounds-deg", po::value<std::string>()->default_value(
-           range_text({b.terminal_angle.lower / kRadPerDeg, b.terminal_angle.upper / kRadPerDeg})),
-       "deg, terminal angles th1..th4")
-      ("rate-bounds", po::value<std::string>()->default_value(range_text(b.terminal_rate)),
-       "rad/s, terminal rates (write --rate-bounds=-20:20)")
-      ("accel-bounds", po::value<std::string>()->default_value(range_text(b.acceleration)),
-       "rad/s^2, initial and terminal accelerations")
-      ("fourier-bounds", po::value<std::string>()->default_value(range_text(b.fourier)),
-       "rad, Fourier coefficients");
+  o.add_options()("speed", number_with_default(d.speed), "desired hip speed at touchdown, m/s")(
+      "fourier-terms", po::value<int>()->default_value(d.fourier_terms),
+      "K, Fourier terms per joint")("intervals", po::value<int>()->default_value(d.intervals),
+                                    "N, Simpson intervals (even); path constraints at every node")(
+      "constraint-refinement", po::value<int>()->default_value(d.constraint_refinement),
+      "path-constraint points per interval (1: the nodes only)")(
+      "index", po::value<std::string>()->default_value(performance_index_name(d.index)),
+      "performance index: torque_squared_per_distance, torque_squared, absolute_work_per_distance")(
+      "power-smoothing", number_with_default(d.power_smoothing),
+      "W, smoothing of |power| in absolute_work_per_distance")(
+      "touchdown", po::value<std::string>()->default_value(touchdown_name(d.touchdown)),
+      "swing-ankle condition at tf: ankle_velocity, vertical_velocity, none")(
+      "hip", po::value<std::string>()->default_value(hip_condition_name(d.hip)),
+      "hip condition at tf: horizontal_speed, velocity_vector")(
+      "clearance", po::value<std::string>()->default_value(clearance_name(d.clearance)),
+      "swing-foot clearance: ankle, ankle_and_toe")("tf",
+                                                    po::value<std::string>()->default_value("free"),
+                                                    "step duration: free, or a fixed value in s")(
+      "min-hip-travel", number_with_default(d.min_hip_travel), "m, least forward hip travel")(
+      "constraint-tolerance", number_with_default(d.constraint_tolerance),
+      "feasibility tolerance (m, rad, m/s)")(
+      "tf-bounds", po::value<std::string>()->default_value(range_text(b.duration)),
+      "s, LOWER:UPPER")(
+      "angle-bounds-deg",
+      po::value<std::string>()->default_value(
+          range_text({b.terminal_angle.lower / kRadPerDeg, b.terminal_angle.upper / kRadPerDeg})),
+      "deg, terminal angles th1..th4")(
+      "rate-bounds", po::value<std::string>()->default_value(range_text(b.terminal_rate)),
+      "rad/s, terminal rates (write --rate-bounds=-20:20)")(
+      "accel-bounds", po::value<std::string>()->default_value(range_text(b.acceleration)),
+      "rad/s^2, initial and terminal accelerations")(
+      "fourier-bounds", po::value<std::string>()->default_value(range_text(b.fourier)),
+      "rad, Fourier coefficients");
   o.add(model_options());
   return o;
 }
@@ -113,24 +123,26 @@ po::options_description solver_options() {
   const SolverOptions s;
   const MultiStartSettings m;
   po::options_description o("Solver");
-  o.add_options()
-      ("solver", po::value<std::string>()->default_value(algorithm_name(s.algorithm)),
-       "neldermead, sbplx, cobyla, slsqp")
-      ("constraints", po::value<std::string>()->default_value(constraint_handling_name(s.constraints)),
-       "for neldermead and sbplx: penalty (exact L1) or auglag")
-      ("penalty-weight", number_with_default(s.penalty_weight),
-       "per unit of violation, against the cost scaled to 1 at the start")
-      ("restarts", po::value<int>()->default_value(s.restarts), "simplex restarts (neldermead, sbplx)")
-      ("starts", po::value<int>()->default_value(m.starts), "multi-start: the nominal start plus random ones")
-      ("start-spread", number_with_default(m.spread), "random starts' offset, fraction of each range")
-      ("seed", po::value<std::uint64_t>()->default_value(m.seed), "seed of the random starts")
-      ("threads", po::value<unsigned>()->default_value(m.threads), "threads (0: all cores)")
-      ("max-evals", po::value<int>()->default_value(s.max_evaluations), "evaluation limit per start")
-      ("max-time", number_with_default(s.max_seconds), "s per start (0: none)")
-      ("xtol", number_with_default(s.xtol), "stop: step in the variables scaled to [0, 1]")
-      ("ftol-rel", number_with_default(s.ftol_rel), "stop: relative change of the cost")
-      ("initial-step", number_with_default(s.initial_step),
-       "simplex size, fraction of each range");
+  o.add_options()("solver", po::value<std::string>()->default_value(algorithm_name(s.algorithm)),
+                  "neldermead, sbplx, cobyla, slsqp")(
+      "constraints",
+      po::value<std::string>()->default_value(constraint_handling_name(s.constraints)),
+      "for neldermead and sbplx: penalty (exact L1) or auglag")(
+      "penalty-weight", number_with_default(s.penalty_weight),
+      "per unit of violation, against the cost scaled to 1 at the start")(
+      "restarts", po::value<int>()->default_value(s.restarts),
+      "simplex restarts (neldermead, sbplx)")("starts", po::value<int>()->default_value(m.starts),
+                                              "multi-start: the nominal start plus random ones")(
+      "start-spread", number_with_default(m.spread),
+      "random starts' offset, fraction of each range")(
+      "seed", po::value<std::uint64_t>()->default_value(m.seed), "seed of the random starts")(
+      "threads", po::value<unsigned>()->default_value(m.threads), "threads (0: all cores)")(
+      "max-evals", po::value<int>()->default_value(s.max_evaluations),
+      "evaluation limit per start")("max-time", number_with_default(s.max_seconds),
+                                    "s per start (0: none)")(
+      "xtol", number_with_default(s.xtol), "stop: step in the variables scaled to [0, 1]")(
+      "ftol-rel", number_with_default(s.ftol_rel), "stop: relative change of the cost")(
+      "initial-step", number_with_default(s.initial_step), "simplex size, fraction of each range");
   return o;
 }
 
@@ -170,14 +182,16 @@ SolverOptions solver_options_from(const po::variables_map& vm) {
   s.ftol_rel = vm["ftol-rel"].as<double>();
   s.initial_step = vm["initial-step"].as<double>();
   const auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(std::string("--") + name + " must be positive");
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("--") + name + " must be positive");
   };
   positive(s.penalty_weight, "penalty-weight");
   positive(s.max_evaluations, "max-evals");
   positive(s.initial_step, "initial-step");
   if (s.restarts < 0) throw std::invalid_argument("--restarts must not be negative");
   if (!(s.max_seconds >= 0)) throw std::invalid_argument("--max-time must not be negative");
-  if (!(s.xtol >= 0) || !(s.ftol_rel >= 0)) throw std::invalid_argument("--xtol and --ftol-rel must not be negative");
+  if (!(s.xtol >= 0) || !(s.ftol_rel >= 0))
+    throw std::invalid_argument("--xtol and --ftol-rel must not be negative");
   return s;
 }
 
@@ -188,7 +202,8 @@ MultiStartSettings multistart_settings_from(const po::variables_map& vm) {
   m.seed = vm["seed"].as<std::uint64_t>();
   m.threads = vm["threads"].as<unsigned>();
   if (m.starts < 1) throw std::invalid_argument("--starts must be at least 1");
-  if (!(m.spread >= 0) || m.spread > 1) throw std::invalid_argument("--start-spread must be in 0..1");
+  if (!(m.spread >= 0) || m.spread > 1)
+    throw std::invalid_argument("--start-spread must be in 0..1");
   return m;
 }
 
@@ -196,12 +211,18 @@ Json options_json(const po::variables_map& vm) {
   Json j = Json::object();
   for (const auto& [name, value] : vm) {
     const boost::any& v = value.value();
-    if (const auto* d = boost::any_cast<double>(&v)) j[name] = *d;
-    else if (const auto* i = boost::any_cast<int>(&v)) j[name] = *i;
-    else if (const auto* u = boost::any_cast<unsigned>(&v)) j[name] = *u;
-    else if (const auto* u64 = boost::any_cast<std::uint64_t>(&v)) j[name] = *u64;
-    else if (const auto* s = boost::any_cast<std::string>(&v)) j[name] = *s;
-    else if (const auto* b = boost::any_cast<bool>(&v)) j[name] = *b;
+    if (const auto* d = boost::any_cast<double>(&v))
+      j[name] = *d;
+    else if (const auto* i = boost::any_cast<int>(&v))
+      j[name] = *i;
+    else if (const auto* u = boost::any_cast<unsigned>(&v))
+      j[name] = *u;
+    else if (const auto* u64 = boost::any_cast<std::uint64_t>(&v))
+      j[name] = *u64;
+    else if (const auto* s = boost::any_cast<std::string>(&v))
+      j[name] = *s;
+    else if (const auto* b = boost::any_cast<bool>(&v))
+      j[name] = *b;
   }
   return j;
 }

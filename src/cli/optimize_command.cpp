@@ -31,16 +31,19 @@ void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, 
               seconds);
   std::printf("  status %s (%s), J = %.6g, max violation %.2g\n", status_name(best.status).c_str(),
               best.message.c_str(), best.cost, best.violation);
-  std::printf("  tf = %.4g s, step length X2(tf) = %.4g m, hip travel %.4g m, lowest hip %.4g m at %.3g s\n",
-              r.duration, r.step_length, r.hip_travel, r.lowest_hip.minimum, r.lowest_hip.time);
+  std::printf(
+      "  tf = %.4g s, step length X2(tf) = %.4g m, hip travel %.4g m, lowest hip %.4g m at %.3g "
+      "s\n",
+      r.duration, r.step_length, r.hip_travel, r.lowest_hip.minimum, r.lowest_hip.time);
   std::printf("  peak |T| (N m):");
   for (Eigen::Index j = 0; j < 5; ++j) {
     std::printf("  T%d %.1f at %.3g s", kLinkNumber[j], r.peak_torque[j].magnitude,
                 r.peak_torque[j].time);
   }
-  std::printf("\n  margins on %d points: th2-th1 %.2g rad, th3-th4 %.2g rad, Y1 %.2g m, toe %.2g m\n",
-              r.fine_points, r.stance_knee.minimum, r.swing_knee.minimum,
-              r.ankle_clearance.minimum, r.toe_clearance.minimum);
+  std::printf(
+      "\n  margins on %d points: th2-th1 %.2g rad, th3-th4 %.2g rad, Y1 %.2g m, toe %.2g m\n",
+      r.fine_points, r.stance_knee.minimum, r.swing_knee.minimum, r.ankle_clearance.minimum,
+      r.toe_clearance.minimum);
   std::printf("  active bounds:");
   if (r.active_bounds.empty()) std::printf(" none");
   for (const ActiveBound& b : r.active_bounds) {
@@ -66,15 +69,19 @@ int run(const po::variables_map& vm, const Context& context) {
   const Trajectory plan = planned_trajectory(problem, x, samples);
   GaitColumns gait = gait_columns(problem.model(), plan);
   write_trajectory_csv(out / "trajectory.csv", plan,
-                       {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)}, {"Ytoe", std::move(gait.toe_height)}});
-  Json summary = {{"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", options_json(vm)}};
+                       {{"X1", std::move(gait.X1)},
+                        {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)},
+                        {"Ytoe", std::move(gait.toe_height)}});
+  Json summary = {
+      {"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", options_json(vm)}};
   if (context.config) summary["config_file"] = context.config->string();
   summary.update(first_step_summary(problem, solution, solver, starts, seconds));
   write_json_file(out / "summary.json", summary);
 
   print_summary(problem, solution, seconds);
-  std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(), (out / "summary.json").c_str());
+  std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(),
+              (out / "summary.json").c_str());
   if (solution.search.best.status == SolveStatus::failed) {
     std::cerr << "gaitlab optimize: the solver failed (" << solution.search.best.message << ")\n";
     return kExitFailure;

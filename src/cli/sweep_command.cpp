@@ -52,9 +52,9 @@ int run(const po::variables_map& vm, const Context& context) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   NumericTable table;
-  table.columns = {"speed", "tf", "step_length", "hip_travel", "J", "T1_peak", "T2_peak",
-                   "T3_peak", "T4_peak", "T6_peak", "lowest_hip", "feasible", "violation",
-                   "evaluations", "seconds"};
+  table.columns = {"speed",      "tf",       "step_length", "hip_travel",  "J",
+                   "T1_peak",    "T2_peak",  "T3_peak",     "T4_peak",     "T6_peak",
+                   "lowest_hip", "feasible", "violation",   "evaluations", "seconds"};
   Json rows = Json::array();
   int infeasible = 0;
   std::printf("sweep: %zu speeds, %s, %d starts each, %.1f s\n", speeds.size(),
@@ -83,8 +83,11 @@ int run(const po::variables_map& vm, const Context& context) {
                 status_name(best.status).c_str());
   }
   write_numeric_csv(out / "sweep.csv", table);
-  Json summary = {{"gaitlab_version", kVersion}, {"command", "sweep"},
-                  {"config", options_json(vm)}, {"wall_time_s", seconds}, {"speeds", rows}};
+  Json summary = {{"gaitlab_version", kVersion},
+                  {"command", "sweep"},
+                  {"config", options_json(vm)},
+                  {"wall_time_s", seconds},
+                  {"speeds", rows}};
   if (context.config) summary["config_file"] = context.config->string();
   write_json_file(out / "sweep.json", summary);
   std::printf("  wrote %s and %s\n", (out / "sweep.csv").c_str(), (out / "sweep.json").c_str());

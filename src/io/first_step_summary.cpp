@@ -8,8 +8,12 @@ Json range_json(const Range& r) { return Json::array({r.lower, r.upper}); }
 Json margin_json(const PathMargin& m) { return {{"minimum", m.minimum}, {"time", m.time}}; }
 
 Json run_json(const SolveResult& r) {
-  return {{"status", status_name(r.status)}, {"cost", r.cost},        {"violation", r.violation},
-          {"evaluations", r.evaluations},    {"restarts", r.restarts}, {"seconds", r.seconds},
+  return {{"status", status_name(r.status)},
+          {"cost", r.cost},
+          {"violation", r.violation},
+          {"evaluations", r.evaluations},
+          {"restarts", r.restarts},
+          {"seconds", r.seconds},
           {"nlopt", r.message}};
 }
 
@@ -78,8 +82,8 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
   for (const auto& [name, value] : r.terminal_residuals) residuals[name] = value;
   Json active = Json::array();
   for (const ActiveBound& b : r.active_bounds) {
-    active.push_back({{"variable", b.variable}, {"value", b.value},
-                      {"bound", b.at_lower ? "lower" : "upper"}});
+    active.push_back(
+        {{"variable", b.variable}, {"value", b.value}, {"bound", b.at_lower ? "lower" : "upper"}});
   }
   const NlpProblem& nlp = problem;
   return {
@@ -111,8 +115,8 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
           {"swing_knee_th3_minus_th4", margin_json(r.swing_knee)},
           {"ankle_clearance_Y1", margin_json(r.ankle_clearance)},
           {"toe_clearance", margin_json(r.toe_clearance)}}},
-        {"interpolation_bound", {{"knee", r.interpolation_bound_knee},
-                                 {"clearance", r.interpolation_bound_clearance}}},
+        {"interpolation_bound",
+         {{"knee", r.interpolation_bound_knee}, {"clearance", r.interpolation_bound_clearance}}},
         {"terminal_residuals", residuals},
         {"active_bounds", active}}},
       {"decision_vector",

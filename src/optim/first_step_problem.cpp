@@ -195,15 +195,25 @@ FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition defi
   simpson_unit_ = Eigen::Map<const Eigen::VectorXd>(w.data(), n);
 }
 
+// Inequalities, in order: at each interior constraint point th1 - th2,
+// th4 - th3, -Y1 (and -toe height); at tf th1 - th2, th4 - th3 (and -toe
+// height), since the open-interval constraints hold at tf by continuity
+// (Y1 >= 0 there is the touchdown equality); last the hip travel.
 std::size_t FirstStepProblem::inequality_count() const {
-  const std::size_t per_node = definition_.clearance == Clearance::ankle_and_toe ? 4 : 3;
-  return per_node * constraint_points() + 1;
+  const bool toe = definition_.clearance == Clearance::ankle_and_toe;
+  return (toe ? 4 : 3) * constraint_points() + (toe ? 3 : 2) + 1;
 }
 
 std::string FirstStepProblem::inequality_name(std::size_t i, std::span<const double> x) const {
-  const std::size_t per_point = definition_.clearance == Clearance::ankle_and_toe ? 4 : 3;
-  if (i >= per_point * constraint_points()) return "hip travel X1(tf) >= min-hip-travel";
+  const bool toe = definition_.clearance == Clearance::ankle_and_toe;
+  const std::size_t per_point = toe ? 4 : 3;
+  const std::size_t path = per_point * constraint_points();
   static const char* const kinds[] = {"th2 >= th1", "th3 >= th4", "Y1 >= 0", "toe height >= 0"};
+  if (i == inequality_count() - 1) return "hip travel X1(tf) >= min-hip-travel";
+  if (i >= path) {
+    const std::size_t k = i - path;
+    return std::string(kinds[k < 2 ? k : 3]) + " at tf";
+  }
   const double t = duration(x) * static_cast<double>(i / per_point + 1) /
                    (definition_.intervals * definition_.constraint_refinement);
   char when[32];
@@ -336,6 +346,9 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
     out.inequality.push_back(-Y1);
     if (toe) out.inequality.push_back(-(Y1 - p.L5 * trig.cos_q(kLink4)));
   }
+  out.inequality.push_back(qf(kLink1) - qf(kLink2));
+  out.inequality.push_back(qf(kLink4) - qf(kLink3));
+  if (toe) out.inequality.push_back(-(position(ankle, qf).y() - p.L5 * std::cos(qf(kLink4))));
   out.inequality.push_back(d.min_hip_travel - travel);
   if (!gradients) return;
 
@@ -413,8 +426,25 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
       node_row(i, -dtoe);
     }
   }
-  double* r = &out.inequality_jacobian[row * dim];
-  for (Eigen::Index j = 0; j < free_coordinates(); ++j) r[variable(j, 3)] -= J_hip(0, j);
+  // At tf: functions of the terminal angles (weight 3) alone.
+  const auto final_row = [&](const Eigen::Matrix<double, 1, 5>& dg_dqf) {
+    double* r = &out.inequality_jacobian[row++ * dim];
+    for (Eigen::Index j = 0; j < free_coordinates(); ++j) r[variable(j, 3)] += dg_dqf(j);
+  };
+  Eigen::Matrix<double, 1, 5> g = zero;
+  g(kLink1) = 1;
+  g(kLink2) = -1;
+  final_row(g);
+  g = zero;
+  g(kLink4) = 1;
+  g(kLink3) = -1;
+  final_row(g);
+  if (toe) {
+    Eigen::Matrix<double, 1, 5> dtoe = J_ankle.row(1);
+    dtoe(kLink4) += p.L5 * std::sin(qf(kLink4));
+    final_row(-dtoe);
+  }
+  final_row(-J_hip.row(0));
 }
 
 }  // namespace gaitlab

@@ -57,18 +57,21 @@ FirstStepReport describe(const FirstStepProblem& problem, std::span<const double
     const Landmarks& p = points[i];
     track_minimum(r.lowest_hip, p.hip.y(), s.t);
     if (std::abs(s.q(kLink2) - s.q(kLink1)) < kRadPerDeg) ++straight;
-    if (i == 0 || i == fine_points - 1) continue;  // path constraints hold for 0 < t < tf
+    // The path constraints hold on 0 < t < tf, so by continuity at tf too;
+    // at t = 0 they hold by construction (upright, both feet at the origin).
+    if (i == 0) continue;
     track_minimum(r.stance_knee, s.q(kLink2) - s.q(kLink1), s.t);
     track_minimum(r.swing_knee, s.q(kLink3) - s.q(kLink4), s.t);
     track_minimum(r.ankle_clearance, p.swing_ankle.y(), s.t);
     track_minimum(r.toe_clearance, p.swing_toe.y(), s.t);
+    if (i == fine_points - 1) continue;
     // The knee quantities' second derivatives are exact (qdd); the ankle
     // height's by a central difference on the fine grid.
     knee_curvature = std::max({knee_curvature, std::abs(s.qdd(kLink2) - s.qdd(kLink1)),
                                std::abs(s.qdd(kLink3) - s.qdd(kLink4))});
-    const double Y1_second = (points[i + 1].swing_ankle.y() - 2 * p.swing_ankle.y() +
-                              points[i - 1].swing_ankle.y()) /
-                             (h * h);
+    const double Y1_second =
+        (points[i + 1].swing_ankle.y() - 2 * p.swing_ankle.y() + points[i - 1].swing_ankle.y()) /
+        (h * h);
     clearance_curvature = std::max(clearance_curvature, std::abs(Y1_second));
   }
   r.straight_stance_knee_fraction = static_cast<double>(straight) / fine_points;
@@ -80,8 +83,10 @@ FirstStepReport describe(const FirstStepProblem& problem, std::span<const double
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double lo = problem.lower_bounds()[i], hi = problem.upper_bounds()[i];
     const double near = 1e-6 * std::max(hi - lo, 1e-12);
-    if (x[i] - lo <= near) r.active_bounds.push_back({problem.variable_names()[i], x[i], true});
-    else if (hi - x[i] <= near) r.active_bounds.push_back({problem.variable_names()[i], x[i], false});
+    if (x[i] - lo <= near)
+      r.active_bounds.push_back({problem.variable_names()[i], x[i], true});
+    else if (hi - x[i] <= near)
+      r.active_bounds.push_back({problem.variable_names()[i], x[i], false});
   }
   return r;
 }

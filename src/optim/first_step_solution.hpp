@@ -15,10 +15,10 @@
 namespace gaitlab {
 
 struct MultiStartSettings {
-  int starts = 8;            // the nominal start plus starts - 1 perturbed ones
-  double spread = 0.1;       // perturbation, fraction of each variable's range
-  std::uint64_t seed = 1;    // the perturbations' seed
-  unsigned threads = 0;      // 0: all cores
+  int starts = 8;          // the nominal start plus starts - 1 perturbed ones
+  double spread = 0.1;     // perturbation, fraction of each variable's range
+  std::uint64_t seed = 1;  // the perturbations' seed
+  unsigned threads = 0;    // 0: all cores
 };
 
 struct PeakTorque {
@@ -40,11 +40,11 @@ struct ActiveBound {
 };
 
 struct FirstStepReport {
-  double duration = 0;     // tf, s
-  double cost = 0;         // J in the problem's index
-  double step_length = 0;  // X2(tf), m
-  double hip_travel = 0;   // X1(tf) - X1(0), m
-  PathMargin lowest_hip;   // the hip's height, m
+  double duration = 0;                    // tf, s
+  double cost = 0;                        // J in the problem's index
+  double step_length = 0;                 // X2(tf), m
+  double hip_travel = 0;                  // X1(tf) - X1(0), m
+  PathMargin lowest_hip;                  // the hip's height, m
   std::array<PeakTorque, 5> peak_torque;  // T order (T1, T2, T3, T4, T6)
   int fine_points = 0;
   PathMargin stance_knee;      // th2 - th1, rad

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "io/json_file.hpp"
+#include "io/numeric_csv.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/dynamics.hpp"
 #include "support/temp_dir.hpp"
@@ -166,6 +168,70 @@ TEST(Cli, ModelSectionOfTheConfigFileIsUsed) {
   const KinematicSample s = sample_motion({})[50];
   EXPECT_EQ(written[50].torque, inverse_dynamics(FiveLinkModel(weightless), s.q, s.qd, s.qdd));
   EXPECT_NE(written[50].torque, inverse_dynamics(FiveLinkModel(), s.q, s.qd, s.qdd));
+}
+
+TEST(CliOptimize, WritesTheTrajectoryAndSummary) {
+  TempDir dir;
+  const CommandResult r = gaitlab(dir, "optimize --starts 2 --out " + dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
+  EXPECT_EQ(plan.size(), 201u);
+  const std::string text = read_text(dir / "trajectory.csv");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
+            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe");
+  const Json summary = Json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(summary["command"], "optimize");
+  EXPECT_EQ(summary["problem"]["speed"], 2.3);
+  EXPECT_EQ(summary["solver"]["name"], "slsqp");
+  EXPECT_EQ(summary["solver"]["starts"], 2);
+  EXPECT_EQ(summary["result"]["feasible"], true);
+  EXPECT_EQ(summary["step"]["tf"].get<double>(), plan.back().t);
+  EXPECT_EQ(summary["decision_vector"]["names"].size(), 33u);
+  EXPECT_TRUE(summary["step"]["peak_torque"].contains("T6"));
+  EXPECT_TRUE(summary["config"].contains("accel-bounds"));
+  EXPECT_NE(r.out.find("status converged"), std::string::npos) << r.out;
+}
+
+TEST(CliOptimize, AnInfeasibleStepExitsThreeWithOneLine) {
+  TempDir dir;
+  const CommandResult r = gaitlab(
+      dir, "optimize --starts 1 --tf 0.3 --rate-bounds=-0.5:0.5 --out " + dir.path().string());
+  EXPECT_EQ(r.status, 3);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("infeasible at v = 2.3 m/s: hip vx(tf) - v"), std::string::npos) << r.err;
+  // The infeasible result is still written, whole, for diagnosis.
+  EXPECT_EQ(Json::parse(read_text(dir / "summary.json"))["result"]["status"], "infeasible");
+}
+
+TEST(CliOptimize, BadOptionValuesAreUsageErrors) {
+  TempDir dir;
+  CommandResult r = gaitlab(dir, "optimize --intervals 7 --out " + dir.path().string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "gaitlab optimize: intervals N must be even and at least 2 (Simpson's rule)\n");
+  r = gaitlab(dir, "optimize --solver bfgs");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown solver 'bfgs'"), std::string::npos);
+  r = gaitlab(dir, "optimize --tf-bounds 1:0.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--tf-bounds: lower bound 1 exceeds upper bound 0.5"), std::string::npos);
+  r = gaitlab(dir, "optimize --speed nan");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("speed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json"));
+}
+
+TEST(CliSweep, WritesOneRowPerSpeed) {
+  TempDir dir;
+  const CommandResult r = gaitlab(
+      dir, "sweep --speeds 1.5:2.3:0.4 --starts 2 --threads 2 --out " + dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const NumericTable t = read_numeric_csv(dir / "sweep.csv");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.columns[0], "speed");
+  EXPECT_DOUBLE_EQ(t.rows[2][0], 2.3);
+  EXPECT_EQ(t.rows[2][*t.column_index("feasible")], 1.0);
+  EXPECT_EQ(Json::parse(read_text(dir / "sweep.json"))["speeds"].size(), 3u);
 }
 
 }  // namespace

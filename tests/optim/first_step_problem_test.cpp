@@ -92,9 +92,13 @@ TEST(FirstStepProblem, DecisionVectorAndConstraintCounts) {
   EXPECT_EQ(p.variable_names().back(), "tf");
   // Y1(tf), ankle velocity (x, y), hip speed.
   EXPECT_EQ(p.equality_count(), 4u);
-  // th2 >= th1, th3 >= th4, Y1 >= 0 at the 99 interior nodes, and hip travel.
-  EXPECT_EQ(p.inequality_count(), 3u * 99 + 1);
+  // th2 >= th1, th3 >= th4, Y1 >= 0 at the 99 interior nodes; the two knee
+  // constraints at tf; the hip travel.
+  EXPECT_EQ(p.inequality_count(), 3u * 99 + 2 + 1);
   EXPECT_EQ(p.inequality_name(0, p.nominal_start()), "th2 >= th1 at t = 0.006 s");
+  EXPECT_EQ(p.inequality_name(3 * 99 + 1, p.nominal_start()), "th3 >= th4 at tf");
+  EXPECT_EQ(p.inequality_name(3 * 99 + 2, p.nominal_start()),
+            "hip travel X1(tf) >= min-hip-travel");
 }
 
 TEST(FirstStepProblem, CostIsSimpsonsRuleOnTheExactPlan) {
@@ -150,7 +154,8 @@ TEST(FirstStepProblem, RefusesAnUnsolvableDefinition) {
 }
 
 TEST(FirstStepProblem, VariantNamesRoundTrip) {
-  for (const char* n : {"torque_squared_per_distance", "torque_squared", "absolute_work_per_distance"}) {
+  for (const char* n :
+       {"torque_squared_per_distance", "torque_squared", "absolute_work_per_distance"}) {
     EXPECT_EQ(performance_index_name(parse_performance_index(n)), n);
   }
   for (const char* n : {"ankle_velocity", "vertical_velocity", "none"}) {
@@ -158,8 +163,9 @@ TEST(FirstStepProblem, VariantNamesRoundTrip) {
   }
   EXPECT_EQ(hip_condition_name(parse_hip_condition("velocity_vector")), "velocity_vector");
   EXPECT_EQ(clearance_name(parse_clearance("ankle_and_toe")), "ankle_and_toe");
-  EXPECT_EQ(test::error_of([] { parse_touchdown("heel"); }),
-            "unknown touchdown condition 'heel' (choices: ankle_velocity, vertical_velocity, none)");
+  EXPECT_EQ(
+      test::error_of([] { parse_touchdown("heel"); }),
+      "unknown touchdown condition 'heel' (choices: ankle_velocity, vertical_velocity, none)");
 }
 
 }  // namespace

@@ -11,7 +11,9 @@ namespace {
 TEST(Quadrature, SimpsonIsExactOnCubics) {
   // Composite Simpson integrates polynomials up to degree 3 exactly.
   const auto f = [](double t) { return 2 - 3 * t + 0.5 * t * t - 1.25 * t * t * t; };
-  const auto F = [](double t) { return 2 * t - 1.5 * t * t + t * t * t / 6 - 0.3125 * t * t * t * t; };
+  const auto F = [](double t) {
+    return 2 * t - 1.5 * t * t + t * t * t / 6 - 0.3125 * t * t * t * t;
+  };
   for (int N : {2, 4, 10, 100}) {
     const double L = 1.7;
     std::vector<double> samples;

@@ -62,7 +62,8 @@ TEST(QuinticFourier, DerivativesMatchFiniteDifferences) {
     const double t = f * r.duration;
     const BoundaryState s = path.at(t), plus = path.at(t + h), minus = path.at(t - h);
     EXPECT_NEAR(s.rate, (plus.value - minus.value) / (2 * h), 1e-6);
-    EXPECT_NEAR(s.acceleration, (plus.rate - minus.rate) / (2 * h), 1e-5 * (1 + std::abs(s.acceleration)));
+    EXPECT_NEAR(s.acceleration, (plus.rate - minus.rate) / (2 * h),
+                1e-5 * (1 + std::abs(s.acceleration)));
   }
 }
 
