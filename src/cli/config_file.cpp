@@ -29,9 +29,7 @@ void store_config_section(const std::filesystem::path& file, const std::string& 
       mine.options.push_back(std::move(o));
     }
     po::store(mine, vm);
-  } catch (const po::error& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // po::error, or ours: both named with the file
     throw std::runtime_error(file.string() + ": " + e.what());
   }
 }

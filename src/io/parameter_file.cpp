@@ -49,9 +49,7 @@ ModelParameters read_parameter_file(const std::filesystem::path& path) {
       }
     }
     validate(p);
-  } catch (const po::error& e) {
-    throw std::runtime_error(file + ": " + e.what());
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // po::error, or ours: both named with the file
     throw std::runtime_error(file + ": " + e.what());
   }
   return p;

@@ -20,10 +20,9 @@ KirkProblem::KirkProblem(int fourier_terms, int intervals)
   s[3] = {-1, 5.0, 0};  // x(2)
   s[4] = {-1, 2.0, 1};  // xd(2)
   s[5] = {add("xdd(2)", 100.0), 0, 2};
-  // append(), not "a" + s: GCC 12 warns falsely (-Wrestrict, PR 105329) on the latter.
   for (int k = 0; k < K; ++k) {
-    s[6 + k] = {add(std::string("a").append(std::to_string(k + 1)), 10.0), 0, 0};
-    s[6 + K + k] = {add(std::string("b").append(std::to_string(k + 1)), 10.0), 0, 0};
+    s[6 + k] = {add("a" + std::to_string(k + 1), 10.0), 0, 0};
+    s[6 + K + k] = {add("b" + std::to_string(k + 1), 10.0), 0, 0};
   }
   weights_ = CoordinateWeights(std::move(s));
 

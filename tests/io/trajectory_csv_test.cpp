@@ -49,9 +49,8 @@ TEST(TrajectoryCsv, KinematicsAreReadByNameInAnyColumnOrder) {
   std::string row = "7";
   const std::vector<std::string> names = kinematics_column_names();
   for (auto it = names.rbegin(); it != names.rend(); ++it) {
-    // append(), not "," + s: GCC 12 gives a false -Wrestrict on the latter (PR 105329).
-    header.append(",").append(*it);
-    row.append(",").append(std::to_string(names.size() - (it - names.rbegin())));
+    header += "," + *it;
+    row += "," + std::to_string(names.size() - (it - names.rbegin()));
   }
   write_text(dir / "k.csv", header + "\n" + row + "\n");
   const Kinematics k = read_kinematics_csv(dir / "k.csv");
