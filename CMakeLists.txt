@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(gaitlab VERSION 0.1.0 LANGUAGES C CXX)
 
-# Dependency order, bottom up: model <- trajectory <- {io, optim} <- cli. Each folder
+# Dependency order, bottom up: model <- trajectory <- {optim, integrators} <- io <- cli. Each folder
 # of src/ is one library; the executable, tests and benchmarks link them.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -17,7 +17,8 @@ option(GAITLAB_BENCHMARKS "Build the Google Benchmark executables" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG
+  COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Debian ships two NLoptConfig.cmake files (toolchain notes); take whichever
@@ -87,19 +88,37 @@ gaitlab_library(gaitlab_optim
   src/optim/first_step_solution.cpp)
 target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_NLOPT})
 
+
+
+# Direct dynamics: the CVODE owner, torque inputs, events, replay.
+gaitlab_library(gaitlab_integrators
+  integrators/cvode_integrator.cpp
+  integrators/torque_input.cpp
+  integrators/walker_ode.cpp
+  integrators/simulation.cpp
+  integrators/replay.cpp)
+target_link_libraries(gaitlab_integrators PUBLIC gaitlab_trajectory
+                      PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+                              SUNDIALS::sunmatrixdense SUNDIALS::sunnonlinsolfixedpoint
+                              Boost::headers)
+
 gaitlab_library(gaitlab_io
   src/io/atomic_file.cpp
   src/io/numeric_csv.cpp
   src/io/trajectory_csv.cpp
   src/io/parameter_file.cpp
   src/io/json_file.cpp
-  src/io/first_step_summary.cpp)
-target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory gaitlab_optim nlohmann_json::nlohmann_json
+  src/io/first_step_summary.cpp
+  src/io/plan_file.cpp
+  src/io/simulation_files.cpp)
+target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory gaitlab_optim gaitlab_integrators
+                      nlohmann_json::nlohmann_json
                       PRIVATE Boost::program_options)
 
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
-target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim)
+target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim
+                      gaitlab_integrators)
 
 add_executable(gaitlab
   src/cli/main.cpp
@@ -109,7 +128,10 @@ add_executable(gaitlab
   src/cli/sample_command.cpp
   src/cli/first_step_options.cpp
   src/cli/optimize_command.cpp
-  src/cli/sweep_command.cpp)
+  src/cli/sweep_command.cpp
+  src/cli/integrator_options.cpp
+  src/cli/simulate_command.cpp
+  src/cli/replay_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

@@ -10,9 +10,10 @@ RESULTS   ?= results
 
 demo: build
 	$(GAITLAB) --config experiments/first_step.ini optimize
+	$(GAITLAB) --config experiments/replay_first_step.ini replay
 	$(GAITLAB) --config experiments/sample_inverse.ini sample
 	$(GAITLAB) --config experiments/sample_inverse.ini inverse
-	@echo "demo: the paper's first step in $(RESULTS)/first_step/, the sample motion in $(RESULTS)/sample/"
+	@echo "demo: the paper's first step and its open-loop replay in $(RESULTS)/first_step/, the sample motion in $(RESULTS)/sample/"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

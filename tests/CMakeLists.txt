@@ -14,6 +14,11 @@ add_executable(gaitlab_tests
   optim/kirk_problem_test.cpp
   optim/first_step_problem_test.cpp
   optim/first_step_solution_test.cpp
+  integrators/cvode_integrator_test.cpp
+  integrators/walker_ode_test.cpp
+  integrators/torque_input_test.cpp
+  integrators/simulation_test.cpp
+  integrators/replay_test.cpp
   io/atomic_file_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp

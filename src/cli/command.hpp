@@ -48,7 +48,9 @@ FiveLinkModel model_from(const po::variables_map& options, const Context& contex
 // Declared here, defined in one file per command.
 Command inverse_command();
 Command optimize_command();
+Command replay_command();
 Command sample_command();
+Command simulate_command();
 Command sweep_command();
 
 }  // namespace gaitlab::cli

@@ -16,8 +16,8 @@
 namespace gaitlab::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all{inverse_command(), optimize_command(), sample_command(),
-                                        sweep_command()};
+  static const std::vector<Command> all{inverse_command(), optimize_command(), replay_command(),
+                                        sample_command(),  simulate_command(), sweep_command()};
   return all;
 }
 

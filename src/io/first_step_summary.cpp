@@ -1,5 +1,7 @@
 #include "io/first_step_summary.hpp"
 
+#include "io/plan_file.hpp"
+
 namespace gaitlab {
 namespace {
 
@@ -119,6 +121,7 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
          {{"knee", r.interpolation_bound_knee}, {"clearance", r.interpolation_bound_clearance}}},
         {"terminal_residuals", residuals},
         {"active_bounds", active}}},
+      {"plan", plan_json(problem.motion(best.x))},
       {"decision_vector",
        {{"names", nlp.variable_names()},
         {"values", best.x},

@@ -41,15 +41,19 @@ Vector5 gather(const std::vector<double>& row, const std::array<std::size_t, 5>&
   return v;
 }
 
-// Reads the table and checks what every trajectory needs: the kinematic
-// columns, at least one row, strictly increasing time.
-NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, bool torques) {
+enum class Columns { kinematics, trajectory, torques };
+
+// Reads the table and checks what every file needs: the columns asked for,
+// at least one row, strictly increasing time.
+NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Columns columns) {
   NumericTable table = read_numeric_csv(path);
   map.t = require_column(table, path, "t");
-  map.q = require_columns(table, path, "th");
-  map.qd = require_columns(table, path, "thd");
-  map.qdd = require_columns(table, path, "thdd");
-  if (torques) map.torque = require_columns(table, path, "T");
+  if (columns != Columns::torques) {
+    map.q = require_columns(table, path, "th");
+    map.qd = require_columns(table, path, "thd");
+    map.qdd = require_columns(table, path, "thdd");
+  }
+  if (columns != Columns::kinematics) map.torque = require_columns(table, path, "T");
   if (table.rows.empty()) throw std::runtime_error(path.string() + ": no data rows");
   for (std::size_t r = 1; r < table.rows.size(); ++r) {
     const double previous = table.rows[r - 1][map.t];
@@ -99,7 +103,7 @@ const std::vector<std::string>& trajectory_column_names() {
 
 Kinematics read_kinematics_csv(const std::filesystem::path& path) {
   ColumnMap map{};
-  const NumericTable table = read_checked(path, map, /*torques=*/false);
+  const NumericTable table = read_checked(path, map, Columns::kinematics);
   Kinematics out;
   out.reserve(table.rows.size());
   for (const std::vector<double>& row : table.rows) out.push_back(kinematic_sample(row, map));
@@ -108,11 +112,22 @@ Kinematics read_kinematics_csv(const std::filesystem::path& path) {
 
 Trajectory read_trajectory_csv(const std::filesystem::path& path) {
   ColumnMap map{};
-  const NumericTable table = read_checked(path, map, /*torques=*/true);
+  const NumericTable table = read_checked(path, map, Columns::trajectory);
   Trajectory out;
   out.reserve(table.rows.size());
   for (const std::vector<double>& row : table.rows) {
     out.push_back({kinematic_sample(row, map), gather(row, map.torque)});
+  }
+  return out;
+}
+
+TorqueTable read_torque_csv(const std::filesystem::path& path) {
+  ColumnMap map{};
+  const NumericTable table = read_checked(path, map, Columns::torques);
+  TorqueTable out;
+  for (const std::vector<double>& row : table.rows) {
+    out.t.push_back(row[map.t]);
+    out.torque.push_back(gather(row, map.torque));
   }
   return out;
 }

@@ -22,6 +22,13 @@ Kinematics read_kinematics_csv(const std::filesystem::path& path);
 // The same, plus the torque columns T1, T2, T3, T4, T6.
 Trajectory read_trajectory_csv(const std::filesystem::path& path);
 
+// Only the columns t and T1, T2, T3, T4, T6 (a torque history), by name.
+struct TorqueTable {
+  std::vector<double> t;
+  std::vector<Vector5> torque;
+};
+TorqueTable read_torque_csv(const std::filesystem::path& path);
+
 // An optional column that follows the schema's own (X1, Y1, ...).
 struct ExtraColumn {
   std::string name;

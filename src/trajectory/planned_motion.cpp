@@ -6,23 +6,36 @@
 namespace gaitlab {
 
 PlannedMotion::PlannedMotion(std::array<QuinticFourier, 5> coordinates)
-    : coordinates_(std::move(coordinates)) {
+    : coordinates_(std::move(coordinates)),
+      basis_(static_cast<int>(coordinates_[0].cosine().size())) {
   for (const QuinticFourier& c : coordinates_) {
     if (c.duration() != coordinates_[0].duration()) {
       throw std::invalid_argument("planned motion: coordinates have different durations");
     }
+    if (c.cosine().size() != coordinates_[0].cosine().size()) {
+      throw std::invalid_argument("planned motion: coordinates have different Fourier terms");
+    }
+  }
+  if (basis_.fourier_terms() > kMaxFourierTerms) {
+    throw std::invalid_argument("planned motion: more than " + std::to_string(kMaxFourierTerms) +
+                                " Fourier terms");
+  }
+  weights_.resize(basis_.size(), 5);
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    const QuinticFourier& c = coordinates_[j];
+    weights_.col(j) =
+        quintic_fourier_weights(c.start(), c.end(), c.cosine(), c.sine(), c.duration());
   }
 }
 
 KinematicSample PlannedMotion::at(double t) const {
-  KinematicSample s{t, {}, {}, {}};
-  for (Eigen::Index j = 0; j < 5; ++j) {
-    const BoundaryState b = coordinates_[j].at(t);
-    s.q(j) = b.value;
-    s.qd(j) = b.rate;
-    s.qdd(j) = b.acceleration;
-  }
-  return s;
+  // Fixed capacity: no heap allocation per call.
+  using Buffer = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6 + 2 * kMaxFourierTerms, 1>;
+  Buffer v(basis_.size()), d1(basis_.size()), d2(basis_.size());
+  const double T = duration();
+  basis_.evaluate(t / T, v, d1, d2);
+  return {t, weights_.transpose() * v, weights_.transpose() * d1 / T,
+          weights_.transpose() * d2 / (T * T)};
 }
 
 Kinematics PlannedMotion::sample(int points) const {

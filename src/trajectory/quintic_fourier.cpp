@@ -47,14 +47,12 @@ QuinticFourierBasis::QuinticFourierBasis(int fourier_terms) : fourier_terms_(fou
   }
 }
 
-void QuinticFourierBasis::evaluate(double tau, Eigen::Ref<Eigen::VectorXd> value,
-                                   Eigen::Ref<Eigen::VectorXd> d1,
-                                   Eigen::Ref<Eigen::VectorXd> d2) const {
+void QuinticFourierBasis::evaluate(double tau, double* value, double* d1, double* d2) const {
   const Hermite H = hermite(tau);
   for (int m = 0; m < 6; ++m) {
-    value(m) = H.h[m];
-    d1(m) = H.d1[m];
-    d2(m) = H.d2[m];
+    value[m] = H.h[m];
+    d1[m] = H.d1[m];
+    d2[m] = H.d2[m];
   }
   const int K = fourier_terms_;
   for (int k = 1; k <= K; ++k) {
@@ -63,12 +61,12 @@ void QuinticFourierBasis::evaluate(double tau, Eigen::Ref<Eigen::VectorXd> value
     // cos(w tau) has boundary data (1, 0, -w^2) at both ends; sin(w tau) has
     // (0, w, 0). Subtract the quintic carrying them.
     const int ic = 6 + (k - 1), is = 6 + K + (k - 1);
-    value(ic) = c - (H.h[0] + H.h[3]) + w * w * (H.h[2] + H.h[5]);
-    d1(ic) = -w * s - (H.d1[0] + H.d1[3]) + w * w * (H.d1[2] + H.d1[5]);
-    d2(ic) = -w * w * c - (H.d2[0] + H.d2[3]) + w * w * (H.d2[2] + H.d2[5]);
-    value(is) = s - w * (H.h[1] + H.h[4]);
-    d1(is) = w * c - w * (H.d1[1] + H.d1[4]);
-    d2(is) = -w * w * s - w * (H.d2[1] + H.d2[4]);
+    value[ic] = c - (H.h[0] + H.h[3]) + w * w * (H.h[2] + H.h[5]);
+    d1[ic] = -w * s - (H.d1[0] + H.d1[3]) + w * w * (H.d1[2] + H.d1[5]);
+    d2[ic] = -w * w * c - (H.d2[0] + H.d2[3]) + w * w * (H.d2[2] + H.d2[5]);
+    value[is] = s - w * (H.h[1] + H.h[4]);
+    d1[is] = w * c - w * (H.d1[1] + H.d1[4]);
+    d2[is] = -w * w * s - w * (H.d2[1] + H.d2[4]);
   }
 }
 

@@ -35,8 +35,11 @@ class QuinticFourierBasis {
 
   // The basis functions and their first and second tau-derivatives at tau,
   // each written to a vector of size().
-  void evaluate(double tau, Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::VectorXd> d1,
-                Eigen::Ref<Eigen::VectorXd> d2) const;
+  template <typename V>
+  void evaluate(double tau, V& value, V& d1, V& d2) const {
+    evaluate(tau, value.data(), d1.data(), d2.data());
+  }
+  void evaluate(double tau, double* value, double* d1, double* d2) const;
 
  private:
   int fourier_terms_;

@@ -67,7 +67,8 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   CommandResult r = gaitlab(dir, "frobnicate");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
-            "gaitlab: unknown command 'frobnicate' (commands: inverse, optimize, sample, sweep)\n");
+            "gaitlab: unknown command 'frobnicate' (commands: inverse, optimize, replay, sample, "
+            "simulate, sweep)\n");
   r = gaitlab(dir, "sample --out x.csv --bogus 3");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -232,6 +233,82 @@ TEST(CliSweep, WritesOneRowPerSpeed) {
   EXPECT_DOUBLE_EQ(t.rows[2][0], 2.3);
   EXPECT_EQ(t.rows[2][*t.column_index("feasible")], 1.0);
   EXPECT_EQ(Json::parse(read_text(dir / "sweep.json"))["speeds"].size(), 3u);
+}
+
+TEST(CliSimulate, TorquesOfASampledMotionDriveTheModelAlongIt) {
+  // sample -> inverse gives the motion's exact torques; simulate from its
+  // first row follows it for a while (the open loop drifts: 0.2 s here).
+  TempDir dir;
+  ASSERT_EQ(
+      gaitlab(dir, "sample --duration 0.2 --rate 500 --out " + (dir / "k.csv").string()).status, 0);
+  ASSERT_EQ(gaitlab(dir, "inverse --in " + (dir / "k.csv").string() + " --out " +
+                             (dir / "t.csv").string())
+                .status,
+            0);
+  const CommandResult r = gaitlab(dir, "simulate --torques " + (dir / "t.csv").string() +
+                                           " --interp cubic --rtol 1e-10 --atol 1e-12 --out " +
+                                           (dir / "sim.csv").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Trajectory sim = read_trajectory_csv(dir / "sim.csv");
+  const Kinematics motion = read_kinematics_csv(dir / "k.csv");
+  ASSERT_EQ(sim.size(), motion.size());  // at the input's time points
+  // Cubic torques at 2 ms: input error ~ h^4 T'''' ~ 1e-7 relative, grown
+  // ~150 times over 0.2 s: well inside 1e-3 rad.
+  EXPECT_LT((sim.back().q - motion.back().q).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "sim_events.csv"));
+  EXPECT_EQ(read_text(dir / "sim_events.csv").substr(0, 11), "event,t,th1");
+}
+
+TEST(CliSimulate, AnIntegratorFailureIsAResultNotACrash) {
+  TempDir dir;
+  ASSERT_EQ(gaitlab(dir, "sample --out " + (dir / "k.csv").string()).status, 0);
+  ASSERT_EQ(gaitlab(dir, "inverse --in " + (dir / "k.csv").string() + " --out " +
+                             (dir / "t.csv").string())
+                .status,
+            0);
+  const CommandResult r = gaitlab(dir, "simulate --torques " + (dir / "t.csv").string() +
+                                           " --max-steps 1 --out " + (dir / "sim.csv").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("integrator_failure"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "sim.csv"));
+}
+
+TEST(CliSimulate, BadTorqueFilesAndOptionsAreRefused) {
+  TempDir dir;
+  write_text(dir / "t.csv", "t,T1,T2,T3,T4\n0,1,2,3,4\n");
+  CommandResult r = gaitlab(dir, "simulate --initial rest --torques " + (dir / "t.csv").string() +
+                                     " --out " + (dir / "o.csv").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("missing column 'T6'"), std::string::npos) << r.err;
+  write_text(dir / "t.csv", "t,T1,T2,T3,T4,T6\n0,0,0,0,0,0\n0.1,0,0,0,0,0\n");
+  r = gaitlab(dir, "simulate --initial rest --torques " + (dir / "t.csv").string() +
+                       " --method rk4 --out " + (dir / "o.csv").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown method 'rk4'"), std::string::npos) << r.err;
+  // A torque-only file with --initial rest: the model falls from upright.
+  r = gaitlab(dir, "simulate --initial rest --torques " + (dir / "t.csv").string() + " --out " +
+                       (dir / "o.csv").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {
+  TempDir dir;
+  ASSERT_EQ(gaitlab(dir, "optimize --starts 2 --out " + (dir / "plan").string()).status, 0);
+  const CommandResult r = gaitlab(dir, "replay --plan " + (dir / "plan").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"replay.csv", "deviation.csv", "events.csv", "replay.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "plan" / "replay" / f)) << f;
+  }
+  const Json j = Json::parse(read_text(dir / "plan" / "replay" / "replay.json"));
+  EXPECT_EQ(j["command"], "replay");
+  EXPECT_EQ(j["integrator"]["method"], "adams");
+  EXPECT_TRUE(j["deviation"]["first_exceeds_s"].contains("1_deg"));
+  // The replay starts exactly on the plan.
+  const Trajectory replayed = read_trajectory_csv(dir / "plan" / "replay" / "replay.csv");
+  const Trajectory planned = read_trajectory_csv(dir / "plan" / "trajectory.csv");
+  EXPECT_EQ(replayed.front().q, planned.front().q);
+  EXPECT_EQ(gaitlab(dir, "replay --plan " + (dir / "nowhere").string()).status, 1);
 }
 
 }  // namespace

@@ -1,0 +1,276 @@
+#include "integrators/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+#include <utility>
+#include <sundials/sundials_context.hpp>
+
+static_assert(SUNDIALS_VERSION_MAJOR == 6, "integrators/ is written against the SUNDIALS 6 API");
+
+namespace gaitlab {
+namespace {
+
+// CVodeGetReturnFlagName returns a malloc'ed string the caller must free.
+std::string flag_name(int flag) {
+  const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
+  return name ? std::string(name.get()) : "flag " + std::to_string(flag);
+}
+
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct NonlinearSolverDeleter {
+  void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
+};
+struct CvodeMemoryDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+
+template <typename T, typename D>
+std::unique_ptr<std::remove_pointer_t<T>, D> owned(T handle, const char* what) {
+  if (!handle) throw std::runtime_error(std::string("SUNDIALS could not allocate ") + what);
+  return std::unique_ptr<std::remove_pointer_t<T>, D>(handle);
+}
+
+}  // namespace
+
+OdeMethod parse_ode_method(const std::string& name) {
+  if (name == "bdf") return OdeMethod::bdf;
+  if (name == "adams") return OdeMethod::adams;
+  throw std::invalid_argument("unknown method '" + name + "' (choices: bdf, adams)");
+}
+NonlinearIteration parse_nonlinear_iteration(const std::string& name) {
+  if (name == "newton") return NonlinearIteration::newton;
+  if (name == "fixed-point") return NonlinearIteration::fixed_point;
+  throw std::invalid_argument("unknown iteration '" + name + "' (choices: newton, fixed-point)");
+}
+JacobianSource parse_jacobian_source(const std::string& name) {
+  if (name == "analytic") return JacobianSource::analytic;
+  if (name == "dq") return JacobianSource::difference_quotient;
+  throw std::invalid_argument("unknown jacobian '" + name + "' (choices: analytic, dq)");
+}
+std::string ode_method_name(OdeMethod m) { return m == OdeMethod::bdf ? "bdf" : "adams"; }
+std::string nonlinear_iteration_name(NonlinearIteration n) {
+  return n == NonlinearIteration::newton ? "newton" : "fixed-point";
+}
+std::string jacobian_source_name(JacobianSource j) {
+  return j == JacobianSource::analytic ? "analytic" : "dq";
+}
+
+struct CvodeIntegrator::Handles {
+  // Declaration order is destruction order reversed: the CVODE memory goes
+  // first, the context last.
+  sundials::Context context;
+  std::unique_ptr<_generic_N_Vector, VectorDeleter> y;
+  std::unique_ptr<_generic_N_Vector, VectorDeleter> interpolant;  // interpolate()'s output
+  std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix;
+  std::unique_ptr<_generic_SUNLinearSolver, LinearSolverDeleter> linear_solver;
+  std::unique_ptr<_generic_SUNNonlinearSolver, NonlinearSolverDeleter> nonlinear_solver;
+  std::unique_ptr<void, CvodeMemoryDeleter> memory;
+
+  OdeSystem* system = nullptr;
+  double t = 0;
+  bool linear = false;               // a linear solver is attached (Newton)
+  std::exception_ptr callback_error;  // thrown inside a callback, rethrown after CVode
+  std::string last_message;          // CVODE's last error text
+
+  void check(int flag, const char* call) const {
+    if (flag < 0) {
+      throw std::invalid_argument(std::string(call) + " failed: " + flag_name(flag) +
+                                  (last_message.empty() ? "" : " (" + last_message + ")"));
+    }
+  }
+
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+    auto* h = static_cast<Handles*>(data);
+    try {
+      // A positive return is "recoverable": CVODE retries with a smaller step.
+      return h->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
+    } catch (...) {
+      h->callback_error = std::current_exception();
+      return -1;
+    }
+  }
+
+  static int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
+                      N_Vector, N_Vector) {
+    auto* h = static_cast<Handles*>(data);
+    try {
+      h->system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));  // column-major
+      return 0;
+    } catch (...) {
+      h->callback_error = std::current_exception();
+      return -1;
+    }
+  }
+
+  static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+    auto* h = static_cast<Handles*>(data);
+    try {
+      h->system->roots(t, N_VGetArrayPointer(y), g);
+      return 0;
+    } catch (...) {
+      h->callback_error = std::current_exception();
+      return -1;
+    }
+  }
+
+  static void error_text(int, const char*, const char* function, char* message, void* data) {
+    static_cast<Handles*>(data)->last_message = std::string(function) + ": " + message;
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, std::span<const double> y0,
+                                 const CvodeSettings& settings)
+    : handles_(std::make_unique<Handles>()) {
+  Handles& h = *handles_;
+  h.system = &system;
+  h.t = t0;
+  const sunindextype n = system.size();
+  if (static_cast<sunindextype>(y0.size()) != n) {
+    throw std::invalid_argument("initial state has " + std::to_string(y0.size()) +
+                                " entries, the system " + std::to_string(n));
+  }
+  h.y = owned<N_Vector, VectorDeleter>(N_VNew_Serial(n, h.context), "a state vector");
+  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h.y.get()));
+  h.interpolant = owned<N_Vector, VectorDeleter>(N_VNew_Serial(n, h.context), "a state vector");
+  // Fused vector kernels (one pass for a linear combination of several
+  // vectors): for a 10-state system CVODE's per-step vector work, not the
+  // right-hand side, is most of the cost.
+  h.check(N_VEnableFusedOps_Serial(h.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  h.memory = owned<void*, CvodeMemoryDeleter>(
+      CVodeCreate(settings.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, h.context),
+      "the CVODE memory");
+  void* mem = h.memory.get();
+  h.check(CVodeSetErrHandlerFn(mem, &Handles::error_text, &h), "CVodeSetErrHandlerFn");
+  h.check(CVodeInit(mem, &Handles::rhs, t0, h.y.get()), "CVodeInit");
+  h.check(CVodeSetUserData(mem, &h), "CVodeSetUserData");
+  if (!(settings.rtol > 0) || !(settings.atol > 0)) {
+    throw std::invalid_argument("rtol and atol must be positive");
+  }
+  h.check(CVodeSStolerances(mem, settings.rtol, settings.atol), "CVodeSStolerances");
+  h.check(CVodeSetMaxNumSteps(mem, settings.max_steps), "CVodeSetMaxNumSteps");
+  if (settings.max_step > 0) h.check(CVodeSetMaxStep(mem, settings.max_step), "CVodeSetMaxStep");
+
+  if (settings.iteration == NonlinearIteration::fixed_point) {
+    h.nonlinear_solver = owned<SUNNonlinearSolver, NonlinearSolverDeleter>(
+        SUNNonlinSol_FixedPoint(h.y.get(), 0, h.context), "a fixed-point solver");
+    h.check(CVodeSetNonlinearSolver(mem, h.nonlinear_solver.get()), "CVodeSetNonlinearSolver");
+  } else {
+    h.matrix = owned<SUNMatrix, MatrixDeleter>(SUNDenseMatrix(n, n, h.context), "a dense matrix");
+    h.linear_solver = owned<SUNLinearSolver, LinearSolverDeleter>(
+        SUNLinSol_Dense(h.y.get(), h.matrix.get(), h.context), "a dense linear solver");
+    h.check(CVodeSetLinearSolver(mem, h.linear_solver.get(), h.matrix.get()),
+            "CVodeSetLinearSolver");
+    h.linear = true;
+    if (settings.jacobian == JacobianSource::analytic) {
+      if (!system.has_jacobian()) {
+        throw std::invalid_argument("an analytic Jacobian was asked for, the system has none");
+      }
+      h.check(CVodeSetJacFn(mem, &Handles::jacobian), "CVodeSetJacFn");
+    }
+  }
+  if (system.root_count() > 0) {
+    h.check(CVodeRootInit(mem, system.root_count(), &Handles::roots), "CVodeRootInit");
+    if (system.root_directions()) {
+      std::vector<int> directions(system.root_directions(),
+                                  system.root_directions() + system.root_count());
+      h.check(CVodeSetRootDirection(mem, directions.data()), "CVodeSetRootDirection");
+    }
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
+CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
+
+void CvodeIntegrator::set_stop_time(double t_stop) {
+  handles_->check(CVodeSetStopTime(handles_->memory.get(), t_stop), "CVodeSetStopTime");
+}
+
+namespace {
+
+CvodeIntegrator::Step step_result(int flag, double t) {
+  using Kind = CvodeIntegrator::Step::Kind;
+  return {flag == CV_ROOT_RETURN ? Kind::root
+          : flag < 0             ? Kind::failure
+          : flag == CV_SUCCESS   ? Kind::stepped
+                                 : Kind::reached,
+          t, {}, {}};
+}
+
+}  // namespace
+
+CvodeIntegrator::Step CvodeIntegrator::advance(double tout) {
+  Step s = step(tout, CV_NORMAL);
+  if (s.kind == Step::Kind::stepped) s.kind = Step::Kind::reached;  // CV_SUCCESS: at tout
+  return s;
+}
+
+CvodeIntegrator::Step CvodeIntegrator::step(double tout) { return step(tout, CV_ONE_STEP); }
+
+CvodeIntegrator::Step CvodeIntegrator::step(double tout, int task) {
+  Handles& h = *handles_;
+  h.last_message.clear();
+  sunrealtype t = h.t;
+  const int flag = CVode(h.memory.get(), tout, h.y.get(), &t, task);
+  h.t = t;
+  if (h.callback_error) std::rethrow_exception(std::exchange(h.callback_error, nullptr));
+  Step step = step_result(flag, t);
+  if (flag == CV_ROOT_RETURN) {
+    step.kind = Step::Kind::root;
+    step.roots.resize(h.system->root_count());
+    h.check(CVodeGetRootInfo(h.memory.get(), step.roots.data()), "CVodeGetRootInfo");
+  } else if (flag < 0) {
+    step.failure = flag_name(flag) + (h.last_message.empty() ? "" : ": " + h.last_message);
+  }
+  return step;
+}
+
+void CvodeIntegrator::interpolate(double t, std::span<double> y) const {
+  Handles& h = *handles_;
+  h.check(CVodeGetDky(h.memory.get(), t, 0, h.interpolant.get()), "CVodeGetDky");
+  const double* v = N_VGetArrayPointer(h.interpolant.get());
+  std::copy(v, v + std::min<std::size_t>(y.size(), h.system->size()), y.begin());
+}
+
+std::span<const double> CvodeIntegrator::state() const {
+  return {N_VGetArrayPointer(handles_->y.get()),
+          static_cast<std::size_t>(handles_->system->size())};
+}
+
+double CvodeIntegrator::time() const { return handles_->t; }
+
+IntegratorStats CvodeIntegrator::stats() const {
+  void* mem = handles_->memory.get();
+  IntegratorStats s;
+  long v = 0;
+  CVodeGetNumSteps(mem, &s.steps);
+  CVodeGetNumRhsEvals(mem, &s.rhs_evaluations);
+  CVodeGetNumErrTestFails(mem, &s.error_test_failures);
+  CVodeGetNumNonlinSolvConvFails(mem, &s.nonlinear_failures);
+  if (handles_->system->root_count() > 0) CVodeGetNumGEvals(mem, &s.root_evaluations);
+  if (handles_->linear) {
+    CVodeGetNumJacEvals(mem, &s.jacobian_evaluations);
+    CVodeGetNumLinRhsEvals(mem, &v);
+    s.rhs_evaluations += v;
+  }
+  return s;
+}
+
+}  // namespace gaitlab

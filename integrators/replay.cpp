@@ -1,0 +1,76 @@
+#include "integrators/replay.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+
+#include "model/kinematics.hpp"
+
+namespace gaitlab {
+
+ReplayInput parse_replay_input(const std::string& name) {
+  if (name == "exact") return ReplayInput::exact;
+  if (name == "sampled") return ReplayInput::sampled;
+  throw std::invalid_argument("unknown replay input '" + name + "' (choices: exact, sampled)");
+}
+
+std::string replay_input_name(ReplayInput i) { return i == ReplayInput::exact ? "exact" : "sampled"; }
+
+ReplayDeviation deviation_from_plan(const FiveLinkModel& model, const PlannedMotion& plan,
+                                    const Trajectory& simulated) {
+  ReplayDeviation d;
+  for (const TrajectorySample& s : simulated) {
+    const KinematicSample p = plan.at(s.t);
+    const Landmarks xs = landmark_positions(model, s.q), xp = landmark_positions(model, p.q);
+    d.t.push_back(s.t);
+    d.angle.push_back(s.q - p.q);
+    d.hip.push_back(xs.hip - xp.hip);
+    d.swing_ankle.push_back(xs.swing_ankle - xp.swing_ankle);
+  }
+  return d;
+}
+
+ReplayResult replay(const FiveLinkModel& model, const PlannedMotion& plan,
+                    const ReplaySettings& settings) {
+  const PlanTorques exact(model, plan);
+  std::unique_ptr<SampledTorques> sampled;
+  if (settings.input == ReplayInput::sampled) {
+    sampled = std::make_unique<SampledTorques>(
+        sample_torques(exact, settings.sample_rate, settings.interpolation));
+  }
+  const TorqueInput& input = sampled ? static_cast<const TorqueInput&>(*sampled) : exact;
+
+  SimulationSettings sim;
+  sim.cvode = settings.cvode;
+  sim.events = settings.events;
+  sim.output_times = equally_spaced(0.0, plan.duration(), settings.output_points);
+  sim.planned_touchdown = true;
+  const KinematicSample start = plan.at(0.0);
+
+  ReplayResult r;
+  r.simulation = simulate(model, input, start.q, start.qd, sim);
+  r.deviation = deviation_from_plan(model, plan, r.simulation.trajectory);
+
+  const ReplayDeviation& d = r.deviation;
+  std::vector<double> worst(d.t.size());
+  for (std::size_t i = 0; i < d.t.size(); ++i) worst[i] = d.angle[i].cwiseAbs().maxCoeff();
+  if (!worst.empty()) {
+    r.max_angle_deviation = *std::max_element(worst.begin(), worst.end());
+    r.final_angle_deviation = worst.back();
+  }
+  for (std::size_t k = 0; k < kDeviationThresholdsDeg.size(); ++k) {
+    const double limit = kDeviationThresholdsDeg[k] * std::numbers::pi / 180;
+    for (std::size_t i = 1; i < worst.size(); ++i) {
+      if (worst[i] > limit) {
+        // Linear between the samples on either side of the crossing.
+        const double w = (limit - worst[i - 1]) / (worst[i] - worst[i - 1]);
+        r.first_exceeds[k] = d.t[i - 1] + std::clamp(w, 0.0, 1.0) * (d.t[i] - d.t[i - 1]);
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace gaitlab

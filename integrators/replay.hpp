@@ -1,0 +1,61 @@
+// Open-loop replay of a planned motion: the plan's torques (exact, or sampled
+// like a measurement) drive the model from the plan's initial state, and the
+// simulated motion is compared with the plan: the direct-dynamics approach's
+// drift made visible.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "integrators/simulation.hpp"
+#include "integrators/torque_input.hpp"
+#include "trajectory/planned_motion.hpp"
+
+namespace gaitlab {
+
+enum class ReplayInput {
+  exact,    // inverse dynamics of the plan at every right-hand side evaluation
+  sampled,  // the plan's torques sampled at sample_rate, then interpolated
+};
+ReplayInput parse_replay_input(const std::string& name);  // "exact", "sampled"
+std::string replay_input_name(ReplayInput i);
+
+struct ReplaySettings {
+  ReplayInput input = ReplayInput::exact;
+  double sample_rate = 100;  // Hz, for sampled input
+  Interpolation interpolation = Interpolation::cubic;
+  int output_points = 201;   // equally spaced over [0, tf]
+  CvodeSettings cvode;
+  EventSettings events;      // stop_on gets touchdown's end regardless
+};
+
+// The simulation minus the plan at each output sample.
+struct ReplayDeviation {
+  std::vector<double> t;
+  std::vector<Vector5> angle;        // rad, q order
+  std::vector<Vector2> hip;          // m
+  std::vector<Vector2> swing_ankle;  // m
+};
+
+inline constexpr std::array<double, 3> kDeviationThresholdsDeg{1.0, 5.0, 10.0};
+
+struct ReplayResult {
+  SimulationResult simulation;
+  ReplayDeviation deviation;
+  // When the largest joint-angle deviation first exceeds 1, 5, 10 deg
+  // (interpolated between samples); empty if it never does.
+  std::array<std::optional<double>, 3> first_exceeds;
+  double max_angle_deviation = 0;    // rad, over joints and samples
+  double final_angle_deviation = 0;  // rad, at the last sample reached
+};
+
+// Replays `plan` on `model` (the model the torques are computed on and the
+// one simulated; issue 6 separates them for modeling-error studies).
+ReplayResult replay(const FiveLinkModel& model, const PlannedMotion& plan,
+                    const ReplaySettings& settings);
+
+// The deviation of a simulated trajectory from a plan (exposed for tests).
+ReplayDeviation deviation_from_plan(const FiveLinkModel& model, const PlannedMotion& plan,
+                                    const Trajectory& simulated);
+
+}  // namespace gaitlab

@@ -1,0 +1,60 @@
+// A direct-dynamics run: the model driven by a torque input from an initial
+// state, sampled at output times, with every event on the way. A CVODE
+// failure (the model collapsing, too much work) ends the run with its reason;
+// it is a result, never an exception.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "integrators/cvode_integrator.hpp"
+#include "integrators/walker_ode.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace gaitlab {
+
+struct SimulationSettings {
+  CvodeSettings cvode;
+  EventSettings events;
+  // Increasing; the first is the start time. The last is where the run
+  // ends unless an event stops it first.
+  std::vector<double> output_times;
+  // When set, reaching the last output time records a touchdown event there
+  // (a plan's planned touchdown).
+  bool planned_touchdown = false;
+};
+
+struct Event {
+  EventKind kind;
+  double t;
+  Vector5 q;
+  Vector5 qd;
+};
+
+enum class SimulationStatus {
+  completed,           // reached the last output time
+  stopped_by_event,    // an event in stop_on ended it
+  integrator_failure,  // CVODE gave up; `message` says why
+};
+std::string simulation_status_name(SimulationStatus s);
+
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::completed;
+  std::string message;
+  // One sample per output time reached, plus the stopping event's state when
+  // one ended the run. Torques are the applied ones, accelerations computed.
+  Trajectory trajectory;
+  std::vector<Event> events;
+  IntegratorStats stats;
+  double seconds = 0;  // wall time
+};
+
+// Throws std::invalid_argument for output times that are empty or do not
+// increase, or that leave the input's time range.
+SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, const Vector5& q0,
+                          const Vector5& qd0, const SimulationSettings& settings);
+
+// n equally spaced times from t0 to t1 inclusive (the last exactly t1).
+std::vector<double> equally_spaced(double t0, double t1, int n);
+
+}  // namespace gaitlab

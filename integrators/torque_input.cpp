@@ -1,0 +1,108 @@
+#include "integrators/torque_input.hpp"
+
+#include <algorithm>
+#include <boost/math/interpolators/cardinal_cubic_b_spline.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "model/dynamics.hpp"
+
+namespace gaitlab {
+
+PlanTorques::PlanTorques(FiveLinkModel model, PlannedMotion plan)
+    : model_(std::move(model)), plan_(std::move(plan)) {}
+
+Vector5 PlanTorques::torque(double t) const {
+  const KinematicSample s = plan_.at(std::clamp(t, 0.0, plan_.duration()));
+  return inverse_dynamics(model_, s.q, s.qd, s.qdd);
+}
+
+Interpolation parse_interpolation(const std::string& name) {
+  if (name == "zoh") return Interpolation::zero_order_hold;
+  if (name == "linear") return Interpolation::linear;
+  if (name == "cubic") return Interpolation::cubic;
+  throw std::invalid_argument("unknown interpolation '" + name + "' (choices: zoh, linear, cubic)");
+}
+
+std::string interpolation_name(Interpolation i) {
+  switch (i) {
+    case Interpolation::zero_order_hold: return "zoh";
+    case Interpolation::linear: return "linear";
+    case Interpolation::cubic: return "cubic";
+  }
+  return "?";
+}
+
+struct SampledTorques::Splines {
+  std::vector<boost::math::interpolators::cardinal_cubic_b_spline<double>> joint;
+};
+
+SampledTorques::SampledTorques(std::vector<double> times, std::vector<Vector5> torques,
+                               Interpolation interpolation)
+    : times_(std::move(times)), torques_(std::move(torques)), interpolation_(interpolation) {
+  if (times_.size() < 2) throw std::invalid_argument("a torque table needs at least 2 samples");
+  if (times_.size() != torques_.size()) {
+    throw std::invalid_argument("a torque table needs one torque per time");
+  }
+  for (std::size_t i = 1; i < times_.size(); ++i) {
+    if (!(times_[i] > times_[i - 1])) {
+      throw std::invalid_argument("torque table times must increase (sample " + std::to_string(i) +
+                                  ")");
+    }
+  }
+  if (interpolation_ == Interpolation::cubic) {
+    const double h = (times_.back() - times_.front()) / (times_.size() - 1);
+    for (std::size_t i = 1; i < times_.size(); ++i) {
+      // Uniform to roundoff of the times themselves.
+      if (std::abs(times_[i] - times_[i - 1] - h) > 1e-9 * h) {
+        throw std::invalid_argument(
+            "cubic interpolation needs uniformly spaced times; use linear, or resample the table");
+      }
+    }
+    splines_ = std::make_unique<Splines>();
+    std::vector<double> column(times_.size());
+    for (Eigen::Index j = 0; j < 5; ++j) {
+      for (std::size_t i = 0; i < times_.size(); ++i) column[i] = torques_[i](j);
+      // End derivatives left to Boost's estimate from the data.
+      splines_->joint.emplace_back(column.data(), column.size(), times_.front(), h);
+    }
+  }
+}
+
+SampledTorques::~SampledTorques() = default;
+SampledTorques::SampledTorques(SampledTorques&&) noexcept = default;
+
+Vector5 SampledTorques::torque(double t) const {
+  t = std::clamp(t, times_.front(), times_.back());
+  if (interpolation_ == Interpolation::cubic) {
+    Vector5 T;
+    for (Eigen::Index j = 0; j < 5; ++j) T(j) = splines_->joint[j](t);
+    return T;
+  }
+  // The interval [t_k, t_k+1) holding t.
+  const auto upper = std::upper_bound(times_.begin(), times_.end(), t);
+  const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - times_.begin() - 1, 0),
+                                              times_.size() - 2);
+  if (interpolation_ == Interpolation::zero_order_hold) {
+    return t >= times_.back() ? torques_.back() : torques_[k];
+  }
+  const double w = (t - times_[k]) / (times_[k + 1] - times_[k]);
+  return (1 - w) * torques_[k] + w * torques_[k + 1];
+}
+
+SampledTorques sample_torques(const TorqueInput& source, double rate, Interpolation interpolation) {
+  if (!(rate > 0) || !std::isfinite(rate)) throw std::invalid_argument("sample rate must be positive");
+  const double t0 = source.start_time(), t1 = source.end_time();
+  const long intervals = static_cast<long>(std::floor((t1 - t0) * rate + 1e-9));
+  std::vector<double> times;
+  std::vector<Vector5> torques;
+  for (long i = 0; i <= intervals; ++i) times.push_back(t0 + i / rate);
+  // A span that is not a whole number of periods keeps its end as a last,
+  // shorter sample, so the table covers the source (not for cubic, which
+  // needs uniform times: there the table ends at the last whole period).
+  if (t1 - times.back() > 1e-9 / rate && interpolation != Interpolation::cubic) times.push_back(t1);
+  for (double t : times) torques.push_back(source.torque(t));
+  return SampledTorques(std::move(times), std::move(torques), interpolation);
+}
+
+}  // namespace gaitlab

@@ -1,0 +1,75 @@
+// The joint torques that drive a direct-dynamics simulation, behind one
+// interface: a plan's exact inverse-dynamics torques at any time, or a
+// sampled table (a measured torque history, a torque file) interpolated
+// between its samples.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/five_link_model.hpp"
+#include "trajectory/planned_motion.hpp"
+
+namespace gaitlab {
+
+class TorqueInput {
+ public:
+  virtual ~TorqueInput() = default;
+  // T (T1, T2, T3, T4, T6), N m, at time t within [start_time(), end_time()].
+  virtual Vector5 torque(double t) const = 0;
+  virtual double start_time() const = 0;
+  virtual double end_time() const = 0;
+};
+
+// The inverse dynamics of a planned motion, evaluated exactly at every t.
+class PlanTorques final : public TorqueInput {
+ public:
+  PlanTorques(FiveLinkModel model, PlannedMotion plan);
+  Vector5 torque(double t) const override;
+  double start_time() const override { return 0.0; }
+  double end_time() const override { return plan_.duration(); }
+
+ private:
+  FiveLinkModel model_;
+  PlannedMotion plan_;
+};
+
+enum class Interpolation {
+  zero_order_hold,  // the last sample's value until the next (a DAC)
+  linear,
+  cubic,            // cubic B-spline through the samples; uniform times only
+};
+Interpolation parse_interpolation(const std::string& name);  // "zoh", "linear", "cubic"
+std::string interpolation_name(Interpolation i);
+
+// A torque table: times strictly increasing, one T per time.
+class SampledTorques final : public TorqueInput {
+ public:
+  // Throws std::invalid_argument for fewer than 2 samples, sizes that differ,
+  // times that do not increase, or cubic interpolation on non-uniform times.
+  SampledTorques(std::vector<double> times, std::vector<Vector5> torques,
+                 Interpolation interpolation);
+  ~SampledTorques() override;
+  SampledTorques(SampledTorques&&) noexcept;
+
+  Vector5 torque(double t) const override;
+  double start_time() const override { return times_.front(); }
+  double end_time() const override { return times_.back(); }
+  const std::vector<double>& times() const { return times_; }
+
+ private:
+  std::vector<double> times_;
+  std::vector<Vector5> torques_;
+  Interpolation interpolation_;
+  struct Splines;
+  std::unique_ptr<Splines> splines_;  // one per joint, for cubic
+};
+
+// `source` sampled at t0 + i / fs (a measurement's clock) over its span. When
+// the span is not a whole number of periods, zoh and linear tables add the
+// end time as a last sample; cubic tables, which need uniform times, end at
+// the last whole period and hold their last value after it.
+SampledTorques sample_torques(const TorqueInput& source, double rate, Interpolation interpolation);
+
+}  // namespace gaitlab

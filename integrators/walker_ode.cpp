@@ -1,0 +1,98 @@
+#include "integrators/walker_ode.hpp"
+
+#include <Eigen/Cholesky>
+#include <numbers>
+#include <stdexcept>
+
+#include "model/dynamics.hpp"
+#include "model/link_trig.hpp"
+
+namespace gaitlab {
+namespace {
+
+struct NamedEvent {
+  EventKind kind;
+  const char* name;
+};
+constexpr NamedEvent kEvents[] = {{EventKind::ankle_scuff, "ankle_scuff"},
+                                  {EventKind::toe_scuff, "toe_scuff"},
+                                  {EventKind::stance_knee_hyperextension, "stance_knee_hyperextension"},
+                                  {EventKind::swing_knee_hyperextension, "swing_knee_hyperextension"},
+                                  {EventKind::trunk_tilt, "trunk_tilt"},
+                                  {EventKind::fall, "fall"},
+                                  {EventKind::touchdown, "touchdown"}};
+
+Vector5 angles(const double* y) { return Eigen::Map<const Vector5>(y); }
+Vector5 rates(const double* y) { return Eigen::Map<const Vector5>(y + 5); }
+
+}  // namespace
+
+std::string event_name(EventKind kind) {
+  for (const NamedEvent& e : kEvents) {
+    if (e.kind == kind) return e.name;
+  }
+  return "?";
+}
+
+EventKind parse_event_kind(const std::string& name) {
+  std::string known;
+  for (const NamedEvent& e : kEvents) {
+    if (name == e.name) return e.kind;
+    known += (known.empty() ? "" : ", ") + std::string(e.name);
+  }
+  throw std::invalid_argument("unknown event '" + name + "' (events: " + known + ")");
+}
+
+WalkerOde::WalkerOde(const FiveLinkModel& model, const TorqueInput& input,
+                     const EventSettings& events)
+    : model_(model), input_(input), events_(events) {
+  // Every root function falls through zero when its violation begins.
+  root_kinds_ = {EventKind::ankle_scuff};
+  if (events_.toe) root_kinds_.push_back(EventKind::toe_scuff);
+  root_kinds_.insert(root_kinds_.end(),
+                     {EventKind::stance_knee_hyperextension, EventKind::swing_knee_hyperextension,
+                      EventKind::trunk_tilt, EventKind::trunk_tilt, EventKind::fall});
+  directions_.assign(root_kinds_.size(), -1);
+}
+
+bool WalkerOde::rhs(double t, const double* y, double* ydot) {
+  const Vector5 qd = rates(y);
+  const Vector5 qdd = forward_dynamics(model_, angles(y), qd, input_.torque(t));
+  Eigen::Map<Vector5> velocity(ydot), acceleration(ydot + 5);
+  velocity = qd;
+  acceleration = qdd;
+  return qdd.allFinite();
+}
+
+void WalkerOde::jacobian(double t, const double* y, double* column_major) {
+  const Vector5 q = angles(y), qd = rates(y);
+  const Vector5 qdd = forward_dynamics(model_, q, qd, input_.torque(t));
+  const InverseDynamicsDerivatives d = inverse_dynamics_derivatives(model_, q, qd, qdd);
+  // Q(q, qd, qdd(q, qd)) = Q(T) is constant in y, so M dqdd/dy = -dQ/dy.
+  const Eigen::LLT<Matrix5> M(d.d_accelerations);
+  Eigen::Map<Eigen::Matrix<double, 10, 10>> J(column_major);
+  J.setZero();
+  J.block<5, 5>(0, 5).setIdentity();
+  J.block<5, 5>(5, 0) = -M.solve(d.d_angles);
+  J.block<5, 5>(5, 5) = -M.solve(d.d_rates);
+}
+
+void WalkerOde::roots(double, const double* y, double* g) {
+  const Vector5 q = angles(y);
+  // Heights straight from the chain (spec: H = K1 + L2 u(th2), A2 = K2 - L4 u(th4)).
+  const ModelParameters& p = model_.parameters();
+  const LinkTrig t = link_trig(q);
+  const double hip = p.L1 * t.sin_q(kLink1) + p.L2 * t.sin_q(kLink2);
+  const double ankle = hip - p.L3 * t.sin_q(kLink3) - p.L4 * t.sin_q(kLink4);
+  constexpr double upright = std::numbers::pi / 2;
+  int i = 0;
+  g[i++] = ankle + events_.scuff_depth;
+  if (events_.toe) g[i++] = ankle - p.L5 * t.cos_q(kLink4) + events_.scuff_depth;
+  g[i++] = q(kLink2) - q(kLink1) + events_.hyperextension;
+  g[i++] = q(kLink3) - q(kLink4) + events_.hyperextension;
+  g[i++] = upright + events_.trunk_tilt - q(kLink6);  // tilting back
+  g[i++] = q(kLink6) - (upright - events_.trunk_tilt);  // tilting forward
+  g[i++] = hip - events_.fall_height;
+}
+
+}  // namespace gaitlab

@@ -1,0 +1,66 @@
+// The five-link model's forward dynamics as an ODE for CVODE, y = (q, qd),
+// driven by a torque input, with root functions for every constraint
+// violation a replay should report (foot scuff, knee hyperextension, trunk
+// tilt, fall).
+#pragma once
+
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "integrators/ode_system.hpp"
+#include "integrators/torque_input.hpp"
+#include "model/five_link_model.hpp"
+
+namespace gaitlab {
+
+enum class EventKind {
+  ankle_scuff,                 // swing ankle below the ground (Y1 < -scuff_depth)
+  toe_scuff,                   // swing toe below the ground (with toe checks on)
+  stance_knee_hyperextension,  // th2 < th1 - hyperextension
+  swing_knee_hyperextension,   // th3 < th4 - hyperextension
+  trunk_tilt,                  // |th6 - 90 deg| > trunk_tilt
+  fall,                        // hip height < fall_height
+  touchdown,                   // the planned touchdown time reached (end of the run)
+};
+std::string event_name(EventKind kind);
+EventKind parse_event_kind(const std::string& name);
+
+struct EventSettings {
+  // Thresholds beyond the constraint itself, so that a plan that touches a
+  // constraint (an active one) does not fire on roundoff; docs/direct.md.
+  double scuff_depth = 1e-3;                                   // m
+  bool toe = false;                                            // check the swing toe too
+  double hyperextension = 1.0 * std::numbers::pi / 180;  // rad
+  double trunk_tilt = 10.0 * std::numbers::pi / 180;     // rad
+  double fall_height = 0.5;                                    // m, hip height
+  // Events that end the run; the others are recorded and the run continues.
+  std::vector<EventKind> stop_on{EventKind::fall};
+};
+
+// The walker's ODE. y = (q, qd) in q order; 10 states.
+class WalkerOde final : public OdeSystem {
+ public:
+  WalkerOde(const FiveLinkModel& model, const TorqueInput& input, const EventSettings& events);
+
+  int size() const override { return 10; }
+  bool rhs(double t, const double* y, double* ydot) override;
+  bool has_jacobian() const override { return true; }
+  // dqdd/dq = -M^-1 dQ/dq and dqdd/dqd = -M^-1 dQ/dqd at the current qdd, from
+  // the inverse dynamics' derivatives (T does not depend on y).
+  void jacobian(double t, const double* y, double* column_major) override;
+  int root_count() const override { return static_cast<int>(root_kinds_.size()); }
+  void roots(double t, const double* y, double* g) override;
+  const int* root_directions() const override { return directions_.data(); }
+
+  EventKind root_kind(int i) const { return root_kinds_[i]; }
+
+ private:
+  const FiveLinkModel& model_;
+  const TorqueInput& input_;
+  EventSettings events_;
+  std::vector<EventKind> root_kinds_;  // trunk tilt has two roots (forward and back)
+  std::vector<int> directions_;
+};
+
+}  // namespace gaitlab

@@ -1,0 +1,97 @@
+// gaitlab simulate: the model driven by a torque file (direct dynamics).
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/first_step_options.hpp"
+#include "cli/integrator_options.hpp"
+#include "integrators/simulation.hpp"
+#include "io/simulation_files.hpp"
+#include "io/trajectory_csv.hpp"
+#include "version.hpp"
+
+namespace gaitlab::cli {
+namespace {
+
+po::options_description options() {
+  po::options_description o("gaitlab simulate: direct dynamics driven by a torque file");
+  o.add_options()
+      ("torques", po::value<std::string>()->required()->value_name("T.csv"),
+       "torque history: columns t, T1, T2, T3, T4, T6 by name (any trajectory file)")
+      ("initial", po::value<std::string>()->default_value("first-row"),
+       "initial state: first-row (the file's th*, thd* at its first time) or rest (upright, at rest)")
+      ("interp", po::value<std::string>()->default_value("linear"),
+       "torques between samples: zoh, linear, cubic (uniform times)")
+      ("rate", number_with_default(0), "Hz, output rate (0: the input's time points)")
+      ("out", po::value<std::string>()->required()->value_name("OUT.csv"),
+       "simulated trajectory (schema: T = applied torques, thdd = computed), then X1, X2, Y1, Ytoe")
+      ("events", po::value<std::string>()->value_name("EVENTS.csv"),
+       "events file (default: OUT with _events.csv)");
+  o.add(integrator_options()).add(event_options()).add(model_options());
+  return o;
+}
+
+std::filesystem::path events_path(const po::variables_map& vm, const std::filesystem::path& out) {
+  if (vm.count("events")) return vm["events"].as<std::string>();
+  std::filesystem::path p = out;
+  p.replace_extension();
+  p += "_events.csv";
+  return p;
+}
+
+int run(const po::variables_map& vm, const Context& context) {
+  const FiveLinkModel model = model_from(vm, context);
+  const std::filesystem::path in = vm["torques"].as<std::string>();
+  const std::filesystem::path out = vm["out"].as<std::string>();
+  const std::string initial = vm["initial"].as<std::string>();
+  if (initial != "first-row" && initial != "rest") {
+    throw std::invalid_argument("--initial: '" + initial + "' is neither first-row nor rest");
+  }
+  TorqueTable table = read_torque_csv(in);
+  Vector5 q0 = Vector5::Constant(std::numbers::pi / 2), qd0 = Vector5::Zero();
+  if (initial == "first-row") {
+    const Trajectory file = read_trajectory_csv(in);
+    q0 = file.front().q;
+    qd0 = file.front().qd;
+  }
+  const double rate = vm["rate"].as<double>();
+  if (!(rate >= 0)) throw std::invalid_argument("--rate must not be negative");
+  SimulationSettings settings;
+  settings.cvode = cvode_settings_from(vm);
+  settings.events = event_settings_from(vm);
+  settings.output_times = table.t;
+  if (rate > 0) {
+    const int points = static_cast<int>(std::floor((table.t.back() - table.t.front()) * rate + 1e-9)) + 1;
+    settings.output_times.clear();
+    for (int i = 0; i < points; ++i) settings.output_times.push_back(table.t.front() + i / rate);
+    if (table.t.back() - settings.output_times.back() > 1e-9 / rate) {
+      settings.output_times.push_back(table.t.back());
+    }
+  }
+  const SampledTorques input(std::move(table.t), std::move(table.torque),
+                             parse_interpolation(vm["interp"].as<std::string>()));
+
+  const SimulationResult result = simulate(model, input, q0, qd0, settings);
+  GaitColumns gait = gait_columns(model, result.trajectory);
+  write_trajectory_csv(out, result.trajectory,
+                       {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)}, {"Ytoe", std::move(gait.toe_height)}});
+  const std::filesystem::path events = events_path(vm, out);
+  write_events_csv(events, result.events);
+
+  std::printf("simulate: %s, %zu samples to t = %.4g s, %zu events, %ld steps, %.3g ms\n",
+              simulation_status_name(result.status).c_str(), result.trajectory.size(),
+              result.trajectory.back().t, result.events.size(), result.stats.steps,
+              result.seconds * 1e3);
+  if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
+  for (const Event& e : result.events) std::printf("  event %s at t = %.4f s\n", event_name(e.kind).c_str(), e.t);
+  std::printf("  wrote %s and %s\n", out.c_str(), events.c_str());
+  return kExitOk;  // a diverging run is a result, reported above and in the files
+}
+
+}  // namespace
+
+Command simulate_command() {
+  return {"simulate", "direct dynamics: the model driven by a torque file (CVODE)", options, run};
+}
+
+}  // namespace gaitlab::cli

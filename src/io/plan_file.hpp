@@ -1,0 +1,27 @@
+// A planned motion as JSON, exactly: each coordinate's boundary states and
+// Fourier coefficients and the duration, so that a replay evaluates the very
+// trajectory the optimizer found (summary.json's "plan", with its "model").
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "io/json_file.hpp"
+#include "model/parameters.hpp"
+#include "trajectory/planned_motion.hpp"
+
+namespace gaitlab {
+
+Json plan_json(const PlannedMotion& plan);
+
+struct PlanFile {
+  ModelParameters model;
+  PlannedMotion plan;
+};
+
+// Reads DIR/summary.json (or the file itself if `path` is a file) as written
+// by `gaitlab optimize`. Throws std::runtime_error naming the file and the
+// missing or malformed key.
+PlanFile read_plan_file(const std::filesystem::path& path);
+
+}  // namespace gaitlab

@@ -1,0 +1,119 @@
+#include "io/simulation_files.hpp"
+
+#include <numbers>
+
+#include "io/atomic_file.hpp"
+#include "io/numeric_csv.hpp"
+
+namespace gaitlab {
+namespace {
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+Json event_json(const Event& e) {
+  return {{"event", event_name(e.kind)},
+          {"t", e.t},
+          {"q", std::vector<double>(e.q.begin(), e.q.end())},
+          {"qd", std::vector<double>(e.qd.begin(), e.qd.end())}};
+}
+
+}  // namespace
+
+void write_events_csv(const std::filesystem::path& path, const std::vector<Event>& events) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "event,t";
+    for (const char* prefix : {"th", "thd"}) {
+      for (int n : kLinkNumber) out << ',' << prefix << n;
+    }
+    out << '\n';
+    for (const Event& e : events) {
+      out << event_name(e.kind) << ',' << format_double(e.t);
+      for (double v : e.q) out << ',' << format_double(v);
+      for (double v : e.qd) out << ',' << format_double(v);
+      out << '\n';
+    }
+  });
+}
+
+void write_deviation_csv(const std::filesystem::path& path, const ReplayDeviation& d) {
+  NumericTable table;
+  table.columns = {"t"};
+  for (int n : kLinkNumber) table.columns.push_back("dth" + std::to_string(n));
+  table.columns.insert(table.columns.end(),
+                       {"hip_dx", "hip_dy", "ankle_dx", "ankle_dy", "max_dth"});
+  for (std::size_t i = 0; i < d.t.size(); ++i) {
+    std::vector<double> row{d.t[i]};
+    for (double v : d.angle[i]) row.push_back(v * kDeg);
+    row.insert(row.end(), {d.hip[i].x(), d.hip[i].y(), d.swing_ankle[i].x(),
+                           d.swing_ankle[i].y(), d.angle[i].cwiseAbs().maxCoeff() * kDeg});
+    table.rows.push_back(std::move(row));
+  }
+  write_numeric_csv(path, table);
+}
+
+Json cvode_settings_json(const CvodeSettings& s) {
+  return {{"method", ode_method_name(s.method)},
+          {"iteration", nonlinear_iteration_name(s.iteration)},
+          {"jacobian", jacobian_source_name(s.jacobian)},
+          {"rtol", s.rtol},
+          {"atol", s.atol},
+          {"max_steps", s.max_steps},
+          {"max_step", s.max_step}};
+}
+
+Json event_settings_json(const EventSettings& s) {
+  Json stop = Json::array();
+  for (EventKind k : s.stop_on) stop.push_back(event_name(k));
+  return {{"scuff_depth", s.scuff_depth},       {"toe", s.toe},
+          {"hyperextension_deg", s.hyperextension * kDeg}, {"trunk_tilt_deg", s.trunk_tilt * kDeg},
+          {"fall_height", s.fall_height},       {"stop_on", stop}};
+}
+
+Json simulation_json(const SimulationResult& r) {
+  Json events = Json::array();
+  for (const Event& e : r.events) events.push_back(event_json(e));
+  return {{"status", simulation_status_name(r.status)},
+          {"message", r.message},
+          {"end_time", r.trajectory.empty() ? 0.0 : r.trajectory.back().t},
+          {"wall_time_s", r.seconds},
+          {"stats",
+           {{"steps", r.stats.steps},
+            {"rhs_evaluations", r.stats.rhs_evaluations},
+            {"jacobian_evaluations", r.stats.jacobian_evaluations},
+            {"error_test_failures", r.stats.error_test_failures},
+            {"nonlinear_failures", r.stats.nonlinear_failures},
+            {"root_evaluations", r.stats.root_evaluations}}},
+          {"events", events}};
+}
+
+Json replay_json(const ReplayResult& r, const ReplaySettings& s) {
+  Json exceeds = Json::object();
+  for (std::size_t k = 0; k < kDeviationThresholdsDeg.size(); ++k) {
+    exceeds[format_double(kDeviationThresholdsDeg[k]) + "_deg"] =
+        r.first_exceeds[k] ? Json(*r.first_exceeds[k]) : Json(nullptr);
+  }
+  const ReplayDeviation& d = r.deviation;
+  Json final_deviation = Json::object();
+  if (!d.t.empty()) {
+    const Vector5 degrees = d.angle.back() * kDeg;
+    final_deviation = {{"t", d.t.back()},
+                       {"angle_deg", std::vector<double>(degrees.begin(), degrees.end())},
+                       {"hip_m", {d.hip.back().x(), d.hip.back().y()}},
+                       {"swing_ankle_m", {d.swing_ankle.back().x(), d.swing_ankle.back().y()}}};
+  }
+  return {{"input",
+           {{"kind", replay_input_name(s.input)},
+            {"sample_rate", s.sample_rate},
+            {"interpolation", interpolation_name(s.interpolation)}}},
+          {"output_points", s.output_points},
+          {"integrator", cvode_settings_json(s.cvode)},
+          {"events_settings", event_settings_json(s.events)},
+          {"simulation", simulation_json(r.simulation)},
+          {"deviation",
+           {{"first_exceeds_s", exceeds},
+            {"max_angle_deg", r.max_angle_deviation * kDeg},
+            {"final_angle_deg", r.final_angle_deviation * kDeg},
+            {"final", final_deviation}}}};
+}
+
+}  // namespace gaitlab

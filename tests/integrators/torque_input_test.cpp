@@ -1,0 +1,79 @@
+#include "integrators/torque_input.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/compare.hpp"
+
+namespace gaitlab {
+namespace {
+
+// T_j(t) = sin(2 pi t + j), sampled at 100 Hz on [0, 1].
+SampledTorques table(Interpolation interpolation, double rate = 100) {
+  std::vector<double> t;
+  std::vector<Vector5> T;
+  for (int i = 0; i <= static_cast<int>(rate); ++i) {
+    t.push_back(i / rate);
+    Vector5 v;
+    for (int j = 0; j < 5; ++j) v(j) = std::sin(2 * std::numbers::pi * t.back() + j);
+    T.push_back(v);
+  }
+  return SampledTorques(t, T, interpolation);
+}
+
+double worst_error(const SampledTorques& s, double from, double to) {
+  double worst = 0;
+  for (double t = from; t <= to; t += 0.00037) {
+    for (int j = 0; j < 5; ++j) worst = std::max(worst, std::abs(s.torque(t)(j) - std::sin(2 * std::numbers::pi * t + j)));
+  }
+  return worst;
+}
+
+TEST(TorqueInput, SamplesAreReproducedByEveryInterpolation) {
+  for (Interpolation i : {Interpolation::zero_order_hold, Interpolation::linear, Interpolation::cubic}) {
+    const SampledTorques s = table(i);
+    EXPECT_NEAR(s.torque(0.37)(2), std::sin(2 * std::numbers::pi * 0.37 + 2), 1e-12) << interpolation_name(i);
+  }
+}
+
+TEST(TorqueInput, InterpolationErrorsHaveTheirOrders) {
+  // h = 10 ms, T'' up to (2 pi)^2: linear interpolation errs by at most
+  // h^2/8 max|T''| = 4.9e-4; zero-order hold by h max|T'| = 0.063; the cubic
+  // spline by O(h^4) ~ 5/384 h^4 (2 pi)^4 = 2e-7 inside (looser near the ends,
+  // where Boost estimates the end derivatives).
+  const double h = 0.01, w = 2 * std::numbers::pi;
+  EXPECT_LE(worst_error(table(Interpolation::linear), 0, 1), h * h / 8 * w * w);
+  EXPECT_GT(worst_error(table(Interpolation::linear), 0, 1), 1e-4);
+  EXPECT_LT(worst_error(table(Interpolation::zero_order_hold), 0, 1), 0.063);
+  EXPECT_LT(worst_error(table(Interpolation::cubic), 0.1, 0.9), 1e-6);
+}
+
+TEST(TorqueInput, ZeroOrderHoldKeepsTheLastSample) {
+  const SampledTorques s = table(Interpolation::zero_order_hold);
+  EXPECT_EQ(s.torque(0.0149)(0), s.torque(0.01)(0));
+  EXPECT_NE(s.torque(0.0149)(0), s.torque(0.02)(0));
+}
+
+TEST(TorqueInput, SamplingAPlanHitsTheClockAndKeepsTheEnd) {
+  const SampledTorques source = table(Interpolation::linear);
+  const SampledTorques resampled = sample_torques(source, 30.0, Interpolation::linear);
+  EXPECT_EQ(resampled.times().size(), 31u);  // 0, 1/30, ..., 30/30 = 1: whole periods
+  const SampledTorques odd = sample_torques(source, 7.5, Interpolation::linear);
+  EXPECT_EQ(odd.times().back(), 1.0);  // 0, 1/7.5, ..., 7/7.5, then the end
+  EXPECT_EQ(odd.times().size(), 9u);
+}
+
+TEST(TorqueInput, RefusesBadTables) {
+  EXPECT_THROW(SampledTorques({0.0}, {Vector5::Zero()}, Interpolation::linear), std::invalid_argument);
+  EXPECT_THROW(SampledTorques({0.0, 0.0}, {Vector5::Zero(), Vector5::Zero()}, Interpolation::linear),
+               std::invalid_argument);
+  EXPECT_THROW(SampledTorques({0.0, 0.1, 0.3}, {Vector5::Zero(), Vector5::Zero(), Vector5::Zero()},
+                              Interpolation::cubic),
+               std::invalid_argument);
+  EXPECT_THROW(parse_interpolation("quadratic"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitlab
