@@ -46,12 +46,20 @@ int run(const po::variables_map& vm, const Context& context) {
   if (initial != "first-row" && initial != "rest") {
     throw std::invalid_argument("--initial: '" + initial + "' is neither first-row nor rest");
   }
-  TorqueTable table = read_torque_csv(in);
+  // Upright rest needs only the torque columns; the first row's state needs
+  // the whole schema.
+  TorqueTable table;
   Vector5 q0 = Vector5::Constant(std::numbers::pi / 2), qd0 = Vector5::Zero();
   if (initial == "first-row") {
     const Trajectory file = read_trajectory_csv(in);
     q0 = file.front().q;
     qd0 = file.front().qd;
+    for (const TrajectorySample& s : file) {
+      table.t.push_back(s.t);
+      table.torque.push_back(s.torque);
+    }
+  } else {
+    table = read_torque_csv(in);
   }
   const double rate = vm["rate"].as<double>();
   if (!(rate >= 0)) throw std::invalid_argument("--rate must not be negative");
