@@ -78,6 +78,13 @@ target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 
 
 
+# Filters, differentiators and noise for measured kinematics and torques.
+gaitlab_library(gaitlab_signal
+  src/signal/butterworth.cpp
+  src/signal/differentiation.cpp
+  src/signal/noise.cpp)
+target_link_libraries(gaitlab_signal PUBLIC Eigen3::Eigen)
+
 gaitlab_library(gaitlab_optim
   src/optim/nlp_problem.cpp
   src/optim/nlopt_solver.cpp
@@ -118,7 +125,7 @@ target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory gaitlab_optim gaitlab
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
 target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim
-                      gaitlab_integrators)
+                      gaitlab_integrators gaitlab_signal)
 
 add_executable(gaitlab
   src/cli/main.cpp

@@ -12,8 +12,8 @@ namespace {
 // The default optimizer's plan, solved once.
 const PlannedMotion& plan() {
   static const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  static const PlannedMotion motion =
-      problem.motion(solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
+  static const PlannedMotion motion = problem.motion(
+      solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
   return motion;
 }
 
@@ -39,8 +39,8 @@ void BM_ReplayFirstStep(benchmark::State& state) {
     end = r.simulation.trajectory.back().t;
     benchmark::DoNotOptimize(r.final_angle_deviation);
   }
-  state.SetLabel(ode_method_name(s.cvode.method) + ", " + std::to_string(steps) + " steps to t = " +
-                 std::to_string(end).substr(0, 5) + " s");
+  state.SetLabel(ode_method_name(s.cvode.method) + ", " + std::to_string(steps) +
+                 " steps to t = " + std::to_string(end).substr(0, 5) + " s");
 }
 BENCHMARK(BM_ReplayFirstStep)
     ->ArgNames({"bdf0_adams1", "stop_at_fall"})

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
-#include <utility>
 #include <sundials/sundials_context.hpp>
+#include <utility>
 
 static_assert(SUNDIALS_VERSION_MAJOR == 6, "integrators/ is written against the SUNDIALS 6 API");
 
@@ -85,9 +85,9 @@ struct CvodeIntegrator::Handles {
 
   OdeSystem* system = nullptr;
   double t = 0;
-  bool linear = false;               // a linear solver is attached (Newton)
+  bool linear = false;                // a linear solver is attached (Newton)
   std::exception_ptr callback_error;  // thrown inside a callback, rethrown after CVode
-  std::string last_message;          // CVODE's last error text
+  std::string last_message;           // CVODE's last error text
 
   void check(int flag, const char* call) const {
     if (flag < 0) {
@@ -211,7 +211,9 @@ CvodeIntegrator::Step step_result(int flag, double t) {
           : flag < 0             ? Kind::failure
           : flag == CV_SUCCESS   ? Kind::stepped
                                  : Kind::reached,
-          t, {}, {}};
+          t,
+          {},
+          {}};
 }
 
 }  // namespace

@@ -34,15 +34,15 @@ struct CvodeSettings {
   NonlinearIteration iteration = NonlinearIteration::fixed_point;
   JacobianSource jacobian = JacobianSource::analytic;
   double rtol = 1e-8;
-  double atol = 1e-10;     // rad and rad/s alike
+  double atol = 1e-10;      // rad and rad/s alike
   long max_steps = 100000;  // CVODE's mxstep: steps allowed between two outputs
-  double max_step = 0;     // s; 0: no limit
+  double max_step = 0;      // s; 0: no limit
 };
 
 // CVODE's counters after a run.
 struct IntegratorStats {
   long steps = 0;
-  long rhs_evaluations = 0;      // by the method, plus those for difference-quotient Jacobians
+  long rhs_evaluations = 0;  // by the method, plus those for difference-quotient Jacobians
   long jacobian_evaluations = 0;
   long error_test_failures = 0;
   long nonlinear_failures = 0;
@@ -66,9 +66,9 @@ class CvodeIntegrator {
 
   struct Step {
     enum class Kind { reached, stepped, root, failure } kind;
-    double t;                     // where the solution now is
-    std::vector<int> roots;       // with kind == root: +-1 per root function that crossed
-    std::string failure;          // with kind == failure: CVODE's flag name and what it means
+    double t;                // where the solution now is
+    std::vector<int> roots;  // with kind == root: +-1 per root function that crossed
+    std::string failure;     // with kind == failure: CVODE's flag name and what it means
   };
   // Integrates to tout (CV_NORMAL), stopping early at a root. A CVODE
   // failure is a result (kind failure), not an exception.

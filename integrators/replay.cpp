@@ -15,7 +15,9 @@ ReplayInput parse_replay_input(const std::string& name) {
   throw std::invalid_argument("unknown replay input '" + name + "' (choices: exact, sampled)");
 }
 
-std::string replay_input_name(ReplayInput i) { return i == ReplayInput::exact ? "exact" : "sampled"; }
+std::string replay_input_name(ReplayInput i) {
+  return i == ReplayInput::exact ? "exact" : "sampled";
+}
 
 ReplayDeviation deviation_from_plan(const FiveLinkModel& model, const PlannedMotion& plan,
                                     const Trajectory& simulated) {

@@ -24,9 +24,9 @@ struct ReplaySettings {
   ReplayInput input = ReplayInput::exact;
   double sample_rate = 100;  // Hz, for sampled input
   Interpolation interpolation = Interpolation::cubic;
-  int output_points = 201;   // equally spaced over [0, tf]
+  int output_points = 201;  // equally spaced over [0, tf]
   CvodeSettings cvode;
-  EventSettings events;      // stop_on gets touchdown's end regardless
+  EventSettings events;  // stop_on gets touchdown's end regardless
 };
 
 // The simulation minus the plan at each output sample.

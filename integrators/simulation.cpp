@@ -17,9 +17,12 @@ constexpr std::size_t kMaxEvents = 1000;
 
 std::string simulation_status_name(SimulationStatus s) {
   switch (s) {
-    case SimulationStatus::completed: return "completed";
-    case SimulationStatus::stopped_by_event: return "stopped_by_event";
-    case SimulationStatus::integrator_failure: return "integrator_failure";
+    case SimulationStatus::completed:
+      return "completed";
+    case SimulationStatus::stopped_by_event:
+      return "stopped_by_event";
+    case SimulationStatus::integrator_failure:
+      return "integrator_failure";
   }
   return "?";
 }
@@ -84,9 +87,10 @@ SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, 
     if (step.kind != Kind::failure && ++steps_toward_next > settings.cvode.max_steps &&
         times[next] > step.t) {
       step.kind = Kind::failure;
-      step.failure = "CV_TOO_MUCH_WORK: " + std::to_string(settings.cvode.max_steps) +
-                     " steps (max-steps) without reaching the output at t = " +
-                     std::to_string(times[next]) + " s";
+      step.failure =
+          "CV_TOO_MUCH_WORK: " + std::to_string(settings.cvode.max_steps) +
+          " steps (max-steps) without reaching the output at t = " + std::to_string(times[next]) +
+          " s";
     }
     const double reached = step.kind == Kind::reached ? times.back() : step.t;
     if (step.kind != Kind::failure) {

@@ -26,9 +26,12 @@ Interpolation parse_interpolation(const std::string& name) {
 
 std::string interpolation_name(Interpolation i) {
   switch (i) {
-    case Interpolation::zero_order_hold: return "zoh";
-    case Interpolation::linear: return "linear";
-    case Interpolation::cubic: return "cubic";
+    case Interpolation::zero_order_hold:
+      return "zoh";
+    case Interpolation::linear:
+      return "linear";
+    case Interpolation::cubic:
+      return "cubic";
   }
   return "?";
 }
@@ -81,8 +84,8 @@ Vector5 SampledTorques::torque(double t) const {
   }
   // The interval [t_k, t_k+1) holding t.
   const auto upper = std::upper_bound(times_.begin(), times_.end(), t);
-  const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - times_.begin() - 1, 0),
-                                              times_.size() - 2);
+  const std::size_t k = std::min<std::size_t>(
+      std::max<std::ptrdiff_t>(upper - times_.begin() - 1, 0), times_.size() - 2);
   if (interpolation_ == Interpolation::zero_order_hold) {
     return t >= times_.back() ? torques_.back() : torques_[k];
   }
@@ -91,17 +94,22 @@ Vector5 SampledTorques::torque(double t) const {
 }
 
 SampledTorques sample_torques(const TorqueInput& source, double rate, Interpolation interpolation) {
-  if (!(rate > 0) || !std::isfinite(rate)) throw std::invalid_argument("sample rate must be positive");
+  if (!(rate > 0) || !std::isfinite(rate))
+    throw std::invalid_argument("sample rate must be positive");
   const double t0 = source.start_time(), t1 = source.end_time();
   const long intervals = static_cast<long>(std::floor((t1 - t0) * rate + 1e-9));
   std::vector<double> times;
   std::vector<Vector5> torques;
   for (long i = 0; i <= intervals; ++i) times.push_back(t0 + i / rate);
-  // A span that is not a whole number of periods keeps its end as a last,
-  // shorter sample, so the table covers the source (not for cubic, which
-  // needs uniform times: there the table ends at the last whole period).
-  if (t1 - times.back() > 1e-9 / rate && interpolation != Interpolation::cubic) times.push_back(t1);
-  for (double t : times) torques.push_back(source.torque(t));
+  // A span that is not a whole number of periods still has to be covered:
+  // zoh and linear tables end with a last, shorter sample at the end itself;
+  // cubic ones, which need uniform times, with one more whole period, whose
+  // sample repeats the source's end value (a measurement running on after
+  // touchdown would hold it too).
+  if (t1 - times.back() > 1e-9 / rate) {
+    times.push_back(interpolation == Interpolation::cubic ? t0 + (intervals + 1) / rate : t1);
+  }
+  for (double t : times) torques.push_back(source.torque(std::min(t, t1)));
   return SampledTorques(std::move(times), std::move(torques), interpolation);
 }
 

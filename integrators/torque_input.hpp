@@ -38,7 +38,7 @@ class PlanTorques final : public TorqueInput {
 enum class Interpolation {
   zero_order_hold,  // the last sample's value until the next (a DAC)
   linear,
-  cubic,            // cubic B-spline through the samples; uniform times only
+  cubic,  // cubic B-spline through the samples; uniform times only
 };
 Interpolation parse_interpolation(const std::string& name);  // "zoh", "linear", "cubic"
 std::string interpolation_name(Interpolation i);
@@ -68,8 +68,8 @@ class SampledTorques final : public TorqueInput {
 
 // `source` sampled at t0 + i / fs (a measurement's clock) over its span. When
 // the span is not a whole number of periods, zoh and linear tables add the
-// end time as a last sample; cubic tables, which need uniform times, end at
-// the last whole period and hold their last value after it.
+// end time as a last sample; cubic tables, which need uniform times, add one
+// more period whose sample is the source's value at its end.
 SampledTorques sample_torques(const TorqueInput& source, double rate, Interpolation interpolation);
 
 }  // namespace gaitlab

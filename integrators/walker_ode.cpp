@@ -14,13 +14,14 @@ struct NamedEvent {
   EventKind kind;
   const char* name;
 };
-constexpr NamedEvent kEvents[] = {{EventKind::ankle_scuff, "ankle_scuff"},
-                                  {EventKind::toe_scuff, "toe_scuff"},
-                                  {EventKind::stance_knee_hyperextension, "stance_knee_hyperextension"},
-                                  {EventKind::swing_knee_hyperextension, "swing_knee_hyperextension"},
-                                  {EventKind::trunk_tilt, "trunk_tilt"},
-                                  {EventKind::fall, "fall"},
-                                  {EventKind::touchdown, "touchdown"}};
+constexpr NamedEvent kEvents[] = {
+    {EventKind::ankle_scuff, "ankle_scuff"},
+    {EventKind::toe_scuff, "toe_scuff"},
+    {EventKind::stance_knee_hyperextension, "stance_knee_hyperextension"},
+    {EventKind::swing_knee_hyperextension, "swing_knee_hyperextension"},
+    {EventKind::trunk_tilt, "trunk_tilt"},
+    {EventKind::fall, "fall"},
+    {EventKind::touchdown, "touchdown"}};
 
 Vector5 angles(const double* y) { return Eigen::Map<const Vector5>(y); }
 Vector5 rates(const double* y) { return Eigen::Map<const Vector5>(y + 5); }
@@ -90,7 +91,7 @@ void WalkerOde::roots(double, const double* y, double* g) {
   if (events_.toe) g[i++] = ankle - p.L5 * t.cos_q(kLink4) + events_.scuff_depth;
   g[i++] = q(kLink2) - q(kLink1) + events_.hyperextension;
   g[i++] = q(kLink3) - q(kLink4) + events_.hyperextension;
-  g[i++] = upright + events_.trunk_tilt - q(kLink6);  // tilting back
+  g[i++] = upright + events_.trunk_tilt - q(kLink6);    // tilting back
   g[i++] = q(kLink6) - (upright - events_.trunk_tilt);  // tilting forward
   g[i++] = hip - events_.fall_height;
 }

@@ -14,6 +14,9 @@ add_executable(gaitlab_tests
   optim/kirk_problem_test.cpp
   optim/first_step_problem_test.cpp
   optim/first_step_solution_test.cpp
+  signal/butterworth_test.cpp
+  signal/differentiation_test.cpp
+  signal/noise_test.cpp
   integrators/cvode_integrator_test.cpp
   integrators/walker_ode_test.cpp
   integrators/torque_input_test.cpp

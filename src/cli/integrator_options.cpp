@@ -15,32 +15,34 @@ constexpr double kRadPerDegree = std::numbers::pi / 180;
 po::options_description integrator_options() {
   const CvodeSettings s;
   po::options_description o("Integrator (SUNDIALS CVODE; docs/direct.md)");
-  o.add_options()
-      ("method", po::value<std::string>()->default_value(ode_method_name(s.method)), "adams or bdf")
-      ("iteration", po::value<std::string>()->default_value(nonlinear_iteration_name(s.iteration)),
-       "nonlinear solver: fixed-point or newton (dense, direct)")
-      ("jacobian", po::value<std::string>()->default_value(jacobian_source_name(s.jacobian)),
-       "with newton: analytic, or dq (CVODE's difference quotients)")
-      ("rtol", number_with_default(s.rtol), "relative tolerance")
-      ("atol", number_with_default(s.atol), "absolute tolerance (rad, rad/s)")
-      ("max-steps", po::value<long>()->default_value(s.max_steps), "CVODE steps per output interval")
-      ("max-step", number_with_default(s.max_step), "s, largest step (0: none)");
+  o.add_options()("method", po::value<std::string>()->default_value(ode_method_name(s.method)),
+                  "adams or bdf")(
+      "iteration", po::value<std::string>()->default_value(nonlinear_iteration_name(s.iteration)),
+      "nonlinear solver: fixed-point or newton (dense, direct)")(
+      "jacobian", po::value<std::string>()->default_value(jacobian_source_name(s.jacobian)),
+      "with newton: analytic, or dq (CVODE's difference quotients)")(
+      "rtol", number_with_default(s.rtol), "relative tolerance")(
+      "atol", number_with_default(s.atol), "absolute tolerance (rad, rad/s)")(
+      "max-steps", po::value<long>()->default_value(s.max_steps),
+      "CVODE steps per output interval")("max-step", number_with_default(s.max_step),
+                                         "s, largest step (0: none)");
   return o;
 }
 
 po::options_description event_options() {
   const EventSettings e;
   po::options_description o("Events (constraint violations a run reports)");
-  o.add_options()
-      ("scuff-depth", number_with_default(e.scuff_depth), "m below ground before a foot scuff counts")
-      ("toe", po::bool_switch(), "check the swing toe for scuffs too")
-      ("hyperextension-deg", number_with_default(e.hyperextension / kRadPerDegree),
-       "deg of knee hyperextension before it counts")
-      ("tilt-deg", number_with_default(e.trunk_tilt / kRadPerDegree), "deg of trunk tilt from vertical")
-      ("fall-height", number_with_default(e.fall_height), "m, hip height below which the model has fallen")
-      ("stop-on", po::value<std::string>()->default_value("fall"),
-       "events that end the run, comma-separated (ankle_scuff, toe_scuff, "
-       "stance_knee_hyperextension, swing_knee_hyperextension, trunk_tilt, fall), or none");
+  o.add_options()("scuff-depth", number_with_default(e.scuff_depth),
+                  "m below ground before a foot scuff counts")(
+      "toe", po::bool_switch(), "check the swing toe for scuffs too")(
+      "hyperextension-deg", number_with_default(e.hyperextension / kRadPerDegree),
+      "deg of knee hyperextension before it counts")(
+      "tilt-deg", number_with_default(e.trunk_tilt / kRadPerDegree),
+      "deg of trunk tilt from vertical")("fall-height", number_with_default(e.fall_height),
+                                         "m, hip height below which the model has fallen")(
+      "stop-on", po::value<std::string>()->default_value("fall"),
+      "events that end the run, comma-separated (ankle_scuff, toe_scuff, "
+      "stance_knee_hyperextension, swing_knee_hyperextension, trunk_tilt, fall), or none");
   return o;
 }
 
@@ -53,7 +55,8 @@ CvodeSettings cvode_settings_from(const po::variables_map& vm) {
   s.atol = vm["atol"].as<double>();
   s.max_steps = vm["max-steps"].as<long>();
   s.max_step = vm["max-step"].as<double>();
-  if (!(s.rtol > 0) || !(s.atol > 0)) throw std::invalid_argument("--rtol and --atol must be positive");
+  if (!(s.rtol > 0) || !(s.atol > 0))
+    throw std::invalid_argument("--rtol and --atol must be positive");
   if (s.max_steps < 1) throw std::invalid_argument("--max-steps must be at least 1");
   if (!(s.max_step >= 0)) throw std::invalid_argument("--max-step must not be negative");
   return s;

@@ -17,16 +17,16 @@ namespace {
 po::options_description options() {
   const ReplaySettings d;
   po::options_description o("gaitlab replay: a plan's torques drive the model open-loop");
-  o.add_options()
-      ("plan", po::value<std::string>()->required()->value_name("DIR"),
-       "output directory of gaitlab optimize (its summary.json)")
-      ("input", po::value<std::string>()->default_value(replay_input_name(d.input)),
-       "exact (the plan's inverse dynamics at every step) or sampled")
-      ("fs", number_with_default(d.sample_rate), "Hz, sampling rate of sampled torques")
-      ("interp", po::value<std::string>()->default_value(interpolation_name(d.interpolation)),
-       "sampled torques between samples: zoh, linear, cubic")
-      ("points", po::value<int>()->default_value(d.output_points), "output samples over [0, tf]")
-      ("out", po::value<std::string>()->value_name("DIR"), "output directory (default: PLAN/replay)");
+  o.add_options()("plan", po::value<std::string>()->required()->value_name("DIR"),
+                  "output directory of gaitlab optimize (its summary.json)")(
+      "input", po::value<std::string>()->default_value(replay_input_name(d.input)),
+      "exact (the plan's inverse dynamics at every step) or sampled")(
+      "fs", number_with_default(d.sample_rate), "Hz, sampling rate of sampled torques")(
+      "interp", po::value<std::string>()->default_value(interpolation_name(d.interpolation)),
+      "sampled torques between samples: zoh, linear, cubic")(
+      "points", po::value<int>()->default_value(d.output_points), "output samples over [0, tf]")(
+      "out", po::value<std::string>()->value_name("DIR"),
+      "output directory (default: PLAN/replay)");
   o.add(integrator_options()).add(event_options());
   return o;
 }
@@ -49,8 +49,10 @@ int run(const po::variables_map& vm, const Context&) {
   const ReplayResult r = replay(model, plan.plan, s);
   GaitColumns gait = gait_columns(model, r.simulation.trajectory);
   write_trajectory_csv(out / "replay.csv", r.simulation.trajectory,
-                       {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)}, {"Ytoe", std::move(gait.toe_height)}});
+                       {{"X1", std::move(gait.X1)},
+                        {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)},
+                        {"Ytoe", std::move(gait.toe_height)}});
   write_deviation_csv(out / "deviation.csv", r.deviation);
   write_events_csv(out / "events.csv", r.simulation.events);
   Json summary = {{"gaitlab_version", kVersion},
@@ -66,8 +68,8 @@ int run(const po::variables_map& vm, const Context&) {
   std::printf("replay: %s input, %s/%s rtol %g: %s at t = %.4g of %.4g s\n",
               replay_input_name(s.input).c_str(), ode_method_name(s.cvode.method).c_str(),
               nonlinear_iteration_name(s.cvode.iteration).c_str(), s.cvode.rtol,
-              simulation_status_name(r.simulation.status).c_str(),
-              r.simulation.trajectory.back().t, plan.plan.duration());
+              simulation_status_name(r.simulation.status).c_str(), r.simulation.trajectory.back().t,
+              plan.plan.duration());
   if (!r.simulation.message.empty()) std::printf("  %s\n", r.simulation.message.c_str());
   std::printf("  %ld steps, %ld RHS, %ld Jacobians, %.3g ms\n", st.steps, st.rhs_evaluations,
               st.jacobian_evaluations, r.simulation.seconds * 1e3);

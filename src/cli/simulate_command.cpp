@@ -14,18 +14,17 @@ namespace {
 
 po::options_description options() {
   po::options_description o("gaitlab simulate: direct dynamics driven by a torque file");
-  o.add_options()
-      ("torques", po::value<std::string>()->required()->value_name("T.csv"),
-       "torque history: columns t, T1, T2, T3, T4, T6 by name (any trajectory file)")
-      ("initial", po::value<std::string>()->default_value("first-row"),
-       "initial state: first-row (the file's th*, thd* at its first time) or rest (upright, at rest)")
-      ("interp", po::value<std::string>()->default_value("linear"),
-       "torques between samples: zoh, linear, cubic (uniform times)")
-      ("rate", number_with_default(0), "Hz, output rate (0: the input's time points)")
-      ("out", po::value<std::string>()->required()->value_name("OUT.csv"),
-       "simulated trajectory (schema: T = applied torques, thdd = computed), then X1, X2, Y1, Ytoe")
-      ("events", po::value<std::string>()->value_name("EVENTS.csv"),
-       "events file (default: OUT with _events.csv)");
+  o.add_options()("torques", po::value<std::string>()->required()->value_name("T.csv"),
+                  "torque history: columns t, T1, T2, T3, T4, T6 by name (any trajectory file)")(
+      "initial", po::value<std::string>()->default_value("first-row"),
+      "initial state: first-row (the file's th*, thd* at its first time) or rest (upright, at "
+      "rest)")("interp", po::value<std::string>()->default_value("linear"),
+               "torques between samples: zoh, linear, cubic (uniform times)")(
+      "rate", number_with_default(0), "Hz, output rate (0: the input's time points)")(
+      "out", po::value<std::string>()->required()->value_name("OUT.csv"),
+      "simulated trajectory (schema: T = applied torques, thdd = computed), then X1, X2, Y1, Ytoe")(
+      "events", po::value<std::string>()->value_name("EVENTS.csv"),
+      "events file (default: OUT with _events.csv)");
   o.add(integrator_options()).add(event_options()).add(model_options());
   return o;
 }
@@ -68,7 +67,8 @@ int run(const po::variables_map& vm, const Context& context) {
   settings.events = event_settings_from(vm);
   settings.output_times = table.t;
   if (rate > 0) {
-    const int points = static_cast<int>(std::floor((table.t.back() - table.t.front()) * rate + 1e-9)) + 1;
+    const int points =
+        static_cast<int>(std::floor((table.t.back() - table.t.front()) * rate + 1e-9)) + 1;
     settings.output_times.clear();
     for (int i = 0; i < points; ++i) settings.output_times.push_back(table.t.front() + i / rate);
     if (table.t.back() - settings.output_times.back() > 1e-9 / rate) {
@@ -81,8 +81,10 @@ int run(const po::variables_map& vm, const Context& context) {
   const SimulationResult result = simulate(model, input, q0, qd0, settings);
   GaitColumns gait = gait_columns(model, result.trajectory);
   write_trajectory_csv(out, result.trajectory,
-                       {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)}, {"Ytoe", std::move(gait.toe_height)}});
+                       {{"X1", std::move(gait.X1)},
+                        {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)},
+                        {"Ytoe", std::move(gait.toe_height)}});
   const std::filesystem::path events = events_path(vm, out);
   write_events_csv(events, result.events);
 
@@ -91,7 +93,8 @@ int run(const po::variables_map& vm, const Context& context) {
               result.trajectory.back().t, result.events.size(), result.stats.steps,
               result.seconds * 1e3);
   if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
-  for (const Event& e : result.events) std::printf("  event %s at t = %.4f s\n", event_name(e.kind).c_str(), e.t);
+  for (const Event& e : result.events)
+    std::printf("  event %s at t = %.4f s\n", event_name(e.kind).c_str(), e.t);
   std::printf("  wrote %s and %s\n", out.c_str(), events.c_str());
   return kExitOk;  // a diverging run is a result, reported above and in the files
 }

@@ -11,7 +11,8 @@ namespace {
 Json state_json(const BoundaryState& s) { return Json::array({s.value, s.rate, s.acceleration}); }
 
 BoundaryState state_from(const Json& j) {
-  if (!j.is_array() || j.size() != 3) throw std::runtime_error("expected [value, rate, acceleration]");
+  if (!j.is_array() || j.size() != 3)
+    throw std::runtime_error("expected [value, rate, acceleration]");
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
@@ -34,23 +35,26 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
   const std::filesystem::path file =
       std::filesystem::is_directory(path) ? path / "summary.json" : path;
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open plan (summary.json of gaitlab optimize)");
+  if (!in)
+    throw std::runtime_error(file.string() +
+                             ": cannot open plan (summary.json of gaitlab optimize)");
   try {
     const Json summary = Json::parse(in);
     const Json& plan = summary.at("plan");
     const double duration = plan.at("duration").get<double>();
     const Json& c = plan.at("coordinates");
-    if (!c.is_array() || c.size() != 5) throw std::runtime_error("plan.coordinates: expected 5 entries");
+    if (!c.is_array() || c.size() != 5)
+      throw std::runtime_error("plan.coordinates: expected 5 entries");
     const auto coordinate = [&](std::size_t j) {
       return QuinticFourier(state_from(c[j].at("start")), state_from(c[j].at("end")),
                             c[j].at("cosine").get<std::vector<double>>(),
                             c[j].at("sine").get<std::vector<double>>(), duration);
     };
-    PlanFile out{ModelParameters{},
-                 PlannedMotion({coordinate(0), coordinate(1), coordinate(2), coordinate(3),
-                                coordinate(4)})};
+    PlanFile out{ModelParameters{}, PlannedMotion({coordinate(0), coordinate(1), coordinate(2),
+                                                   coordinate(3), coordinate(4)})};
     const Json& model = summary.at("model");
-    for (const ParameterField& f : parameter_fields()) out.model.*f.member = model.at(f.key).get<double>();
+    for (const ParameterField& f : parameter_fields())
+      out.model.*f.member = model.at(f.key).get<double>();
     validate(out.model);
     return out;
   } catch (const std::exception& e) {  // nlohmann's errors name the key or the position

@@ -44,8 +44,8 @@ void write_deviation_csv(const std::filesystem::path& path, const ReplayDeviatio
   for (std::size_t i = 0; i < d.t.size(); ++i) {
     std::vector<double> row{d.t[i]};
     for (double v : d.angle[i]) row.push_back(v * kDeg);
-    row.insert(row.end(), {d.hip[i].x(), d.hip[i].y(), d.swing_ankle[i].x(),
-                           d.swing_ankle[i].y(), d.angle[i].cwiseAbs().maxCoeff() * kDeg});
+    row.insert(row.end(), {d.hip[i].x(), d.hip[i].y(), d.swing_ankle[i].x(), d.swing_ankle[i].y(),
+                           d.angle[i].cwiseAbs().maxCoeff() * kDeg});
     table.rows.push_back(std::move(row));
   }
   write_numeric_csv(path, table);
@@ -64,9 +64,12 @@ Json cvode_settings_json(const CvodeSettings& s) {
 Json event_settings_json(const EventSettings& s) {
   Json stop = Json::array();
   for (EventKind k : s.stop_on) stop.push_back(event_name(k));
-  return {{"scuff_depth", s.scuff_depth},       {"toe", s.toe},
-          {"hyperextension_deg", s.hyperextension * kDeg}, {"trunk_tilt_deg", s.trunk_tilt * kDeg},
-          {"fall_height", s.fall_height},       {"stop_on", stop}};
+  return {{"scuff_depth", s.scuff_depth},
+          {"toe", s.toe},
+          {"hyperextension_deg", s.hyperextension * kDeg},
+          {"trunk_tilt_deg", s.trunk_tilt * kDeg},
+          {"fall_height", s.fall_height},
+          {"stop_on", stop}};
 }
 
 Json simulation_json(const SimulationResult& r) {

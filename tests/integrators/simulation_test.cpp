@@ -58,7 +58,8 @@ TEST(Simulation, EnergyIsConservedWithoutTorquesAndTheDriftShrinksWithRtol) {
     ASSERT_EQ(r.status, SimulationStatus::completed) << r.message;
     const double e0 = energy(model, r.trajectory.front());
     drift[k] = 0;
-    for (const TrajectorySample& s : r.trajectory) drift[k] = std::max(drift[k], std::abs(energy(model, s) - e0));
+    for (const TrajectorySample& s : r.trajectory)
+      drift[k] = std::max(drift[k], std::abs(energy(model, s) - e0));
     EXPECT_LT(drift[k], 1e4 * rtol) << "rtol " << rtol;
     // The motion is not trivial: the model has fallen a good way.
     EXPECT_GT(std::abs(r.trajectory.back().q(kLink1) - q0(kLink1)), 0.1);
@@ -99,7 +100,8 @@ TEST(Simulation, InverseDynamicsTorquesReproduceTheMotionMoreCloselyAtTighterRto
     ASSERT_EQ(r.status, SimulationStatus::completed);
     error[k] = 0;
     for (const TrajectorySample& s : r.trajectory) {
-      error[k] = std::max(error[k], (s.q - sample_motion_at(SampleMotion{}, s.t).q).cwiseAbs().maxCoeff());
+      error[k] =
+          std::max(error[k], (s.q - sample_motion_at(SampleMotion{}, s.t).q).cwiseAbs().maxCoeff());
     }
     ++k;
   }
@@ -144,7 +146,8 @@ struct EventCase {
   EventKind kind;
   SampleMotion motion;
   EventSettings events;
-  std::function<double(const FiveLinkModel&, const KinematicSample&)> margin;  // > 0 before the event
+  std::function<double(const FiveLinkModel&, const KinematicSample&)>
+      margin;  // > 0 before the event
 };
 
 TEST(Simulation, EachEventFiresWhenTheMotionCrossesItsThreshold) {
@@ -232,8 +235,7 @@ TEST(Simulation, ACvodeFailureEndsTheRunWithItsReason) {
   SimulationSettings s = settings(1.0, 1e-8);
   s.cvode.max_steps = 2;
   s.output_times = {0.0, 1.0};
-  const SimulationResult r =
-      simulate(model, zero, Vector5::Constant(1.5), Vector5::Zero(), s);
+  const SimulationResult r = simulate(model, zero, Vector5::Constant(1.5), Vector5::Zero(), s);
   EXPECT_EQ(r.status, SimulationStatus::integrator_failure);
   EXPECT_NE(r.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_LT(r.trajectory.back().t, 1.0);

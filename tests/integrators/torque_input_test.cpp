@@ -26,15 +26,18 @@ SampledTorques table(Interpolation interpolation, double rate = 100) {
 double worst_error(const SampledTorques& s, double from, double to) {
   double worst = 0;
   for (double t = from; t <= to; t += 0.00037) {
-    for (int j = 0; j < 5; ++j) worst = std::max(worst, std::abs(s.torque(t)(j) - std::sin(2 * std::numbers::pi * t + j)));
+    for (int j = 0; j < 5; ++j)
+      worst = std::max(worst, std::abs(s.torque(t)(j) - std::sin(2 * std::numbers::pi * t + j)));
   }
   return worst;
 }
 
 TEST(TorqueInput, SamplesAreReproducedByEveryInterpolation) {
-  for (Interpolation i : {Interpolation::zero_order_hold, Interpolation::linear, Interpolation::cubic}) {
+  for (Interpolation i :
+       {Interpolation::zero_order_hold, Interpolation::linear, Interpolation::cubic}) {
     const SampledTorques s = table(i);
-    EXPECT_NEAR(s.torque(0.37)(2), std::sin(2 * std::numbers::pi * 0.37 + 2), 1e-12) << interpolation_name(i);
+    EXPECT_NEAR(s.torque(0.37)(2), std::sin(2 * std::numbers::pi * 0.37 + 2), 1e-12)
+        << interpolation_name(i);
   }
 }
 
@@ -66,9 +69,11 @@ TEST(TorqueInput, SamplingAPlanHitsTheClockAndKeepsTheEnd) {
 }
 
 TEST(TorqueInput, RefusesBadTables) {
-  EXPECT_THROW(SampledTorques({0.0}, {Vector5::Zero()}, Interpolation::linear), std::invalid_argument);
-  EXPECT_THROW(SampledTorques({0.0, 0.0}, {Vector5::Zero(), Vector5::Zero()}, Interpolation::linear),
+  EXPECT_THROW(SampledTorques({0.0}, {Vector5::Zero()}, Interpolation::linear),
                std::invalid_argument);
+  EXPECT_THROW(
+      SampledTorques({0.0, 0.0}, {Vector5::Zero(), Vector5::Zero()}, Interpolation::linear),
+      std::invalid_argument);
   EXPECT_THROW(SampledTorques({0.0, 0.1, 0.3}, {Vector5::Zero(), Vector5::Zero(), Vector5::Zero()},
                               Interpolation::cubic),
                std::invalid_argument);
