@@ -117,15 +117,24 @@ gaitlab_library(gaitlab_io
   src/io/json_file.cpp
   src/io/first_step_summary.cpp
   src/io/plan_file.cpp
-  src/io/simulation_files.cpp)
+  src/io/simulation_files.cpp
+  src/io/text_csv.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory gaitlab_optim gaitlab_integrators
                       nlohmann_json::nlohmann_json
                       PRIVATE Boost::program_options)
 
+# Sensitivity studies: perturbations, trials, Monte Carlo, summaries, files.
+gaitlab_library(gaitlab_experiments
+  experiments/study.cpp
+  experiments/trial.cpp
+  experiments/study_runner.cpp
+  experiments/study_files.cpp)
+target_link_libraries(gaitlab_experiments PUBLIC gaitlab_integrators gaitlab_signal gaitlab_io)
+
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
 target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim
-                      gaitlab_integrators gaitlab_signal)
+                      gaitlab_integrators gaitlab_signal gaitlab_experiments)
 
 add_executable(gaitlab
   src/cli/main.cpp
@@ -138,7 +147,9 @@ add_executable(gaitlab
   src/cli/sweep_command.cpp
   src/cli/integrator_options.cpp
   src/cli/simulate_command.cpp
-  src/cli/replay_command.cpp)
+  src/cli/replay_command.cpp
+  src/cli/study_command.cpp
+  src/cli/merge_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

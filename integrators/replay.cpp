@@ -19,12 +19,12 @@ std::string replay_input_name(ReplayInput i) {
   return i == ReplayInput::exact ? "exact" : "sampled";
 }
 
-ReplayDeviation deviation_from_plan(const FiveLinkModel& model, const PlannedMotion& plan,
-                                    const Trajectory& simulated) {
+ReplayDeviation deviation_from_plan(const FiveLinkModel& planned, const FiveLinkModel& simulated,
+                                    const PlannedMotion& plan, const Trajectory& trajectory) {
   ReplayDeviation d;
-  for (const TrajectorySample& s : simulated) {
+  for (const TrajectorySample& s : trajectory) {
     const KinematicSample p = plan.at(s.t);
-    const Landmarks xs = landmark_positions(model, s.q), xp = landmark_positions(model, p.q);
+    const Landmarks xs = landmark_positions(simulated, s.q), xp = landmark_positions(planned, p.q);
     d.t.push_back(s.t);
     d.angle.push_back(s.q - p.q);
     d.hip.push_back(xs.hip - xp.hip);
@@ -42,17 +42,21 @@ ReplayResult replay(const FiveLinkModel& model, const PlannedMotion& plan,
         sample_torques(exact, settings.sample_rate, settings.interpolation));
   }
   const TorqueInput& input = sampled ? static_cast<const TorqueInput&>(*sampled) : exact;
+  const KinematicSample start = plan.at(0.0);
+  return replay(ReplayCase{model, model, input, start.q, start.qd}, plan, settings);
+}
 
+ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
+                    const ReplaySettings& settings) {
   SimulationSettings sim;
   sim.cvode = settings.cvode;
   sim.events = settings.events;
   sim.output_times = equally_spaced(0.0, plan.duration(), settings.output_points);
   sim.planned_touchdown = true;
-  const KinematicSample start = plan.at(0.0);
 
   ReplayResult r;
-  r.simulation = simulate(model, input, start.q, start.qd, sim);
-  r.deviation = deviation_from_plan(model, plan, r.simulation.trajectory);
+  r.simulation = simulate(c.simulated, c.input, c.q0, c.qd0, sim);
+  r.deviation = deviation_from_plan(c.planned, c.simulated, plan, r.simulation.trajectory);
 
   const ReplayDeviation& d = r.deviation;
   std::vector<double> worst(d.t.size());

@@ -49,13 +49,27 @@ struct ReplayResult {
   double final_angle_deviation = 0;  // rad, at the last sample reached
 };
 
-// Replays `plan` on `model` (the model the torques are computed on and the
-// one simulated; issue 6 separates them for modeling-error studies).
+// Replays `plan` on `model`: the torques of settings.input drive the model
+// from the plan's initial state.
 ReplayResult replay(const FiveLinkModel& model, const PlannedMotion& plan,
                     const ReplaySettings& settings);
 
-// The deviation of a simulated trajectory from a plan (exposed for tests).
-ReplayDeviation deviation_from_plan(const FiveLinkModel& model, const PlannedMotion& plan,
-                                    const Trajectory& simulated);
+// The general form, for sensitivity studies: `input` drives `simulated` (a
+// perturbed model, say) from (q0, qd0), and the deviation is measured
+// against the plan on `planned` (the nominal model). settings.input and its
+// sampling are not used: the input is given.
+struct ReplayCase {
+  const FiveLinkModel& planned;
+  const FiveLinkModel& simulated;
+  const TorqueInput& input;
+  Vector5 q0;
+  Vector5 qd0;
+};
+ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan, const ReplaySettings& settings);
+
+// The deviation of a trajectory simulated on `simulated` from the plan on
+// `planned`: angles, and the hip and swing ankle each in its own model.
+ReplayDeviation deviation_from_plan(const FiveLinkModel& planned, const FiveLinkModel& simulated,
+                                    const PlannedMotion& plan, const Trajectory& trajectory);
 
 }  // namespace gaitlab

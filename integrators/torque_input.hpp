@@ -57,6 +57,7 @@ class SampledTorques final : public TorqueInput {
   double start_time() const override { return times_.front(); }
   double end_time() const override { return times_.back(); }
   const std::vector<double>& times() const { return times_; }
+  const std::vector<Vector5>& torques() const { return torques_; }
 
  private:
   std::vector<double> times_;

@@ -22,6 +22,7 @@ add_executable(gaitlab_tests
   integrators/torque_input_test.cpp
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
+  experiments/study_test.cpp
   io/atomic_file_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp

@@ -31,6 +31,9 @@ struct Command {
   po::options_description (*options)();
   // Returns the exit status; throws std::exception for errors (main reports them).
   int (*run)(const po::variables_map& options, const Context& context);
+  // The option that takes the command's positional arguments (all of them),
+  // or nullptr when it takes none: `gaitlab study FILE`, `gaitlab merge DIR...`.
+  const char* positional = nullptr;
 };
 
 const std::vector<Command>& commands();
@@ -52,5 +55,7 @@ Command replay_command();
 Command sample_command();
 Command simulate_command();
 Command sweep_command();
+Command study_command();
+Command merge_command();
 
 }  // namespace gaitlab::cli

@@ -5,7 +5,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "io/first_step_summary.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/trajectory_csv.hpp"
+#include "version.hpp"
 
 namespace gaitlab::cli {
 namespace {
@@ -225,6 +228,23 @@ Json options_json(const po::variables_map& vm) {
       j[name] = *b;
   }
   return j;
+}
+
+void write_first_step_outputs(const std::filesystem::path& out, const FirstStepProblem& problem,
+                              const FirstStepSolution& solution, const SolverOptions& solver,
+                              const MultiStartSettings& starts, double seconds, Json config,
+                              int samples) {
+  const Trajectory plan = planned_trajectory(problem, solution.search.best.x, samples);
+  GaitColumns gait = gait_columns(problem.model(), plan);
+  write_trajectory_csv(out / "trajectory.csv", plan,
+                       {{"X1", std::move(gait.X1)},
+                        {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)},
+                        {"Ytoe", std::move(gait.toe_height)}});
+  Json summary = {
+      {"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", std::move(config)}};
+  summary.update(first_step_summary(problem, solution, solver, starts, seconds));
+  write_json_file(out / "summary.json", summary);
 }
 
 }  // namespace gaitlab::cli

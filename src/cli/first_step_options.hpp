@@ -3,6 +3,8 @@
 // library's settings.
 #pragma once
 
+#include <filesystem>
+
 #include "cli/command.hpp"
 #include "io/json_file.hpp"
 #include "optim/first_step_solution.hpp"
@@ -23,6 +25,14 @@ std::vector<double> parse_steps(const std::string& text, const std::string& opti
 
 // Every option's resolved value, for the "config" record of result files.
 Json options_json(const po::variables_map& vm);
+
+// DIR/trajectory.csv (the plan at `samples` times, schema + X1, X2, Y1, Ytoe)
+// and DIR/summary.json (the version, `config`, the solve; see
+// docs/optimizer.md) of a first-step solve.
+void write_first_step_outputs(const std::filesystem::path& out, const FirstStepProblem& problem,
+                              const FirstStepSolution& solution, const SolverOptions& solver,
+                              const MultiStartSettings& starts, double seconds, Json config,
+                              int samples = 201);
 
 // Exit status 3: the optimizer's best point violates a constraint.
 inline constexpr int kExitInfeasible = 3;

@@ -5,20 +5,66 @@
 
 #include "cli/command.hpp"
 #include "io/trajectory_csv.hpp"
+#include "signal/differentiation.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace gaitlab::cli {
 namespace {
 
 po::options_description options() {
+  const DifferentiationSettings d;
   po::options_description o("gaitlab inverse: joint torques from kinematics");
   o.add_options()("in", po::value<std::string>()->required()->value_name("KIN.csv"),
                   "kinematics file: columns t, th*, thd*, thdd* of the trajectory schema, "
-                  "read by header name")(
+                  "read by header name (only t, th* with --differentiate)")(
       "out", po::value<std::string>()->required()->value_name("OUT.csv"),
-      "output: the full trajectory schema with T1..T6, then X1, X2, Y1");
+      "output: the full trajectory schema with T1..T6, then X1, X2, Y1")(
+      "differentiate", po::value<std::string>()->default_value("none"),
+      "none (use the file's thd*, thdd*), or estimate them from uniformly sampled th*: central, "
+      "butterworth, savgol, spline (th* are then the smoothed angles)")(
+      "cutoff", number_with_default(d.cutoff), "Hz, Butterworth cutoff")(
+      "savgol-window", po::value<int>()->default_value(d.savgol_window), "samples, odd")(
+      "savgol-order", po::value<int>()->default_value(d.savgol_order), "polynomial degree")(
+      "end-extension", po::value<int>()->default_value(d.end_extension),
+      "butterworth, spline: samples added at each end (0: none)");
   o.add(model_options());
   return o;
+}
+
+// Kinematics from angles alone: each joint differentiated on the file's
+// uniform clock.
+Kinematics differentiated(const AngleTable& angles, const po::variables_map& vm,
+                          const std::string& file) {
+  const std::size_t n = angles.t.size();
+  if (n < 4) throw std::runtime_error(file + ": differentiation needs at least 4 samples");
+  const double h = (angles.t.back() - angles.t.front()) / (n - 1);
+  for (std::size_t i = 1; i < n; ++i) {
+    if (std::abs(angles.t[i] - angles.t[i - 1] - h) > 1e-6 * h) {
+      throw std::runtime_error(file + ": data row " + std::to_string(i + 1) +
+                               ": times are not uniformly spaced, which differentiation needs");
+    }
+  }
+  DifferentiationSettings settings;
+  settings.cutoff = vm["cutoff"].as<double>();
+  settings.savgol_window = vm["savgol-window"].as<int>();
+  settings.savgol_order = vm["savgol-order"].as<int>();
+  settings.end_extension = vm["end-extension"].as<int>();
+  const Differentiator differentiate(static_cast<int>(n), h,
+                                     parse_differentiation(vm["differentiate"].as<std::string>()),
+                                     settings);
+  Kinematics k(n);
+  for (std::size_t i = 0; i < n; ++i) k[i].t = angles.t[i];
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = angles.q[i](j);
+    const Derivatives d = differentiate(x);
+    for (std::size_t i = 0; i < n; ++i) {
+      k[i].q(j) = d.value[i];
+      k[i].qd(j) = d.rate[i];
+      k[i].qdd(j) = d.acceleration[i];
+    }
+  }
+  return k;
 }
 
 int run(const po::variables_map& vm, const Context& context) {
@@ -26,7 +72,9 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::string in = vm["in"].as<std::string>();
   const std::string out = vm["out"].as<std::string>();
 
-  const Trajectory trajectory = with_inverse_dynamics_torques(model, read_kinematics_csv(in));
+  const bool estimate = vm["differentiate"].as<std::string>() != "none";
+  const Trajectory trajectory = with_inverse_dynamics_torques(
+      model, estimate ? differentiated(read_angles_csv(in), vm, in) : read_kinematics_csv(in));
   GaitColumns gait = gait_columns(model, trajectory);
   write_trajectory_csv(
       out, trajectory,

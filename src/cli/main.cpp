@@ -16,8 +16,9 @@
 namespace gaitlab::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all{inverse_command(), optimize_command(), replay_command(),
-                                        sample_command(),  simulate_command(), sweep_command()};
+  static const std::vector<Command> all{inverse_command(), merge_command(),  optimize_command(),
+                                        replay_command(),  sample_command(), simulate_command(),
+                                        study_command(),   sweep_command()};
   return all;
 }
 
@@ -97,7 +98,9 @@ int run_main(int argc, char** argv) {
 
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(rest).options(options).run(), vm);
+    po::positional_options_description positional;
+    if (command->positional) positional.add(command->positional, -1);
+    po::store(po::command_line_parser(rest).options(options).positional(positional).run(), vm);
     if (context.config) store_config_section(*context.config, name, options, vm);
     po::notify(vm);
   } catch (const po::error& e) {

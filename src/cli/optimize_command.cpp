@@ -5,9 +5,6 @@
 #include <iostream>
 
 #include "cli/first_step_options.hpp"
-#include "io/first_step_summary.hpp"
-#include "io/trajectory_csv.hpp"
-#include "version.hpp"
 
 namespace gaitlab::cli {
 namespace {
@@ -66,18 +63,10 @@ int run(const po::variables_map& vm, const Context& context) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   const std::span<const double> x = solution.search.best.x;
-  const Trajectory plan = planned_trajectory(problem, x, samples);
-  GaitColumns gait = gait_columns(problem.model(), plan);
-  write_trajectory_csv(out / "trajectory.csv", plan,
-                       {{"X1", std::move(gait.X1)},
-                        {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)},
-                        {"Ytoe", std::move(gait.toe_height)}});
-  Json summary = {
-      {"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", options_json(vm)}};
-  if (context.config) summary["config_file"] = context.config->string();
-  summary.update(first_step_summary(problem, solution, solver, starts, seconds));
-  write_json_file(out / "summary.json", summary);
+  Json config = options_json(vm);
+  if (context.config) config["config_file"] = context.config->string();
+  write_first_step_outputs(out, problem, solution, solver, starts, seconds, std::move(config),
+                           samples);
 
   print_summary(problem, solution, seconds);
   std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(),

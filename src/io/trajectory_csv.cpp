@@ -41,19 +41,21 @@ Vector5 gather(const std::vector<double>& row, const std::array<std::size_t, 5>&
   return v;
 }
 
-enum class Columns { kinematics, trajectory, torques };
+enum class Columns { kinematics, trajectory, torques, angles };
 
 // Reads the table and checks what every file needs: the columns asked for,
 // at least one row, strictly increasing time.
 NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Columns columns) {
   NumericTable table = read_numeric_csv(path);
   map.t = require_column(table, path, "t");
-  if (columns != Columns::torques) {
-    map.q = require_columns(table, path, "th");
+  if (columns != Columns::torques) map.q = require_columns(table, path, "th");
+  if (columns == Columns::kinematics || columns == Columns::trajectory) {
     map.qd = require_columns(table, path, "thd");
     map.qdd = require_columns(table, path, "thdd");
   }
-  if (columns != Columns::kinematics) map.torque = require_columns(table, path, "T");
+  if (columns == Columns::trajectory || columns == Columns::torques) {
+    map.torque = require_columns(table, path, "T");
+  }
   if (table.rows.empty()) throw std::runtime_error(path.string() + ": no data rows");
   for (std::size_t r = 1; r < table.rows.size(); ++r) {
     const double previous = table.rows[r - 1][map.t];
@@ -117,6 +119,17 @@ Trajectory read_trajectory_csv(const std::filesystem::path& path) {
   out.reserve(table.rows.size());
   for (const std::vector<double>& row : table.rows) {
     out.push_back({kinematic_sample(row, map), gather(row, map.torque)});
+  }
+  return out;
+}
+
+AngleTable read_angles_csv(const std::filesystem::path& path) {
+  ColumnMap map{};
+  const NumericTable table = read_checked(path, map, Columns::angles);
+  AngleTable out;
+  for (const std::vector<double>& row : table.rows) {
+    out.t.push_back(row[map.t]);
+    out.q.push_back(gather(row, map.q));
   }
   return out;
 }

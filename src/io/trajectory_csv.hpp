@@ -22,6 +22,13 @@ Kinematics read_kinematics_csv(const std::filesystem::path& path);
 // The same, plus the torque columns T1, T2, T3, T4, T6.
 Trajectory read_trajectory_csv(const std::filesystem::path& path);
 
+// Only the columns t and th1, th2, th3, th4, th6 (measured angles), by name.
+struct AngleTable {
+  std::vector<double> t;
+  std::vector<Vector5> q;
+};
+AngleTable read_angles_csv(const std::filesystem::path& path);
+
 // Only the columns t and T1, T2, T3, T4, T6 (a torque history), by name.
 struct TorqueTable {
   std::vector<double> t;

@@ -20,8 +20,7 @@ Biquad butterworth_lowpass(double cutoff, double rate) {
   const double k = std::tan(std::numbers::pi * cutoff / rate);
   const double k2 = k * k, r2 = std::numbers::sqrt2 * k;
   const double norm = 1.0 / (1.0 + r2 + k2);
-  return {k2 * norm, 2.0 * k2 * norm, k2 * norm, 2.0 * (k2 - 1.0) * norm,
-          (1.0 - r2 + k2) * norm};
+  return {k2 * norm, 2.0 * k2 * norm, k2 * norm, 2.0 * (k2 - 1.0) * norm, (1.0 - r2 + k2) * norm};
 }
 
 double gain_at(const Biquad& f, double frequency, double rate) {
@@ -44,7 +43,8 @@ namespace {
 // ramp starts a transient, and noise only a small one inside the padding.
 void filter_in_place(const Biquad& f, std::vector<double>& x) {
   const double x0 = x[0], d = x.size() > 1 ? x[1] - x[0] : 0.0;
-  const double tau = (f.b1 + 2 * f.b2) / (f.b0 + f.b1 + f.b2) - (f.a1 + 2 * f.a2) / (1 + f.a1 + f.a2);
+  const double tau =
+      (f.b1 + 2 * f.b2) / (f.b0 + f.b1 + f.b2) - (f.a1 + 2 * f.a2) / (1 + f.a1 + f.a2);
   const double y0 = x0 - tau * d, y1 = x0 + d - tau * d;
   double s1 = y0 - f.b0 * x0;
   double s2 = y1 - f.b0 * (x0 + d) - f.b1 * x0 + f.a1 * y0;

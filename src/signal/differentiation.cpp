@@ -21,10 +21,14 @@ Differentiation parse_differentiation(const std::string& name) {
 
 std::string differentiation_name(Differentiation d) {
   switch (d) {
-    case Differentiation::central: return "central";
-    case Differentiation::butterworth: return "butterworth";
-    case Differentiation::savitzky_golay: return "savgol";
-    case Differentiation::spline: return "spline";
+    case Differentiation::central:
+      return "central";
+    case Differentiation::butterworth:
+      return "butterworth";
+    case Differentiation::savitzky_golay:
+      return "savgol";
+    case Differentiation::spline:
+      return "spline";
   }
   return "?";
 }
@@ -43,6 +47,29 @@ Derivatives central_differences(std::span<const double> x, double h) {
   d.acceleration[0] = (2 * x[0] - 5 * x[1] + 4 * x[2] - x[3]) / (h * h);
   d.acceleration[n - 1] = (2 * x[n - 1] - 5 * x[n - 2] + 4 * x[n - 3] - x[n - 4]) / (h * h);
   return d;
+}
+
+std::vector<double> extend_quadratically(std::span<const double> x, int fit, int count) {
+  const int n = static_cast<int>(x.size());
+  fit = std::min(fit, n);
+  if (fit < 3) throw std::invalid_argument("quadratic extension needs at least 3 samples");
+  // Least-squares quadratic in the sample index s, fitted at s = 0 .. fit-1.
+  Eigen::MatrixXd V(fit, 3);
+  for (int s = 0; s < fit; ++s) V.row(s) << 1.0, s, double(s) * s;
+  const auto qr = V.colPivHouseholderQr();
+  const auto fit_ends = [&](auto sample) {
+    Eigen::VectorXd y(fit);
+    for (int s = 0; s < fit; ++s) y(s) = sample(s);
+    return Eigen::Vector3d(qr.solve(y));
+  };
+  const Eigen::Vector3d head = fit_ends([&](int s) { return x[s]; });
+  const Eigen::Vector3d tail = fit_ends([&](int s) { return x[n - 1 - s]; });  // s counts inwards
+  std::vector<double> out;
+  out.reserve(n + 2 * count);
+  for (int k = count; k >= 1; --k) out.push_back(head(0) - k * head(1) + double(k) * k * head(2));
+  out.insert(out.end(), x.begin(), x.end());
+  for (int k = 1; k <= count; ++k) out.push_back(tail(0) - k * tail(1) + double(k) * k * tail(2));
+  return out;
 }
 
 struct Differentiator::Cache {
@@ -68,7 +95,8 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> savgol_rows(int w, int p, int a) {
     double power = 1;
     for (int c = 0; c <= p; ++c, power *= s) V(r, c) = power;
   }
-  const Eigen::MatrixXd coefficients = V.colPivHouseholderQr().solve(Eigen::MatrixXd::Identity(w, w));
+  const Eigen::MatrixXd coefficients =
+      V.colPivHouseholderQr().solve(Eigen::MatrixXd::Identity(w, w));
   Eigen::Matrix<double, 3, Eigen::Dynamic> rows(3, w);
   rows.row(0) = coefficients.row(0);
   rows.row(1) = p >= 1 ? Eigen::RowVectorXd(coefficients.row(1)) : Eigen::RowVectorXd::Zero(w);
@@ -93,13 +121,19 @@ Differentiator::Differentiator(int n, double h, Differentiation method,
                                   std::to_string(n) + " samples");
     }
     if (p < 2 || p >= w) {
-      throw std::invalid_argument("Savitzky-Golay order must be at least 2 (for accelerations) "
-                                  "and below the window");
+      throw std::invalid_argument(
+          "Savitzky-Golay order must be at least 2 (for accelerations) "
+          "and below the window");
     }
     for (int a = 0; a < w; ++a) cache_->savgol.push_back(savgol_rows(w, p, a));
   }
+  if (settings.end_extension < 0 || (settings.end_extension > 0 && settings.end_fit < 3)) {
+    throw std::invalid_argument("end extension must not be negative and fit at least 3 samples");
+  }
   if (method == Differentiation::spline) {
-    // Green & Silverman, natural cubic smoothing spline on knots i h.
+    // Green & Silverman, natural cubic smoothing spline on knots i h, over
+    // the signal with its end extensions.
+    n = n + 2 * settings.end_extension;
     const int m = n - 2;
     Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, m), R = Eigen::MatrixXd::Zero(m, m);
     for (int j = 0; j < m; ++j) {
@@ -121,17 +155,31 @@ Differentiator::Differentiator(int n, double h, Differentiation method,
 Differentiator::~Differentiator() = default;
 Differentiator::Differentiator(Differentiator&&) noexcept = default;
 
+namespace {
+
+// The middle n samples of an estimate made on an extended signal.
+Derivatives trimmed(const Derivatives& d, int count, int n) {
+  const auto middle = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin() + count, v.begin() + count + n);
+  };
+  return {middle(d.value), middle(d.rate), middle(d.acceleration)};
+}
+
+}  // namespace
+
 Derivatives Differentiator::operator()(std::span<const double> x) const {
   if (static_cast<int>(x.size()) != n_) {
-    throw std::invalid_argument("signal has " + std::to_string(x.size()) + " samples, the differentiator " +
-                                std::to_string(n_));
+    throw std::invalid_argument("signal has " + std::to_string(x.size()) +
+                                " samples, the differentiator " + std::to_string(n_));
   }
+  const int extension = settings_.end_extension;
   switch (method_) {
     case Differentiation::central:
       return central_differences(x, h_);
     case Differentiation::butterworth: {
-      const std::vector<double> smooth = zero_lag_lowpass(x, settings_.cutoff, 1 / h_);
-      return central_differences(smooth, h_);
+      const std::vector<double> longer = extend_quadratically(x, settings_.end_fit, extension);
+      const std::vector<double> smooth = zero_lag_lowpass(longer, settings_.cutoff, 1 / h_);
+      return trimmed(central_differences(smooth, h_), extension, n_);
     }
     case Differentiation::savitzky_golay: {
       const int w = settings_.savgol_window, half = w / 2;
@@ -147,24 +195,26 @@ Derivatives Differentiator::operator()(std::span<const double> x) const {
       return d;
     }
     case Differentiation::spline: {
-      const Eigen::Map<const Eigen::VectorXd> y(x.data(), n_);
+      const std::vector<double> longer = extend_quadratically(x, settings_.end_fit, extension);
+      const int n = static_cast<int>(longer.size());
+      const Eigen::Map<const Eigen::VectorXd> y(longer.data(), n);
       const Eigen::VectorXd z = cache_->U.transpose() * y;
       const Eigen::VectorXd& k = cache_->k;
       // GCV(lambda) = n |(I - A) y|^2 / (n - tr A)^2, A = (I + lambda K)^-1.
       const auto gcv = [&](double log_lambda) {
         const double lambda = std::pow(10.0, log_lambda);
         double residual = 0, trace = 0;
-        for (int i = 0; i < n_; ++i) {
+        for (int i = 0; i < n; ++i) {
           const double shrink = 1 / (1 + lambda * k(i));
           residual += std::pow((1 - shrink) * z(i), 2);
           trace += shrink;
         }
-        return n_ * residual / std::pow(n_ - trace, 2);
+        return n * residual / std::pow(n - trace, 2);
       };
       // lambda k spans 1e-6 .. 1e6 of the largest and smallest nonzero k.
       const double k_max = k.maxCoeff();
       double k_min = k_max;
-      for (int i = 0; i < n_; ++i) {
+      for (int i = 0; i < n; ++i) {
         if (k(i) > 1e-12 * k_max) k_min = std::min(k_min, k(i));
       }
       double lo = std::log10(1e-6 / k_max), hi = std::log10(1e6 / k_min);
@@ -194,16 +244,16 @@ Derivatives Differentiator::operator()(std::span<const double> x) const {
       }
       const double lambda = std::pow(10.0, 0.5 * (a + b));
       const Eigen::VectorXd fit = cache_->U * (z.array() / (1 + lambda * k.array())).matrix();
-      Eigen::VectorXd gamma = Eigen::VectorXd::Zero(n_);  // natural ends: f'' = 0
-      gamma.segment(1, n_ - 2) = cache_->curvature_map * fit;
-      Derivatives d{std::vector<double>(fit.data(), fit.data() + n_), std::vector<double>(n_),
-                    std::vector<double>(gamma.data(), gamma.data() + n_)};
+      Eigen::VectorXd gamma = Eigen::VectorXd::Zero(n);  // natural ends: f'' = 0
+      gamma.segment(1, n - 2) = cache_->curvature_map * fit;
+      Derivatives d{std::vector<double>(fit.data(), fit.data() + n), std::vector<double>(n),
+                    std::vector<double>(gamma.data(), gamma.data() + n)};
       const double h = h_;
-      for (int i = 0; i + 1 < n_; ++i) {
+      for (int i = 0; i + 1 < n; ++i) {
         d.rate[i] = (fit(i + 1) - fit(i)) / h - h * (2 * gamma(i) + gamma(i + 1)) / 6;
       }
-      d.rate[n_ - 1] = (fit(n_ - 1) - fit(n_ - 2)) / h + h * (gamma(n_ - 2) + 2 * gamma(n_ - 1)) / 6;
-      return d;
+      d.rate[n - 1] = (fit(n - 1) - fit(n - 2)) / h + h * (gamma(n - 2) + 2 * gamma(n - 1)) / 6;
+      return trimmed(d, extension, n_);
     }
   }
   throw std::logic_error("unknown differentiation");

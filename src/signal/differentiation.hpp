@@ -15,13 +15,19 @@
 namespace gaitlab {
 
 enum class Differentiation { central, butterworth, savitzky_golay, spline };
-Differentiation parse_differentiation(const std::string& name);  // central, butterworth, savgol, spline
+Differentiation parse_differentiation(
+    const std::string& name);  // central, butterworth, savgol, spline
 std::string differentiation_name(Differentiation d);
 
 struct DifferentiationSettings {
-  double cutoff = 6.0;    // Hz, Butterworth (Winter's default for gait)
+  double cutoff = 6.0;     // Hz, Butterworth (Winter's default for gait)
   int savgol_window = 11;  // samples, odd
   int savgol_order = 3;    // polynomial degree
+  // Butterworth and spline: samples added at each end by continuing the
+  // quadratic through the last end_fit samples (extend_quadratically), and
+  // dropped after smoothing. 0 smooths the signal as it is.
+  int end_extension = 10;
+  int end_fit = 10;
 };
 
 // The signal as estimated (smoothed where the method smooths) and its first
@@ -60,5 +66,12 @@ class Differentiator {
 // Second-order central differences in the interior, second-order one-sided
 // differences at the ends (exact for quadratics everywhere).
 Derivatives central_differences(std::span<const double> x, double h);
+
+// x extended by `count` samples at each end, continuing the least-squares
+// quadratic through its first and last `fit` samples. Smoothing near an end
+// otherwise biases the acceleration there towards zero (a natural spline's
+// end condition, a reflected filter pad); continuing the trend moves that
+// bias outside the data (cf. Vint & Hinrichs 1996 on endpoint error).
+std::vector<double> extend_quadratically(std::span<const double> x, int fit, int count);
 
 }  // namespace gaitlab

@@ -66,9 +66,10 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   TempDir dir;
   CommandResult r = gaitlab(dir, "frobnicate");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err,
-            "gaitlab: unknown command 'frobnicate' (commands: inverse, optimize, replay, sample, "
-            "simulate, sweep)\n");
+  EXPECT_EQ(
+      r.err,
+      "gaitlab: unknown command 'frobnicate' (commands: inverse, merge, optimize, replay, sample, "
+      "simulate, study, sweep)\n");
   r = gaitlab(dir, "sample --out x.csv --bogus 3");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -309,6 +310,87 @@ TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {
   const Trajectory planned = read_trajectory_csv(dir / "plan" / "trajectory.csv");
   EXPECT_EQ(replayed.front().q, planned.front().q);
   EXPECT_EQ(gaitlab(dir, "replay --plan " + (dir / "nowhere").string()).status, 1);
+}
+
+TEST(CliInverse, DifferentiatesAnglesOnlyFiles) {
+  // The sample motion's angles alone: Savitzky-Golay (order 3, 11 samples at
+  // 100 Hz) on a smooth motion errs by its fit's truncation, ~1 % of T here.
+  TempDir dir;
+  ASSERT_EQ(gaitlab(dir, "sample --out " + (dir / "k.csv").string()).status, 0);
+  const Kinematics k = read_kinematics_csv(dir / "k.csv");
+  std::string angles = "t,th1,th2,th3,th4,th6\n";
+  for (const KinematicSample& s : k) {
+    angles += format_double(s.t);
+    for (double v : s.q) angles += "," + format_double(v);
+    angles += "\n";
+  }
+  write_text(dir / "angles.csv", angles);
+  const CommandResult r =
+      gaitlab(dir, "inverse --differentiate savgol --in " + (dir / "angles.csv").string() +
+                       " --out " + (dir / "o.csv").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Trajectory t = read_trajectory_csv(dir / "o.csv");
+  const FiveLinkModel model;
+  double worst = 0, peak = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const Vector5 exact = inverse_dynamics(model, k[i].q, k[i].qd, k[i].qdd);
+    worst = std::max(worst, (t[i].torque - exact).cwiseAbs().maxCoeff());
+    peak = std::max(peak, exact.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 0.02 * peak);
+  write_text(dir / "uneven.csv",
+             "t,th1,th2,th3,th4,th6\n0,1,1,1,1,1\n0.1,1,1,1,1,1\n0.3,1,1,1,1,1\n0.4,1,1,1,1,1\n");
+  const CommandResult bad =
+      gaitlab(dir, "inverse --differentiate central --in " + (dir / "uneven.csv").string() +
+                       " --out " + (dir / "o2.csv").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("not uniformly spaced"), std::string::npos) << bad.err;
+}
+
+TEST(CliStudy, RunsShardsAndMergesThemIntoTheWholeStudy) {
+  TempDir dir;
+  ASSERT_EQ(gaitlab(dir, "optimize --starts 1 --out " + (dir / "plan").string()).status, 0);
+  write_text(dir / "s.ini", "[study]\nplan = " + (dir / "plan").string() +
+                                "\nlevels = 0, 0.01\ntrials = 3\nseed = 2\n"
+                                "[arm.noise]\nside = direct\ntorque-noise = 1\n"
+                                "[arm.spline]\nside = inverse\ndifferentiate = spline\n");
+  CommandResult r =
+      gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "whole").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (int i = 0; i < 2; ++i) {
+    r = gaitlab(dir, "study " + (dir / "s.ini").string() + " --shard " + std::to_string(i) +
+                         "/2 --out " + (dir / ("part" + std::to_string(i))).string());
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  r = gaitlab(dir, "merge " + (dir / "part1").string() + " " + (dir / "part0").string() +
+                       " --out " + (dir / "merged").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_text(dir / "merged" / "summary.csv"), read_text(dir / "whole" / "summary.csv"));
+  EXPECT_EQ(read_text(dir / "merged" / "trials.csv"), read_text(dir / "whole" / "trials.csv"));
+  const Json merged = Json::parse(read_text(dir / "merged" / "study.json"));
+  EXPECT_EQ(merged["run"]["complete"], true);
+  EXPECT_EQ(Json::parse(read_text(dir / "whole" / "study.json"))["study"]["seed"], 2);
+  // --trials overrides the file.
+  r = gaitlab(dir,
+              "study " + (dir / "s.ini").string() + " --trials 1 --out " + (dir / "one").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(Json::parse(read_text(dir / "one" / "study.json"))["run"]["trials"], 4);
+}
+
+TEST(CliStudy, BadStudyFilesAreNamed) {
+  TempDir dir;
+  write_text(dir / "s.ini", "[study]\nplan = x\nlevels = 0.1\n[arm.a]\nside = sideways\n");
+  CommandResult r =
+      gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown side 'sideways'"), std::string::npos) << r.err;
+  write_text(dir / "s.ini",
+             "[study]\nplan = x\nlevels = 0.1\n[arm.a]\nside = direct\ntorque-nois = 1\n");
+  r = gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("[arm.a] torque-nois: not an option"), std::string::npos) << r.err;
+  r = gaitlab(dir, "merge " + (dir / "nowhere").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 1);
 }
 
 }  // namespace

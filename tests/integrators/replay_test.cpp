@@ -73,7 +73,7 @@ TEST(Replay, DeviationOfThePlanFromItselfIsZero) {
   const FiveLinkModel model;
   const PlannedMotion plan = rough_plan();
   const Trajectory same = with_inverse_dynamics_torques(model, plan.sample(11));
-  const ReplayDeviation d = deviation_from_plan(model, plan, same);
+  const ReplayDeviation d = deviation_from_plan(model, model, plan, same);
   for (std::size_t i = 0; i < d.t.size(); ++i) {
     EXPECT_EQ(d.angle[i].cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ(d.hip[i].norm(), 0.0);

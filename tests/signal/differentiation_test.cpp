@@ -37,14 +37,15 @@ void expect_exact(const Derivatives& d, const Poly& p, double h, const char* wha
 TEST(Differentiation, CentralDifferencesAreExactOnQuadratics) {
   const Poly p{0.5, -1.2, 3.4, 0};
   const double h = 0.01;
-  expect_exact(Differentiator(121, h, Differentiation::central, {})(samples(p, 121, h)), p, h, "central");
+  expect_exact(Differentiator(121, h, Differentiation::central, {})(samples(p, 121, h)), p, h,
+               "central");
 }
 
 TEST(Differentiation, SavitzkyGolayOfOrderThreeIsExactOnCubics) {
   const Poly p{0.5, -1.2, 3.4, -2.1};
   const double h = 0.01;
-  expect_exact(Differentiator(121, h, Differentiation::savitzky_golay, {})(samples(p, 121, h)), p, h,
-               "savgol");
+  expect_exact(Differentiator(121, h, Differentiation::savitzky_golay, {})(samples(p, 121, h)), p,
+               h, "savgol");
 }
 
 TEST(Differentiation, SmoothingSplineReproducesLines) {
@@ -52,7 +53,8 @@ TEST(Differentiation, SmoothingSplineReproducesLines) {
   // spline is the line itself.
   const Poly p{0.5, -1.2, 0, 0};
   const double h = 0.01;
-  expect_exact(Differentiator(121, h, Differentiation::spline, {})(samples(p, 121, h)), p, h, "spline");
+  expect_exact(Differentiator(121, h, Differentiation::spline, {})(samples(p, 121, h)), p, h,
+               "spline");
 }
 
 TEST(Differentiation, ButterworthThenDifferencesIsExactOnLines) {
@@ -76,13 +78,14 @@ TEST(Differentiation, SmoothingMethodsBeatRawDifferencesOnNoisyData) {
   const auto rms_acceleration_error = [&](Differentiation m) {
     const Derivatives d = Differentiator(n, h, m, {})(x);
     double sum = 0;
-    for (int i = 10; i < n - 10; ++i) sum += std::pow(d.acceleration[i] + w * w * std::sin(w * i * h), 2);
+    for (int i = 10; i < n - 10; ++i)
+      sum += std::pow(d.acceleration[i] + w * w * std::sin(w * i * h), 2);
     return std::sqrt(sum / (n - 20));
   };
   const double raw = rms_acceleration_error(Differentiation::central);
   EXPECT_GT(raw, 100);
-  for (Differentiation m : {Differentiation::butterworth, Differentiation::savitzky_golay,
-                            Differentiation::spline}) {
+  for (Differentiation m :
+       {Differentiation::butterworth, Differentiation::savitzky_golay, Differentiation::spline}) {
     EXPECT_LT(rms_acceleration_error(m), raw / 5) << differentiation_name(m);
   }
 }
@@ -90,7 +93,8 @@ TEST(Differentiation, SmoothingMethodsBeatRawDifferencesOnNoisyData) {
 TEST(Differentiation, RefusesSettingsTheGridCannotSupport) {
   DifferentiationSettings s;
   s.savgol_window = 10;
-  EXPECT_THROW(Differentiator(100, 0.01, Differentiation::savitzky_golay, s), std::invalid_argument);
+  EXPECT_THROW(Differentiator(100, 0.01, Differentiation::savitzky_golay, s),
+               std::invalid_argument);
   s = {};
   s.cutoff = 80;
   EXPECT_THROW(Differentiator(100, 0.01, Differentiation::butterworth, s), std::invalid_argument);

@@ -8,7 +8,9 @@
 namespace gaitlab {
 namespace {
 
-double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
 
 double variance(const std::vector<double>& v) {
   const double m = mean(v);
@@ -45,7 +47,8 @@ TEST(Noise, BandLimitedNoiseHasTheRequestedSpread) {
 
 TEST(Noise, StreamsDependOnlyOnTheirSeedAndKey) {
   Rng a = seeded_rng(5, {1, 2}), b = seeded_rng(5, {1, 2}), c = seeded_rng(5, {1, 3});
-  const std::vector<double> x = white_noise(a, 10, 1), y = white_noise(b, 10, 1), z = white_noise(c, 10, 1);
+  const std::vector<double> x = white_noise(a, 10, 1), y = white_noise(b, 10, 1),
+                            z = white_noise(c, 10, 1);
   EXPECT_EQ(x, y);
   EXPECT_NE(x, z);
 }

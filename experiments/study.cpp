@@ -1,0 +1,44 @@
+#include "experiments/study.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace gaitlab {
+
+std::string study_side_name(StudySide s) { return s == StudySide::direct ? "direct" : "inverse"; }
+
+StudySide parse_study_side(const std::string& name) {
+  if (name == "direct") return StudySide::direct;
+  if (name == "inverse") return StudySide::inverse;
+  throw std::invalid_argument("unknown side '" + name + "' (choices: direct, inverse)");
+}
+
+void validate(const StudyDefinition& s) {
+  if (s.levels.empty()) throw std::invalid_argument("study: levels must list at least one level");
+  for (double level : s.levels) {
+    if (!std::isfinite(level) || level < 0) {
+      throw std::invalid_argument("study: levels must be finite and not negative");
+    }
+  }
+  if (s.trials < 1) throw std::invalid_argument("study: trials must be at least 1");
+  if (!(s.sample_rate > 0)) throw std::invalid_argument("study: fs must be positive");
+  if (s.arms.empty()) throw std::invalid_argument("study: no [arm.NAME] sections");
+  std::set<std::string> names;
+  for (const StudyArm& a : s.arms) {
+    if (!names.insert(a.name).second) throw std::invalid_argument("study: arm '" + a.name + "' twice");
+    if (a.side == StudySide::direct) {
+      const DirectPerturbation& d = a.direct;
+      for (double v : {d.torque_noise, d.torque_cutoff, d.torque_bias, d.torque_gain, d.model_error,
+                       d.initial_angle, d.initial_rate}) {
+        if (!std::isfinite(v) || v < 0) {
+          throw std::invalid_argument("arm." + a.name + ": perturbation scales must be finite and not negative");
+        }
+      }
+    } else if (!(a.inverse.angle_noise >= 0)) {
+      throw std::invalid_argument("arm." + a.name + ": angle-noise must not be negative");
+    }
+  }
+}
+
+}  // namespace gaitlab

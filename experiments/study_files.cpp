@@ -1,0 +1,157 @@
+#include "experiments/study_files.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "io/numeric_csv.hpp"
+#include "io/simulation_files.hpp"
+#include "io/text_csv.hpp"
+
+namespace gaitlab {
+namespace {
+
+std::string cell(const std::optional<double>& v) { return v ? format_double(*v) : ""; }
+
+std::vector<std::string> trial_columns() {
+  std::vector<std::string> c{"arm", "side", "level_index", "level", "trial", "status",
+                             "end_t", "max_deviation_deg", "final_deviation_deg",
+                             "t_exceeds_1deg", "t_exceeds_5deg", "t_exceeds_10deg"};
+  for (EventKind k : kViolationKinds) c.push_back("t_" + event_name(k));
+  c.push_back("steps");
+  for (const char* what : {"rms_error_", "peak_error_"}) {
+    for (int n : kLinkNumber) c.push_back(what + std::string("T") + std::to_string(n) + "_Nm");
+  }
+  c.insert(c.end(), {"relative_rms_error", "relative_peak_error", "message"});
+  return c;
+}
+
+}  // namespace
+
+void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records) {
+  TextTable t{trial_columns(), {}};
+  for (const TrialRecord& r : records) {
+    std::vector<std::string> row{r.arm,
+                                 study_side_name(r.side),
+                                 std::to_string(r.level_index),
+                                 format_double(r.level),
+                                 std::to_string(r.trial),
+                                 r.status,
+                                 cell(r.end_time),
+                                 cell(r.max_deviation),
+                                 cell(r.final_deviation)};
+    for (const auto& e : r.exceeds) row.push_back(cell(e));
+    for (const auto& v : r.violation_times) row.push_back(cell(v));
+    row.push_back(cell(r.steps));
+    for (const auto& e : r.rms_error) row.push_back(cell(e));
+    for (const auto& e : r.peak_error) row.push_back(cell(e));
+    row.insert(row.end(), {cell(r.relative_rms_error), cell(r.relative_peak_error), r.message});
+    t.rows.push_back(std::move(row));
+  }
+  write_text_csv(path, t);
+}
+
+std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
+  const TextTable t = read_text_csv(path);
+  const std::vector<std::string> expected = trial_columns();
+  if (t.columns != expected) {
+    throw std::runtime_error(path.string() + ":1: not a gaitlab trials.csv (columns differ)");
+  }
+  std::vector<TrialRecord> records;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::vector<std::string>& row = t.rows[r];
+    std::size_t c = 0;
+    const auto where = [&](std::size_t column) {
+      return path.string() + ": data row " + std::to_string(r + 1) + ", column '" + expected[column] + "'";
+    };
+    const auto number = [&]() -> std::optional<double> {
+      const std::string& s = row[c++];
+      if (s.empty()) return std::nullopt;
+      double v = 0;
+      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (ec != std::errc() || end != s.data() + s.size()) {
+        throw std::runtime_error(where(c - 1) + ": '" + s + "' is not a number");
+      }
+      return v;
+    };
+    const auto required = [&]() {
+      const std::optional<double> v = number();
+      if (!v) throw std::runtime_error(where(c - 1) + ": empty");
+      return *v;
+    };
+    TrialRecord x;
+    x.arm = row[c++];
+    x.side = parse_study_side(row[c++]);
+    x.level_index = static_cast<int>(required());
+    x.level = required();
+    x.trial = static_cast<int>(required());
+    x.status = row[c++];
+    x.end_time = number();
+    x.max_deviation = number();
+    x.final_deviation = number();
+    for (auto& e : x.exceeds) e = number();
+    for (auto& v : x.violation_times) v = number();
+    x.steps = number();
+    for (auto& e : x.rms_error) e = number();
+    for (auto& e : x.peak_error) e = number();
+    x.relative_rms_error = number();
+    x.relative_peak_error = number();
+    x.message = row[c++];
+    records.push_back(std::move(x));
+  }
+  return records;
+}
+
+void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows) {
+  TextTable t{{"arm", "side", "level", "metric", "n", "mean", "median", "p95", "rate", "rate_low",
+               "rate_high"},
+              {}};
+  for (const SummaryRow& r : rows) {
+    t.rows.push_back({r.arm, study_side_name(r.side), format_double(r.level), r.metric,
+                      std::to_string(r.n), cell(r.mean), cell(r.median), cell(r.p95), cell(r.rate),
+                      cell(r.rate_low), cell(r.rate_high)});
+  }
+  write_text_csv(path, t);
+}
+
+Json study_json(const StudyDefinition& s) {
+  Json arms = Json::array();
+  for (const StudyArm& a : s.arms) {
+    Json arm = {{"name", a.name}, {"side", study_side_name(a.side)}};
+    if (a.side == StudySide::direct) {
+      const DirectPerturbation& d = a.direct;
+      arm["torque_noise"] = d.torque_noise;
+      arm["torque_cutoff_hz"] = d.torque_cutoff;
+      arm["torque_bias"] = d.torque_bias;
+      arm["torque_gain"] = d.torque_gain;
+      arm["torque_units"] = d.torque_absolute ? "absolute" : "relative";
+      arm["model_error"] = d.model_error;
+      arm["model_distribution"] = d.model_uniform ? "uniform" : "gaussian";
+      arm["initial_angle"] = d.initial_angle;
+      arm["initial_rate"] = d.initial_rate;
+    } else {
+      const InversePerturbation& i = a.inverse;
+      arm["angle_noise"] = i.angle_noise;
+      arm["angle_units"] = i.angle_degrees ? "degrees" : "relative";
+      arm["differentiate"] = differentiation_name(i.method);
+      arm["cutoff_hz"] = i.settings.cutoff;
+      arm["savgol_window"] = i.settings.savgol_window;
+      arm["savgol_order"] = i.settings.savgol_order;
+      arm["end_extension"] = i.settings.end_extension;
+      arm["end_fit"] = i.settings.end_fit;
+    }
+    arms.push_back(arm);
+  }
+  return {{"name", s.name},
+          {"levels", s.levels},
+          {"trials", s.trials},
+          {"seed", s.seed},
+          {"fs", s.sample_rate},
+          {"torque_input", replay_input_name(s.replay.input)},
+          {"interpolation", interpolation_name(s.replay.interpolation)},
+          {"output_points", s.replay.output_points},
+          {"integrator", cvode_settings_json(s.replay.cvode)},
+          {"events", event_settings_json(s.replay.events)},
+          {"arms", arms}};
+}
+
+}  // namespace gaitlab

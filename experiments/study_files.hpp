@@ -1,0 +1,25 @@
+// A study's files: trials.csv (one row per trial), summary.csv (one row per
+// arm, level and metric) and study.json (the study as resolved, the run's
+// settings, versions and wall time). trials.csv holds every number at full
+// precision, so that `gaitlab merge` recomputes a bit-identical summary.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "experiments/study_runner.hpp"
+#include "io/json_file.hpp"
+
+namespace gaitlab {
+
+void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
+// Throws std::runtime_error naming the file, the row and the column.
+std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path);
+
+void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows);
+
+// The study definition as JSON, and back (for `gaitlab merge`, which checks
+// that every part ran the same study).
+Json study_json(const StudyDefinition& study);
+
+}  // namespace gaitlab

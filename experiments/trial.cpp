@@ -1,0 +1,223 @@
+#include "experiments/trial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "model/dynamics.hpp"
+#include "signal/noise.hpp"
+
+namespace gaitlab {
+namespace {
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+// Every length, COM distance, mass and inertia times (1 + scale e). The
+// multiplier is kept above 5 % and a COM on its link, so that even large
+// levels give a valid model (docs/studies.md).
+ModelParameters perturbed_parameters(const ModelParameters& nominal, double scale, bool uniform,
+                                     Rng& rng) {
+  ModelParameters p = nominal;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> flat(-1.0, 1.0);
+  for (const ParameterField& f : parameter_fields()) {
+    if (f.key[0] == 'g') continue;  // gravity is not a body property
+    const double e = uniform ? flat(rng) : normal(rng);
+    p.*f.member *= std::max(0.05, 1.0 + scale * e);
+  }
+  p.D1 = std::min(p.D1, p.L1);
+  p.D2 = std::min(p.D2, p.L2);
+  p.D3 = std::min(p.D3, p.L3);
+  p.D4 = std::min(p.D4, p.L4);
+  return p;
+}
+
+}  // namespace
+
+std::optional<double> TrialRecord::first_violation() const {
+  std::optional<double> first;
+  for (const std::optional<double>& t : violation_times) {
+    if (t && (!first || *t < *first)) first = t;
+  }
+  return first;
+}
+
+StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyDefinition& study)
+    : model_(std::move(model)), plan_(std::move(plan)), study_(study) {
+  validate(study_);
+  const double fs = study_.sample_rate, tf = plan_.duration();
+  // The direct side's table: exactly what `gaitlab replay --input sampled`
+  // builds, so that a zero-noise trial is that replay, bit for bit.
+  const PlanTorques exact(model_, plan_);
+  const SampledTorques table = sample_torques(exact, fs, study_.replay.interpolation);
+  torque_times_ = table.times();
+  torque_samples_ = table.torques();
+  torque_rms_.setZero();
+  for (const Vector5& T : torque_samples_) torque_rms_ += T.cwiseAbs2();
+  torque_rms_ = (torque_rms_ / static_cast<double>(torque_samples_.size())).cwiseSqrt();
+
+  // The inverse side's kinematics, like motion capture: uniform, inside [0, tf].
+  const long n = static_cast<long>(std::floor(tf * fs + 1e-9)) + 1;
+  Vector5 mean = Vector5::Zero();
+  plan_peak_torque_.setZero();
+  for (long i = 0; i < n; ++i) {
+    const KinematicSample s = plan_.at(i / fs);
+    kinematic_times_.push_back(s.t);
+    angle_samples_.push_back(s.q);
+    plan_torques_.push_back(inverse_dynamics(model_, s.q, s.qd, s.qdd));
+    plan_peak_torque_ = plan_peak_torque_.cwiseMax(plan_torques_.back().cwiseAbs());
+    mean += s.q;
+  }
+  mean /= static_cast<double>(n);
+  double square = 0;
+  for (const Vector5& q : angle_samples_) square += (q - mean).head<4>().squaredNorm();
+  angle_rms_ = std::sqrt(square / (4.0 * n));
+
+  for (const StudyArm& arm : study_.arms) {
+    differentiators_.push_back(arm.side == StudySide::inverse
+                                   ? std::make_unique<Differentiator>(static_cast<int>(n), 1 / fs,
+                                                                      arm.inverse.method,
+                                                                      arm.inverse.settings)
+                                   : nullptr);
+    if (arm.side == StudySide::direct && study_.replay.input == ReplayInput::exact &&
+        (arm.direct.torque_noise > 0 || arm.direct.torque_bias > 0 || arm.direct.torque_gain > 0)) {
+      throw std::invalid_argument("arm." + arm.name +
+                                  ": torque perturbations need input = sampled (they act on samples)");
+    }
+  }
+}
+
+StudyContext::~StudyContext() = default;
+
+TrialRecord StudyContext::run(std::size_t arm, std::size_t level_index, int trial) const {
+  return study_.arms.at(arm).side == StudySide::direct
+             ? run_direct(study_.arms[arm], level_index, trial)
+             : run_inverse(arm, level_index, trial);
+}
+
+TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_index, int trial) const {
+  const DirectPerturbation& p = arm.direct;
+  const double level = study_.levels.at(level_index);
+  // The same stream for every arm at (level, trial): common random numbers,
+  // so arms differ by their perturbations, not by their luck.
+  Rng rng = seeded_rng(study_.seed, {level_index, static_cast<std::uint64_t>(trial)});
+  std::normal_distribution<double> normal(0.0, 1.0);
+
+  std::vector<Vector5> torques = torque_samples_;
+  const Vector5 scale = p.torque_absolute ? Vector5::Ones() : torque_rms_;
+  if (p.torque_noise > 0 && level > 0) {
+    for (Eigen::Index j = 0; j < 5; ++j) {
+      const double sigma = p.torque_noise * level * scale(j);
+      const std::vector<double> noise =
+          p.torque_cutoff > 0
+              ? band_limited_noise(rng, torques.size(), sigma, p.torque_cutoff, study_.sample_rate)
+              : white_noise(rng, torques.size(), sigma);
+      for (std::size_t i = 0; i < torques.size(); ++i) torques[i](j) += noise[i];
+    }
+  }
+  if (p.torque_bias > 0 && level > 0) {
+    Vector5 bias;
+    for (Eigen::Index j = 0; j < 5; ++j) bias(j) = p.torque_bias * level * scale(j) * normal(rng);
+    for (Vector5& T : torques) T += bias;
+  }
+  if (p.torque_gain > 0 && level > 0) {
+    Vector5 gain;
+    for (Eigen::Index j = 0; j < 5; ++j) gain(j) = 1 + p.torque_gain * level * normal(rng);
+    for (Vector5& T : torques) T = T.cwiseProduct(gain);
+  }
+  const FiveLinkModel simulated =
+      p.model_error > 0 && level > 0
+          ? FiveLinkModel(perturbed_parameters(model_.parameters(), p.model_error * level,
+                                               p.model_uniform, rng))
+          : model_;
+  const KinematicSample start = plan_.at(0.0);
+  Vector5 q0 = start.q, qd0 = start.qd;
+  if (p.initial_angle > 0 && level > 0) {
+    for (Eigen::Index j = 0; j < 5; ++j) q0(j) += p.initial_angle * level * normal(rng);
+  }
+  if (p.initial_rate > 0 && level > 0) {
+    for (Eigen::Index j = 0; j < 5; ++j) qd0(j) += p.initial_rate * level * normal(rng);
+  }
+
+  const PlanTorques exact(model_, plan_);
+  std::unique_ptr<SampledTorques> sampled;
+  if (study_.replay.input == ReplayInput::sampled) {
+    sampled = std::make_unique<SampledTorques>(torque_times_, std::move(torques),
+                                               study_.replay.interpolation);
+  }
+  const TorqueInput& input = sampled ? static_cast<const TorqueInput&>(*sampled) : exact;
+  const ReplayResult r = replay(ReplayCase{model_, simulated, input, q0, qd0}, plan_, study_.replay);
+
+  TrialRecord t;
+  t.arm = arm.name;
+  t.side = StudySide::direct;
+  t.level_index = static_cast<int>(level_index);
+  t.level = level;
+  t.trial = trial;
+  t.status = simulation_status_name(r.simulation.status);
+  t.message = r.simulation.message;
+  t.end_time = r.simulation.trajectory.back().t;
+  t.max_deviation = r.max_angle_deviation * kDeg;
+  t.final_deviation = r.final_angle_deviation * kDeg;
+  for (std::size_t k = 0; k < 3; ++k) t.exceeds[k] = r.first_exceeds[k];
+  for (const Event& e : r.simulation.events) {
+    for (std::size_t k = 0; k < kViolationKinds.size(); ++k) {
+      if (e.kind == kViolationKinds[k] && !t.violation_times[k]) t.violation_times[k] = e.t;
+    }
+  }
+  t.steps = static_cast<double>(r.simulation.stats.steps);
+  return t;
+}
+
+TrialRecord StudyContext::run_inverse(std::size_t arm_index, std::size_t level_index,
+                                      int trial) const {
+  const StudyArm& arm = study_.arms[arm_index];
+  const InversePerturbation& p = arm.inverse;
+  const double level = study_.levels.at(level_index);
+  Rng rng = seeded_rng(study_.seed, {level_index, static_cast<std::uint64_t>(trial)});
+  const double sigma = p.angle_noise * level * (p.angle_degrees ? 1 / kDeg : angle_rms_);
+  const std::size_t n = angle_samples_.size();
+
+  // Noisy measured angles, then each joint's rate and acceleration estimates.
+  std::array<Derivatives, 5> joint;
+  const Differentiator& differentiate = *differentiators_[arm_index];
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    std::vector<double> x(n);
+    const std::vector<double> noise = white_noise(rng, n, sigma);
+    for (std::size_t i = 0; i < n; ++i) x[i] = angle_samples_[i](j) + noise[i];
+    joint[j] = differentiate(x);
+  }
+  Vector5 square = Vector5::Zero(), peak = Vector5::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector5 q, qd, qdd;
+    for (Eigen::Index j = 0; j < 5; ++j) {
+      q(j) = joint[j].value[i];
+      qd(j) = joint[j].rate[i];
+      qdd(j) = joint[j].acceleration[i];
+    }
+    const Vector5 error = inverse_dynamics(model_, q, qd, qdd) - plan_torques_[i];
+    square += error.cwiseAbs2();
+    peak = peak.cwiseMax(error.cwiseAbs());
+  }
+  TrialRecord t;
+  t.arm = arm.name;
+  t.side = StudySide::inverse;
+  t.level_index = static_cast<int>(level_index);
+  t.level = level;
+  t.trial = trial;
+  t.status = "estimated";
+  const Vector5 rms = (square / static_cast<double>(n)).cwiseSqrt();
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    t.rms_error[j] = rms(j);
+    t.peak_error[j] = peak(j);
+  }
+  // One scale for all joints: the plan's largest |T| (per-joint peaks would
+  // let the small swing-knee torque dominate every comparison).
+  const double scale = plan_peak_torque_.maxCoeff();
+  t.relative_rms_error = rms.maxCoeff() / scale;
+  t.relative_peak_error = peak.maxCoeff() / scale;
+  return t;
+}
+
+}  // namespace gaitlab

@@ -1,0 +1,177 @@
+#include <gtest/gtest.h>
+
+#include "experiments/study_files.hpp"
+#include "experiments/study_runner.hpp"
+#include "optim/first_step_problem.hpp"
+#include "support/temp_dir.hpp"
+
+namespace gaitlab {
+namespace {
+
+using test::read_text;
+using test::TempDir;
+
+PlannedMotion rough_plan() {
+  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
+  return problem.motion(problem.nominal_start());
+}
+
+StudyArm direct_arm(const std::string& name, DirectPerturbation p) {
+  StudyArm a;
+  a.name = name;
+  a.side = StudySide::direct;
+  a.direct = p;
+  return a;
+}
+
+StudyArm inverse_arm(const std::string& name, Differentiation m) {
+  StudyArm a;
+  a.name = name;
+  a.side = StudySide::inverse;
+  a.inverse.method = m;
+  return a;
+}
+
+StudyDefinition small_study() {
+  StudyDefinition s;
+  s.levels = {0.0, 0.01};
+  s.trials = 4;
+  s.seed = 3;
+  s.replay.input = ReplayInput::sampled;
+  DirectPerturbation noise, model, start;
+  noise.torque_noise = 1;
+  model.model_error = 1;
+  start.initial_angle = 0.1;
+  s.arms = {direct_arm("noise", noise), direct_arm("model", model), direct_arm("start", start),
+            inverse_arm("central", Differentiation::central),
+            inverse_arm("butterworth", Differentiation::butterworth)};
+  return s;
+}
+
+TEST(Study, ZeroNoiseReproducesTheUnperturbedReplayExactly) {
+  const FiveLinkModel model;
+  const PlannedMotion plan = rough_plan();
+  const StudyDefinition study = small_study();
+  const StudyContext context(model, plan, study);
+  ReplaySettings settings = study.replay;
+  settings.input = ReplayInput::sampled;
+  const ReplayResult unperturbed = replay(model, plan, settings);
+  for (std::size_t arm = 0; arm < 3; ++arm) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const TrialRecord r = context.run(arm, 0, trial);  // level 0
+      EXPECT_EQ(*r.max_deviation, unperturbed.max_angle_deviation * 180 / std::numbers::pi);
+      EXPECT_EQ(*r.end_time, unperturbed.simulation.trajectory.back().t);
+      EXPECT_EQ(*r.steps, static_cast<double>(unperturbed.simulation.stats.steps));
+    }
+  }
+}
+
+TEST(Study, NoiseChangesTheOutcomeAndTrialsDiffer) {
+  const StudyContext context(FiveLinkModel(), rough_plan(), small_study());
+  const TrialRecord a = context.run(0, 1, 0), b = context.run(0, 1, 1), zero = context.run(0, 0, 0);
+  EXPECT_NE(*a.max_deviation, *zero.max_deviation);
+  EXPECT_NE(*a.max_deviation, *b.max_deviation);
+  // The same (seed, level, trial) is the same trial, whenever it runs.
+  EXPECT_EQ(*context.run(0, 1, 0).max_deviation, *a.max_deviation);
+}
+
+TEST(Study, OneAndTwoThreadsGiveIdenticalTrials) {
+  TempDir dir;
+  const StudyContext context(FiveLinkModel(), rough_plan(), small_study());
+  RunSettings one, two;
+  one.threads = 1;
+  two.threads = 2;
+  write_trials_csv(dir / "one.csv", run_trials(context, one));
+  write_trials_csv(dir / "two.csv", run_trials(context, two));
+  EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
+}
+
+TEST(Study, MergedShardsGiveTheUnshardedFilesBitForBit) {
+  TempDir dir;
+  const StudyDefinition study = small_study();
+  const StudyContext context(FiveLinkModel(), rough_plan(), study);
+  const std::vector<TrialRecord> whole = run_trials(context, RunSettings{});
+  write_trials_csv(dir / "whole.csv", whole);
+  write_summary_csv(dir / "whole_summary.csv", summarize(whole));
+  std::vector<TrialRecord> parts;
+  for (int i = 0; i < 3; ++i) {
+    RunSettings shard;
+    shard.shard = {i, 3};
+    write_trials_csv(dir / ("part" + std::to_string(i) + ".csv"), run_trials(context, shard));
+  }
+  // As gaitlab merge does: read the parts back, sort, summarize.
+  for (int i = 2; i >= 0; --i) {
+    const std::vector<TrialRecord> p = read_trials_csv(dir / ("part" + std::to_string(i) + ".csv"));
+    parts.insert(parts.end(), p.begin(), p.end());
+  }
+  sort_trials(parts, study);
+  write_trials_csv(dir / "merged.csv", parts);
+  write_summary_csv(dir / "merged_summary.csv", summarize(parts));
+  EXPECT_EQ(read_text(dir / "merged.csv"), read_text(dir / "whole.csv"));
+  EXPECT_EQ(read_text(dir / "merged_summary.csv"), read_text(dir / "whole_summary.csv"));
+  // A part given twice is refused.
+  std::vector<TrialRecord> twice = read_trials_csv(dir / "part0.csv");
+  const std::vector<TrialRecord> again = read_trials_csv(dir / "part0.csv");
+  twice.insert(twice.end(), again.begin(), again.end());
+  EXPECT_THROW(sort_trials(twice, study), std::invalid_argument);
+}
+
+TEST(Study, InverseArmsShareTheirNoiseAcrossMethods) {
+  // Common random numbers: at one (level, trial) every inverse arm measures
+  // the same noisy angles, so methods differ by the method alone. Two arms
+  // with the same method therefore agree exactly.
+  StudyDefinition s = small_study();
+  s.arms.push_back(inverse_arm("central_again", Differentiation::central));
+  const StudyContext context(FiveLinkModel(), rough_plan(), s);
+  const TrialRecord a = context.run(3, 1, 2), b = context.run(5, 1, 2);
+  EXPECT_EQ(a.rms_error, b.rms_error);
+  // Without noise, central differences of the exact plan err only by their
+  // O(h^2) truncation: far below the noisy case.
+  EXPECT_LT(*context.run(3, 0, 0).relative_rms_error, 0.01 * *a.relative_rms_error);
+}
+
+TEST(Study, LargeModelErrorsStillGiveValidModels) {
+  StudyDefinition s = small_study();
+  s.levels = {0.8};  // multipliers clipped at 5 %, COMs kept on their links
+  const StudyContext context(FiveLinkModel(), rough_plan(), s);
+  for (int trial = 0; trial < 4; ++trial) EXPECT_NO_THROW(context.run(1, 0, trial));
+}
+
+TEST(Study, SummaryStatisticsAreTheTextbookOnes) {
+  // Wilson 95 % intervals (Agresti & Coull's examples) and R's type-7 quantiles.
+  const auto [lo0, hi0] = wilson_interval(0, 10);
+  EXPECT_NEAR(lo0, 0.0, 1e-12);
+  EXPECT_NEAR(hi0, 0.27753, 1e-5);
+  const auto [lo5, hi5] = wilson_interval(5, 10);
+  EXPECT_NEAR(lo5, 0.23659, 1e-5);
+  EXPECT_NEAR(hi5, 0.76341, 1e-5);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({10, 0, 5}, 0.95), 9.5);
+}
+
+TEST(Study, TrialFilesRoundTripExactly) {
+  TempDir dir;
+  const StudyContext context(FiveLinkModel(), rough_plan(), small_study());
+  const std::vector<TrialRecord> records = run_trials(context, RunSettings{});
+  write_trials_csv(dir / "t.csv", records);
+  const std::vector<TrialRecord> back = read_trials_csv(dir / "t.csv");
+  ASSERT_EQ(back.size(), records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    EXPECT_EQ(back[i].max_deviation, records[i].max_deviation);
+    EXPECT_EQ(back[i].violation_times, records[i].violation_times);
+    EXPECT_EQ(back[i].rms_error, records[i].rms_error);
+    EXPECT_EQ(back[i].message, records[i].message);
+  }
+}
+
+TEST(Study, TorquePerturbationsNeedSampledTorques) {
+  StudyDefinition s = small_study();
+  s.replay.input = ReplayInput::exact;
+  EXPECT_THROW(StudyContext(FiveLinkModel(), rough_plan(), s), std::invalid_argument);
+  s = small_study();
+  s.levels = {};
+  EXPECT_THROW(validate(s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitlab
