@@ -26,13 +26,15 @@ void validate(const StudyDefinition& s) {
   if (s.arms.empty()) throw std::invalid_argument("study: no [arm.NAME] sections");
   std::set<std::string> names;
   for (const StudyArm& a : s.arms) {
-    if (!names.insert(a.name).second) throw std::invalid_argument("study: arm '" + a.name + "' twice");
+    if (!names.insert(a.name).second)
+      throw std::invalid_argument("study: arm '" + a.name + "' twice");
     if (a.side == StudySide::direct) {
       const DirectPerturbation& d = a.direct;
       for (double v : {d.torque_noise, d.torque_cutoff, d.torque_bias, d.torque_gain, d.model_error,
                        d.initial_angle, d.initial_rate}) {
         if (!std::isfinite(v) || v < 0) {
-          throw std::invalid_argument("arm." + a.name + ": perturbation scales must be finite and not negative");
+          throw std::invalid_argument("arm." + a.name +
+                                      ": perturbation scales must be finite and not negative");
         }
       }
     } else if (!(a.inverse.angle_noise >= 0)) {

@@ -13,9 +13,18 @@ namespace {
 std::string cell(const std::optional<double>& v) { return v ? format_double(*v) : ""; }
 
 std::vector<std::string> trial_columns() {
-  std::vector<std::string> c{"arm", "side", "level_index", "level", "trial", "status",
-                             "end_t", "max_deviation_deg", "final_deviation_deg",
-                             "t_exceeds_1deg", "t_exceeds_5deg", "t_exceeds_10deg"};
+  std::vector<std::string> c{"arm",
+                             "side",
+                             "level_index",
+                             "level",
+                             "trial",
+                             "status",
+                             "end_t",
+                             "max_deviation_deg",
+                             "final_deviation_deg",
+                             "t_exceeds_1deg",
+                             "t_exceeds_5deg",
+                             "t_exceeds_10deg"};
   for (EventKind k : kViolationKinds) c.push_back("t_" + event_name(k));
   c.push_back("steps");
   for (const char* what : {"rms_error_", "peak_error_"}) {
@@ -61,7 +70,8 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
     const std::vector<std::string>& row = t.rows[r];
     std::size_t c = 0;
     const auto where = [&](std::size_t column) {
-      return path.string() + ": data row " + std::to_string(r + 1) + ", column '" + expected[column] + "'";
+      return path.string() + ": data row " + std::to_string(r + 1) + ", column '" +
+             expected[column] + "'";
     };
     const auto number = [&]() -> std::optional<double> {
       const std::string& s = row[c++];

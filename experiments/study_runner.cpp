@@ -35,7 +35,8 @@ std::vector<TrialRecord> run_trials(const StudyContext& context, const RunSettin
   const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
   const std::size_t total = study.arms.size() * per_arm;
   std::vector<std::size_t> mine;  // global indices of this shard
-  for (std::size_t g = settings.shard.index; g < total; g += settings.shard.count) mine.push_back(g);
+  for (std::size_t g = settings.shard.index; g < total; g += settings.shard.count)
+    mine.push_back(g);
   std::vector<TrialRecord> records(mine.size());
   std::atomic<std::size_t> done{0};
   parallel_for(mine.size(), settings.threads, [&](std::size_t i) {
@@ -144,28 +145,37 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
       return v;
     };
     if (first.side == StudySide::direct) {
-      add_distribution(rows, base, "max_deviation_deg", collect([](const TrialRecord& r) { return r.max_deviation; }));
-      add_distribution(rows, base, "final_deviation_deg", collect([](const TrialRecord& r) { return r.final_deviation; }));
+      add_distribution(rows, base, "max_deviation_deg",
+                       collect([](const TrialRecord& r) { return r.max_deviation; }));
+      add_distribution(rows, base, "final_deviation_deg",
+                       collect([](const TrialRecord& r) { return r.final_deviation; }));
       const char* exceed_names[] = {"exceeds_1deg", "exceeds_5deg", "exceeds_10deg"};
       for (std::size_t k = 0; k < 3; ++k) {
-        add_event(rows, base, exceed_names[k], collect([&](const TrialRecord& r) { return r.exceeds[k]; }), n);
+        add_event(rows, base, exceed_names[k],
+                  collect([&](const TrialRecord& r) { return r.exceeds[k]; }), n);
       }
       for (std::size_t k = 0; k < kViolationKinds.size(); ++k) {
         add_event(rows, base, event_name(kViolationKinds[k]),
                   collect([&](const TrialRecord& r) { return r.violation_times[k]; }), n);
       }
-      add_event(rows, base, "any_violation", collect([](const TrialRecord& r) { return r.first_violation(); }), n);
+      add_event(rows, base, "any_violation",
+                collect([](const TrialRecord& r) { return r.first_violation(); }), n);
       add_event(rows, base, "integrator_failure", collect([](const TrialRecord& r) {
                   return r.status == "integrator_failure" ? r.end_time : std::nullopt;
-                }), n);
+                }),
+                n);
     } else {
       for (Eigen::Index j = 0; j < 5; ++j) {
         const std::string T = "T" + std::to_string(kLinkNumber[j]);
-        add_distribution(rows, base, "rms_error_" + T + "_Nm", collect([&](const TrialRecord& r) { return r.rms_error[j]; }));
-        add_distribution(rows, base, "peak_error_" + T + "_Nm", collect([&](const TrialRecord& r) { return r.peak_error[j]; }));
+        add_distribution(rows, base, "rms_error_" + T + "_Nm",
+                         collect([&](const TrialRecord& r) { return r.rms_error[j]; }));
+        add_distribution(rows, base, "peak_error_" + T + "_Nm",
+                         collect([&](const TrialRecord& r) { return r.peak_error[j]; }));
       }
-      add_distribution(rows, base, "relative_rms_error", collect([](const TrialRecord& r) { return r.relative_rms_error; }));
-      add_distribution(rows, base, "relative_peak_error", collect([](const TrialRecord& r) { return r.relative_peak_error; }));
+      add_distribution(rows, base, "relative_rms_error",
+                       collect([](const TrialRecord& r) { return r.relative_rms_error; }));
+      add_distribution(rows, base, "relative_peak_error",
+                       collect([](const TrialRecord& r) { return r.relative_peak_error; }));
     }
     begin = end;
   }

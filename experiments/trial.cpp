@@ -82,8 +82,8 @@ StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyD
                                    : nullptr);
     if (arm.side == StudySide::direct && study_.replay.input == ReplayInput::exact &&
         (arm.direct.torque_noise > 0 || arm.direct.torque_bias > 0 || arm.direct.torque_gain > 0)) {
-      throw std::invalid_argument("arm." + arm.name +
-                                  ": torque perturbations need input = sampled (they act on samples)");
+      throw std::invalid_argument(
+          "arm." + arm.name + ": torque perturbations need input = sampled (they act on samples)");
     }
   }
 }
@@ -96,7 +96,8 @@ TrialRecord StudyContext::run(std::size_t arm, std::size_t level_index, int tria
              : run_inverse(arm, level_index, trial);
 }
 
-TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_index, int trial) const {
+TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_index,
+                                     int trial) const {
   const DirectPerturbation& p = arm.direct;
   const double level = study_.levels.at(level_index);
   // The same stream for every arm at (level, trial): common random numbers,
@@ -147,7 +148,8 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
                                                study_.replay.interpolation);
   }
   const TorqueInput& input = sampled ? static_cast<const TorqueInput&>(*sampled) : exact;
-  const ReplayResult r = replay(ReplayCase{model_, simulated, input, q0, qd0}, plan_, study_.replay);
+  const ReplayResult r =
+      replay(ReplayCase{model_, simulated, input, q0, qd0}, plan_, study_.replay);
 
   TrialRecord t;
   t.arm = arm.name;

@@ -16,9 +16,12 @@
 namespace gaitlab {
 
 // The violation events a direct trial times, in this order in records and files.
-inline constexpr std::array<EventKind, 6> kViolationKinds{
-    EventKind::ankle_scuff,       EventKind::toe_scuff,  EventKind::stance_knee_hyperextension,
-    EventKind::swing_knee_hyperextension, EventKind::trunk_tilt, EventKind::fall};
+inline constexpr std::array<EventKind, 6> kViolationKinds{EventKind::ankle_scuff,
+                                                          EventKind::toe_scuff,
+                                                          EventKind::stance_knee_hyperextension,
+                                                          EventKind::swing_knee_hyperextension,
+                                                          EventKind::trunk_tilt,
+                                                          EventKind::fall};
 
 struct TrialRecord {
   std::string arm;
@@ -32,7 +35,7 @@ struct TrialRecord {
   std::optional<double> end_time;       // s, where the run ended
   std::optional<double> max_deviation;  // deg, largest joint-angle deviation from the plan
   std::optional<double> final_deviation;
-  std::array<std::optional<double>, 3> exceeds;  // s, first above 1, 5, 10 deg
+  std::array<std::optional<double>, 3> exceeds;          // s, first above 1, 5, 10 deg
   std::array<std::optional<double>, 6> violation_times;  // s, first of each kViolationKinds
   std::optional<double> steps;
   // Inverse side: torque error per joint (T order), N m, and the largest
@@ -59,6 +62,13 @@ class StudyContext {
 
   TrialRecord run(std::size_t arm, std::size_t level_index, int trial) const;
 
+  // The scales the levels multiply, for reports: each joint's torque RMS
+  // over the plan (N m), the angles' pooled RMS excursion (rad), and the
+  // plan's largest |T| (N m), the inverse side's error unit.
+  const Vector5& torque_rms() const { return torque_rms_; }
+  double angle_rms() const { return angle_rms_; }
+  double plan_peak_torque() const { return plan_peak_torque_.maxCoeff(); }
+
  private:
   TrialRecord run_direct(const StudyArm& arm, std::size_t level_index, int trial) const;
   TrialRecord run_inverse(std::size_t arm, std::size_t level_index, int trial) const;
@@ -66,14 +76,14 @@ class StudyContext {
   FiveLinkModel model_;
   PlannedMotion plan_;
   StudyDefinition study_;
-  std::vector<double> torque_times_;   // the direct side's torque table
+  std::vector<double> torque_times_;  // the direct side's torque table
   std::vector<Vector5> torque_samples_;
   Vector5 torque_rms_;
   std::vector<double> kinematic_times_;  // t = i / fs over [0, tf]
   std::vector<Vector5> angle_samples_;
-  std::vector<Vector5> plan_torques_;    // at kinematic_times_
+  std::vector<Vector5> plan_torques_;  // at kinematic_times_
   Vector5 plan_peak_torque_;
-  double angle_rms_ = 0;                 // pooled over th1..th4, about their means
+  double angle_rms_ = 0;  // pooled over th1..th4, about their means
   std::vector<std::unique_ptr<Differentiator>> differentiators_;  // per arm (null for direct)
 };
 

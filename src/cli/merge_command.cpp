@@ -60,7 +60,8 @@ int run(const po::variables_map& vm, const Context&) {
     shards.push_back(record.at("run").at("shard"));
     seconds += record.at("run").at("wall_time_s").get<double>();
     std::vector<TrialRecord> mine = read_trials_csv(std::filesystem::path(part) / "trials.csv");
-    records.insert(records.end(), std::make_move_iterator(mine.begin()), std::make_move_iterator(mine.end()));
+    records.insert(records.end(), std::make_move_iterator(mine.begin()),
+                   std::make_move_iterator(mine.end()));
   }
   const StudyDefinition study = definition_from(first.at("study"));
   sort_trials(records, study);
@@ -70,19 +71,24 @@ int run(const po::variables_map& vm, const Context&) {
   Json merged = first;
   merged["gaitlab_version"] = kVersion;
   merged["command"] = "merge";
-  merged["run"] = {{"parts", parts}, {"shards", shards}, {"trials", records.size()},
-                   {"complete", records.size() == expected}, {"wall_time_s_summed", seconds}};
+  merged["run"] = {{"parts", parts},
+                   {"shards", shards},
+                   {"trials", records.size()},
+                   {"complete", records.size() == expected},
+                   {"wall_time_s_summed", seconds}};
   write_json_file(out / "study.json", merged);
-  std::printf("merge: %zu parts, %zu of %zu trials%s; wrote %s/{trials.csv, summary.csv, study.json}\n",
-              parts.size(), records.size(), expected, records.size() == expected ? "" : " (incomplete)",
-              out.c_str());
+  std::printf(
+      "merge: %zu parts, %zu of %zu trials%s; wrote %s/{trials.csv, summary.csv, study.json}\n",
+      parts.size(), records.size(), expected, records.size() == expected ? "" : " (incomplete)",
+      out.c_str());
   return kExitOk;
 }
 
 }  // namespace
 
 Command merge_command() {
-  return {"merge", "combine the shards of a study (gaitlab study --shard I/N)", options, run, "parts"};
+  return {"merge", "combine the shards of a study (gaitlab study --shard I/N)", options, run,
+          "parts"};
 }
 
 }  // namespace gaitlab::cli

@@ -24,17 +24,19 @@ namespace {
 po::options_description study_section() {
   const StudyDefinition d;
   po::options_description o("[study] section");
-  o.add_options()
-      ("name", po::value<std::string>()->default_value(""), "label")
-      ("plan", po::value<std::string>(), "output directory of gaitlab optimize")
-      ("speed", po::value<double>(), "or: optimize the spec's first step at this speed first")
-      ("levels", po::value<std::string>()->required(), "noise levels, comma-separated")
-      ("trials", po::value<int>()->default_value(d.trials), "trials per arm and level")
-      ("seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of every trial's stream")
-      ("fs", number_with_default(d.sample_rate), "Hz, sampling of torques and kinematics")
-      ("input", po::value<std::string>()->default_value("sampled"), "direct torques: sampled or exact")
-      ("interp", po::value<std::string>()->default_value("cubic"), "sampled torques: zoh, linear, cubic")
-      ("points", po::value<int>()->default_value(d.replay.output_points), "output samples of a replay");
+  o.add_options()("name", po::value<std::string>()->default_value(""), "label")(
+      "plan", po::value<std::string>(), "output directory of gaitlab optimize")(
+      "speed", po::value<double>(), "or: optimize the spec's first step at this speed first")(
+      "levels", po::value<std::string>()->required(), "noise levels, comma-separated")(
+      "trials", po::value<int>()->default_value(d.trials), "trials per arm and level")(
+      "seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of every trial's stream")(
+      "fs", number_with_default(d.sample_rate), "Hz, sampling of torques and kinematics")(
+      "input", po::value<std::string>()->default_value("sampled"),
+      "direct torques: sampled or exact")("interp",
+                                          po::value<std::string>()->default_value("cubic"),
+                                          "sampled torques: zoh, linear, cubic")(
+      "points", po::value<int>()->default_value(d.replay.output_points),
+      "output samples of a replay");
   o.add(integrator_options()).add(event_options());
   return o;
 }
@@ -44,30 +46,34 @@ po::options_description arm_section() {
   const DirectPerturbation d;
   const InversePerturbation i;
   po::options_description o("[arm.NAME] sections");
-  o.add_options()
-      ("side", po::value<std::string>()->required(), "direct or inverse")
-      ("torque-noise", number_with_default(d.torque_noise), "direct: sigma_j = x level scale_j per sample")
-      ("torque-cutoff", number_with_default(d.torque_cutoff), "direct: Hz, band-limit the noise (0: white)")
-      ("torque-bias", number_with_default(d.torque_bias), "direct: constant per trial, sigma x level scale_j")
-      ("torque-gain", number_with_default(d.torque_gain), "direct: gain 1 + x level e_j per trial")
-      ("torque-units", po::value<std::string>()->default_value("relative"),
-       "direct: scale_j = RMS of T_j (relative) or 1 N m (absolute)")
-      ("model-error", number_with_default(d.model_error), "direct: parameters * (1 + x level e)")
-      ("model-distribution", po::value<std::string>()->default_value("gaussian"), "gaussian or uniform")
-      ("initial-angle", number_with_default(d.initial_angle), "direct: rad per unit level")
-      ("initial-rate", number_with_default(d.initial_rate), "direct: rad/s per unit level")
-      ("angle-noise", number_with_default(i.angle_noise), "inverse: sigma = x level scale")
-      ("angle-units", po::value<std::string>()->default_value("relative"),
-       "inverse: scale = RMS angle excursion (relative) or 1 deg (degrees)")
-      ("differentiate", po::value<std::string>()->default_value(differentiation_name(i.method)),
-       "inverse: central, butterworth, savgol, spline")
-      ("cutoff", number_with_default(i.settings.cutoff), "inverse: Hz, Butterworth cutoff")
-      ("savgol-window", po::value<int>()->default_value(i.settings.savgol_window), "inverse: samples, odd")
-      ("savgol-order", po::value<int>()->default_value(i.settings.savgol_order), "inverse: degree")
-      ("end-extension", po::value<int>()->default_value(i.settings.end_extension),
-       "inverse, butterworth and spline: samples added at each end (0: none)")
-      ("end-fit", po::value<int>()->default_value(i.settings.end_fit),
-       "inverse: samples the end extension's quadratic is fitted to");
+  o.add_options()("side", po::value<std::string>()->required(), "direct or inverse")(
+      "torque-noise", number_with_default(d.torque_noise),
+      "direct: sigma_j = x level scale_j per sample")(
+      "torque-cutoff", number_with_default(d.torque_cutoff),
+      "direct: Hz, band-limit the noise (0: white)")(
+      "torque-bias", number_with_default(d.torque_bias),
+      "direct: constant per trial, sigma x level scale_j")(
+      "torque-gain", number_with_default(d.torque_gain), "direct: gain 1 + x level e_j per trial")(
+      "torque-units", po::value<std::string>()->default_value("relative"),
+      "direct: scale_j = RMS of T_j (relative) or 1 N m (absolute)")(
+      "model-error", number_with_default(d.model_error), "direct: parameters * (1 + x level e)")(
+      "model-distribution", po::value<std::string>()->default_value("gaussian"),
+      "gaussian or uniform")("initial-angle", number_with_default(d.initial_angle),
+                             "direct: rad per unit level")(
+      "initial-rate", number_with_default(d.initial_rate), "direct: rad/s per unit level")(
+      "angle-noise", number_with_default(i.angle_noise), "inverse: sigma = x level scale")(
+      "angle-units", po::value<std::string>()->default_value("relative"),
+      "inverse: scale = RMS angle excursion (relative) or 1 deg (degrees)")(
+      "differentiate", po::value<std::string>()->default_value(differentiation_name(i.method)),
+      "inverse: central, butterworth, savgol, spline")(
+      "cutoff", number_with_default(i.settings.cutoff), "inverse: Hz, Butterworth cutoff")(
+      "savgol-window", po::value<int>()->default_value(i.settings.savgol_window),
+      "inverse: samples, odd")(
+      "savgol-order", po::value<int>()->default_value(i.settings.savgol_order), "inverse: degree")(
+      "end-extension", po::value<int>()->default_value(i.settings.end_extension),
+      "inverse, butterworth and spline: samples added at each end (0: none)")(
+      "end-fit", po::value<int>()->default_value(i.settings.end_fit),
+      "inverse: samples the end extension's quadratic is fitted to");
   return o;
 }
 
@@ -195,27 +201,29 @@ LoadedStudy load_study(const std::filesystem::path& file, const std::filesystem:
   d.speed = vm["speed"].as<double>();
   const FirstStepProblem problem(FiveLinkModel(), d);
   const auto began = std::chrono::steady_clock::now();
-  const FirstStepSolution solution = solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const FirstStepSolution solution =
+      solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   if (!is_feasible(solution.search.best.status)) {
-    throw std::runtime_error("the plan for v = " + std::to_string(d.speed) +
-                             " m/s is infeasible: " + worst_violation(problem, solution.search.best.x));
+    throw std::runtime_error(
+        "the plan for v = " + std::to_string(d.speed) +
+        " m/s is infeasible: " + worst_violation(problem, solution.search.best.x));
   }
-  write_first_step_outputs(out / "plan", problem, solution, SolverOptions{}, MultiStartSettings{}, seconds,
-                           {{"made_by", "gaitlab study"}, {"speed", d.speed}});
-  return {s, {{"speed", d.speed}, {"plan", (out / "plan").string()}},
-          read_plan_file(out / "plan")};
+  write_first_step_outputs(out / "plan", problem, solution, SolverOptions{}, MultiStartSettings{},
+                           seconds, {{"made_by", "gaitlab study"}, {"speed", d.speed}});
+  return {s, {{"speed", d.speed}, {"plan", (out / "plan").string()}}, read_plan_file(out / "plan")};
 }
 
 po::options_description options() {
   po::options_description o("gaitlab study FILE: a sensitivity study (docs/studies.md)");
-  o.add_options()
-      ("file", po::value<std::string>()->required()->value_name("FILE"), "the study's INI file")
-      ("out", po::value<std::string>(), "output directory (default: results/ and the file's stem)")
-      ("trials", po::value<int>(), "trials per arm and level (overrides the file)")
-      ("threads", po::value<unsigned>()->default_value(0), "threads (0: all cores)")
-      ("shard", po::value<std::string>()->default_value("0/1"),
-       "I/N: run the trials whose index % N == I (merge the parts with gaitlab merge)");
+  o.add_options()("file", po::value<std::string>()->required()->value_name("FILE"),
+                  "the study's INI file")(
+      "out", po::value<std::string>(), "output directory (default: results/ and the file's stem)")(
+      "trials", po::value<int>(), "trials per arm and level (overrides the file)")(
+      "threads", po::value<unsigned>()->default_value(0), "threads (0: all cores)")(
+      "shard", po::value<std::string>()->default_value("0/1"),
+      "I/N: run the trials whose index % N == I (merge the parts with gaitlab merge)");
   return o;
 }
 
@@ -262,7 +270,8 @@ int run(const po::variables_map& vm, const Context&) {
   const auto began = std::chrono::steady_clock::now();
   const StudyContext context(FiveLinkModel(loaded.plan.model), loaded.plan.plan, study);
   const std::vector<TrialRecord> records = run_trials(context, run);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   write_trials_csv(out / "trials.csv", records);
   write_summary_csv(out / "summary.csv", summarize(records));
@@ -273,6 +282,11 @@ int run(const po::variables_map& vm, const Context&) {
       {"study", study_json(study)},
       {"plan", loaded.plan_source},
       {"plan_tf", loaded.plan.plan.duration()},
+      {"scales",
+       {{"torque_rms_Nm",
+         std::vector<double>(context.torque_rms().begin(), context.torque_rms().end())},
+        {"angle_rms_rad", context.angle_rms()},
+        {"plan_peak_torque_Nm", context.plan_peak_torque()}}},
       {"run",
        {{"threads", run.threads},
         {"shard", std::to_string(run.shard.index) + "/" + std::to_string(run.shard.count)},
@@ -281,8 +295,9 @@ int run(const po::variables_map& vm, const Context&) {
         {"trials_per_second", records.size() / std::max(seconds, 1e-9)}}}};
   write_json_file(out / "study.json", record);
   std::printf("study %s: %zu trials (%zu arms x %zu levels x %d, shard %d/%d) in %.2f s, %.0f/s\n",
-              study.name.c_str(), records.size(), study.arms.size(), study.levels.size(), study.trials,
-              run.shard.index, run.shard.count, seconds, records.size() / std::max(seconds, 1e-9));
+              study.name.c_str(), records.size(), study.arms.size(), study.levels.size(),
+              study.trials, run.shard.index, run.shard.count, seconds,
+              records.size() / std::max(seconds, 1e-9));
   std::printf("  wrote %s/{trials.csv, summary.csv, study.json}\n", out.c_str());
   return kExitOk;
 }

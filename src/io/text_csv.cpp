@@ -82,9 +82,12 @@ TextTable read_text_csv(const std::filesystem::path& path) {
       cell += c;
     }
   }
-  if (quoted) throw std::runtime_error(path.string() + ":" + std::to_string(row_line) + ": unterminated quote");
+  if (quoted)
+    throw std::runtime_error(path.string() + ":" + std::to_string(row_line) +
+                             ": unterminated quote");
   if (any && (!cell.empty() || !row.empty())) end_row();
-  if (table.columns.empty()) throw std::runtime_error(path.string() + ": empty file, expected a header line");
+  if (table.columns.empty())
+    throw std::runtime_error(path.string() + ": empty file, expected a header line");
   return table;
 }
 
@@ -99,7 +102,8 @@ void write_text_csv(const std::filesystem::path& path, const TextTable& table) {
     };
     line(table.columns);
     for (const std::vector<std::string>& row : table.rows) {
-      if (row.size() != table.columns.size()) throw std::logic_error("text table row of the wrong length");
+      if (row.size() != table.columns.size())
+        throw std::logic_error("text table row of the wrong length");
       line(row);
     }
   });
