@@ -11,8 +11,8 @@ namespace {
 
 const PlannedMotion& plan() {
   static const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  static const PlannedMotion motion =
-      problem.motion(solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
+  static const PlannedMotion motion = problem.motion(
+      solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
   return motion;
 }
 

@@ -25,6 +25,7 @@ std::vector<std::string> trial_columns() {
                              "t_exceeds_1deg",
                              "t_exceeds_5deg",
                              "t_exceeds_10deg"};
+  c.insert(c.end(), {"first_violation", "t_first_violation"});
   for (EventKind k : kViolationKinds) c.push_back("t_" + event_name(k));
   c.push_back("steps");
   for (const char* what : {"rms_error_", "peak_error_"}) {
@@ -49,6 +50,9 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
                                  cell(r.max_deviation),
                                  cell(r.final_deviation)};
     for (const auto& e : r.exceeds) row.push_back(cell(e));
+    const std::optional<std::size_t> first = r.first_violation_kind();
+    row.push_back(first ? event_name(kViolationKinds[*first]) : "");
+    row.push_back(cell(r.first_violation()));
     for (const auto& v : r.violation_times) row.push_back(cell(v));
     row.push_back(cell(r.steps));
     for (const auto& e : r.rms_error) row.push_back(cell(e));
@@ -99,6 +103,7 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
     x.max_deviation = number();
     x.final_deviation = number();
     for (auto& e : x.exceeds) e = number();
+    c += 2;  // first_violation and its time follow from the per-event times
     for (auto& v : x.violation_times) v = number();
     x.steps = number();
     for (auto& e : x.rms_error) e = number();

@@ -35,12 +35,17 @@ ModelParameters perturbed_parameters(const ModelParameters& nominal, double scal
 
 }  // namespace
 
-std::optional<double> TrialRecord::first_violation() const {
-  std::optional<double> first;
-  for (const std::optional<double>& t : violation_times) {
-    if (t && (!first || *t < *first)) first = t;
+std::optional<std::size_t> TrialRecord::first_violation_kind() const {
+  std::optional<std::size_t> first;
+  for (std::size_t k = 0; k < violation_times.size(); ++k) {
+    if (violation_times[k] && (!first || *violation_times[k] < *violation_times[*first])) first = k;
   }
   return first;
+}
+
+std::optional<double> TrialRecord::first_violation() const {
+  const std::optional<std::size_t> k = first_violation_kind();
+  return k ? violation_times[*k] : std::nullopt;
 }
 
 StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyDefinition& study)

@@ -45,7 +45,8 @@ struct TrialRecord {
   std::optional<double> relative_rms_error;
   std::optional<double> relative_peak_error;
 
-  std::optional<double> first_violation() const;  // the earliest violation time, if any
+  std::optional<double> first_violation() const;            // the earliest violation time, if any
+  std::optional<std::size_t> first_violation_kind() const;  // its index in kViolationKinds
 };
 
 // What every trial shares, computed once per study: the plan's torques at
