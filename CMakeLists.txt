@@ -131,10 +131,19 @@ gaitlab_library(gaitlab_experiments
   experiments/study_files.cpp)
 target_link_libraries(gaitlab_experiments PUBLIC gaitlab_integrators gaitlab_signal gaitlab_io)
 
+
+
+# Tables and figures from result files.
+gaitlab_library(gaitlab_report
+  src/report/table.cpp
+  src/report/result_tables.cpp
+  src/report/figures.cpp)
+target_link_libraries(gaitlab_report PUBLIC gaitlab_experiments gaitlab_io)
+
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
 target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim
-                      gaitlab_integrators gaitlab_signal gaitlab_experiments)
+                      gaitlab_integrators gaitlab_signal gaitlab_experiments gaitlab_report)
 
 add_executable(gaitlab
   src/cli/main.cpp
@@ -149,7 +158,9 @@ add_executable(gaitlab
   src/cli/simulate_command.cpp
   src/cli/replay_command.cpp
   src/cli/study_command.cpp
-  src/cli/merge_command.cpp)
+  src/cli/merge_command.cpp
+  src/cli/tables_command.cpp
+  src/cli/plot_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

@@ -6,14 +6,10 @@ JOBS      ?= $(shell nproc)
 GAITLAB   := $(BUILD)/gaitlab
 RESULTS   ?= results
 
-.PHONY: demo test deps build sanitize bench format clean
+.PHONY: demo test deps build sanitize bench format clean results-doc
 
 demo: build
-	$(GAITLAB) --config experiments/first_step.ini optimize
-	$(GAITLAB) --config experiments/replay_first_step.ini replay
-	$(GAITLAB) --config experiments/sample_inverse.ini sample
-	$(GAITLAB) --config experiments/sample_inverse.ini inverse
-	@echo "demo: the paper's first step and its open-loop replay in $(RESULTS)/first_step/, the sample motion in $(RESULTS)/sample/"
+	GAITLAB=$(GAITLAB) RESULTS=$(RESULTS) scripts/demo
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -33,6 +29,10 @@ sanitize: deps
 	cmake --build $(ASAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS)
+
+# docs/results.md and docs/figures/ from the last `make demo`.
+results-doc: build
+	RESULTS=$(RESULTS) scripts/results-doc
 
 bench: build
 	$(BUILD)/bench/gaitlab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -1,7 +1,9 @@
 #include "experiments/study_files.hpp"
 
 #include <charconv>
+#include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include "io/numeric_csv.hpp"
 #include "io/simulation_files.hpp"
@@ -114,6 +116,42 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
     records.push_back(std::move(x));
   }
   return records;
+}
+
+void write_deviation_curves_csv(const std::filesystem::path& path,
+                                const std::vector<TrialRecord>& records, int points) {
+  TextTable t{{"arm", "level_index", "trial"}, {}};
+  for (int i = 0; i < points; ++i) t.columns.push_back("d" + std::to_string(i));
+  for (const TrialRecord& r : records) {
+    if (r.side != StudySide::direct) continue;
+    std::vector<std::string> row{r.arm, std::to_string(r.level_index), std::to_string(r.trial)};
+    for (int i = 0; i < points; ++i) {
+      row.push_back(i < static_cast<int>(r.deviation_curve.size())
+                        ? format_double(r.deviation_curve[i])
+                        : "");
+    }
+    t.rows.push_back(std::move(row));
+  }
+  write_text_csv(path, t);
+}
+
+void read_deviation_curves_csv(const std::filesystem::path& path,
+                               std::vector<TrialRecord>& records) {
+  const TextTable t = read_text_csv(path);
+  const std::size_t arm = t.column("arm"), level = t.column("level_index"),
+                    trial = t.column("trial");
+  std::map<std::tuple<std::string, int, int>, const std::vector<std::string>*> rows;
+  for (const std::vector<std::string>& row : t.rows) {
+    rows[{row[arm], std::stoi(row[level]), std::stoi(row[trial])}] = &row;
+  }
+  for (TrialRecord& r : records) {
+    const auto it = rows.find({r.arm, r.level_index, r.trial});
+    if (it == rows.end()) continue;
+    r.deviation_curve.clear();
+    for (std::size_t c = 3; c < it->second->size() && !(*it->second)[c].empty(); ++c) {
+      r.deviation_curve.push_back(std::stod((*it->second)[c]));
+    }
+  }
 }
 
 void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows) {

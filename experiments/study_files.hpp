@@ -16,6 +16,14 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
 // Throws std::runtime_error naming the file, the row and the column.
 std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path);
 
+// arm,level_index,trial,d0..d(P-1): each direct trial's deviation curve (deg)
+// at the replay's P output times, empty after the run ended.
+void write_deviation_curves_csv(const std::filesystem::path& path,
+                                const std::vector<TrialRecord>& records, int points);
+// Fills the deviation_curve of the matching records (same arm, level, trial).
+void read_deviation_curves_csv(const std::filesystem::path& path,
+                               std::vector<TrialRecord>& records);
+
 void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows);
 
 // The study definition as JSON, and back (for `gaitlab merge`, which checks

@@ -174,6 +174,8 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
     }
   }
   t.steps = static_cast<double>(r.simulation.stats.steps);
+  for (const Vector5& a : r.deviation.angle)
+    t.deviation_curve.push_back(a.cwiseAbs().maxCoeff() * kDeg);
   return t;
 }
 

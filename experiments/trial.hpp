@@ -38,6 +38,9 @@ struct TrialRecord {
   std::array<std::optional<double>, 3> exceeds;          // s, first above 1, 5, 10 deg
   std::array<std::optional<double>, 6> violation_times;  // s, first of each kViolationKinds
   std::optional<double> steps;
+  // The largest joint-angle deviation (deg) at each of the replay's output
+  // times, up to where the run ended (for deviation-band figures).
+  std::vector<double> deviation_curve;
   // Inverse side: torque error per joint (T order), N m, and the largest
   // over joints relative to the plan's largest |T| (any joint, any time).
   std::array<std::optional<double>, 5> rms_error;

@@ -57,5 +57,7 @@ Command simulate_command();
 Command sweep_command();
 Command study_command();
 Command merge_command();
+Command tables_command();
+Command plot_command();
 
 }  // namespace gaitlab::cli

@@ -60,6 +60,7 @@ int run(const po::variables_map& vm, const Context&) {
     shards.push_back(record.at("run").at("shard"));
     seconds += record.at("run").at("wall_time_s").get<double>();
     std::vector<TrialRecord> mine = read_trials_csv(std::filesystem::path(part) / "trials.csv");
+    read_deviation_curves_csv(std::filesystem::path(part) / "deviation_curves.csv", mine);
     records.insert(records.end(), std::make_move_iterator(mine.begin()),
                    std::make_move_iterator(mine.end()));
   }
@@ -67,6 +68,8 @@ int run(const po::variables_map& vm, const Context&) {
   sort_trials(records, study);
   const std::size_t expected = study.arms.size() * study.levels.size() * study.trials;
   write_trials_csv(out / "trials.csv", records);
+  write_deviation_curves_csv(out / "deviation_curves.csv", records,
+                             first.at("study").at("output_points").get<int>());
   write_summary_csv(out / "summary.csv", summarize(records));
   Json merged = first;
   merged["gaitlab_version"] = kVersion;

@@ -274,6 +274,7 @@ int run(const po::variables_map& vm, const Context&) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   write_trials_csv(out / "trials.csv", records);
+  write_deviation_curves_csv(out / "deviation_curves.csv", records, study.replay.output_points);
   write_summary_csv(out / "summary.csv", summarize(records));
   const Json record = {
       {"gaitlab_version", kVersion},
@@ -298,7 +299,8 @@ int run(const po::variables_map& vm, const Context&) {
               study.name.c_str(), records.size(), study.arms.size(), study.levels.size(),
               study.trials, run.shard.index, run.shard.count, seconds,
               records.size() / std::max(seconds, 1e-9));
-  std::printf("  wrote %s/{trials.csv, summary.csv, study.json}\n", out.c_str());
+  std::printf("  wrote %s/{trials.csv, deviation_curves.csv, summary.csv, study.json}\n",
+              out.c_str());
   return kExitOk;
 }
 

@@ -66,10 +66,13 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   TempDir dir;
   CommandResult r = gaitlab(dir, "frobnicate");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(
-      r.err,
-      "gaitlab: unknown command 'frobnicate' (commands: inverse, merge, optimize, replay, sample, "
-      "simulate, study, sweep)\n");
+  // One line naming the input and listing the commands.
+  EXPECT_EQ(r.err.rfind("gaitlab: unknown command 'frobnicate' (commands: inverse, merge, ", 0), 0u)
+      << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  for (const char* c : {"optimize", "plot", "replay", "sample", "simulate", "study", "sweep", "tables"}) {
+    EXPECT_NE(r.err.find(c), std::string::npos) << c;
+  }
   r = gaitlab(dir, "sample --out x.csv --bogus 3");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -367,6 +370,8 @@ TEST(CliStudy, RunsShardsAndMergesThemIntoTheWholeStudy) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read_text(dir / "merged" / "summary.csv"), read_text(dir / "whole" / "summary.csv"));
   EXPECT_EQ(read_text(dir / "merged" / "trials.csv"), read_text(dir / "whole" / "trials.csv"));
+  EXPECT_EQ(read_text(dir / "merged" / "deviation_curves.csv"),
+            read_text(dir / "whole" / "deviation_curves.csv"));
   const Json merged = Json::parse(read_text(dir / "merged" / "study.json"));
   EXPECT_EQ(merged["run"]["complete"], true);
   EXPECT_EQ(Json::parse(read_text(dir / "whole" / "study.json"))["study"]["seed"], 2);
@@ -391,6 +396,26 @@ TEST(CliStudy, BadStudyFilesAreNamed) {
   EXPECT_NE(r.err.find("[arm.a] torque-nois: not an option"), std::string::npos) << r.err;
   r = gaitlab(dir, "merge " + (dir / "nowhere").string() + " --out " + (dir / "o").string());
   EXPECT_EQ(r.status, 1);
+}
+
+TEST(CliReport, TablesAndFiguresFromResultDirectories) {
+  TempDir dir;
+  const std::string fixtures = std::string(GAITLAB_SOURCE_DIR) + "/tests/report/fixtures";
+  CommandResult r = gaitlab(dir, "tables " + fixtures + "/sweep " + fixtures +
+                                     "/paired --format tex --out " + (dir / "tables").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_text(dir / "tables" / "table_speed_sweep.tex").find("\\toprule"),
+            std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "tables" / "table_paired_paired.tex"));
+  r = gaitlab(dir, "tables " + fixtures + "/plan");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| slsqp | native | converged |"), std::string::npos) << r.out;
+  r = gaitlab(dir, "tables " + dir.path().string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  r = gaitlab(dir, "plot " + fixtures + "/plan --out " + (dir / "figures").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "step_plan_fig3_stick.gp"));
 }
 
 }  // namespace

@@ -1,0 +1,404 @@
+#include "report/figures.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiments/study_files.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_file.hpp"
+#include "io/numeric_csv.hpp"
+#include "io/text_csv.hpp"
+#include "io/trajectory_csv.hpp"
+#include "model/kinematics.hpp"
+#include "report/result_tables.hpp"
+
+namespace gaitlab {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180 / std::numbers::pi;
+
+// One size for every figure: readable at a paper's column width when the
+// SVG is placed at 3.5 in (fonts 9 pt there) and the PNG at 300 dpi.
+std::string terminal(bool png, bool tall) {
+  const int height = tall ? 900 : 650;
+  return png ? "set terminal pngcairo size 1050," + std::to_string(height) +
+                   " enhanced font 'DejaVu Sans,24' linewidth 2"
+             : "set terminal svg size 525," + std::to_string(height / 2) +
+                   " dynamic enhanced font 'DejaVu Sans,12' linewidth 1";
+}
+
+Json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  return Json::parse(in);
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  write_file_atomically(path, [&](std::ostream& o) { o << text; });
+}
+
+// A gnuplot script that draws `body` once per terminal (PNG, then SVG), or
+// as an animated GIF.
+Figure make_figure(const fs::path& out, const std::string& id, const std::string& title,
+                   const std::string& body, bool animated = false, bool tall = false) {
+  Figure f{id, title, out / (id + ".gp"), {}};
+  std::ostringstream s;
+  s << "# " << title << " (written by gaitlab plot; run: gnuplot " << id << ".gp)\n";
+  if (animated) {
+    s << "set terminal gif animate delay 5 loop 0 size 800,500 enhanced font 'DejaVu Sans,14'\n"
+      << "set output '" << id << ".gif'\n"
+      << body;
+    f.outputs.push_back(out / (id + ".gif"));
+  } else {
+    for (const bool png : {true, false}) {
+      const std::string ext = png ? "png" : "svg";
+      s << "reset session\n" << terminal(png, tall) << "\nset output '" << id << '.' << ext << "'\n"
+        << body << "\nunset output\n";
+      f.outputs.push_back(out / (id + "." + ext));
+    }
+  }
+  write_text(f.script, s.str());
+  return f;
+}
+
+std::string num(double v) { return format_double(v); }
+
+// A name for enhanced-text labels: underscores would start subscripts.
+std::string label(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+// --- optimize: the paper's Figures 2-4 and an animation --------------------
+
+std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
+  const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
+  const Json summary = read_json(dir / "summary.json");
+  ModelParameters p;
+  for (const ParameterField& f : parameter_fields()) p.*f.member = summary.at("model").at(f.key).get<double>();
+  const FiveLinkModel model(p);
+  const double tf = plan.back().t;
+  const std::string tag = dir.filename().string();
+  const std::string speed = format_double(summary.at("problem").at("speed").get<double>());
+
+  std::ostringstream angles, torques, path, stick, frames;
+  for (const TrajectorySample& s : plan) {
+    angles << num(s.t / tf);
+    torques << num(s.t / tf);
+    for (Eigen::Index j = 0; j < 5; ++j) {
+      angles << ' ' << num(s.q(j) * kDeg);
+      torques << ' ' << num(s.torque(j));
+    }
+    angles << '\n';
+    torques << '\n';
+    const Landmarks x = landmark_positions(model, s.q);
+    path << num(x.swing_ankle.x()) << ' ' << num(x.swing_ankle.y()) << '\n';
+  }
+  const auto polyline = [&](std::ostringstream& o, const TrajectorySample& s, double colour) {
+    const Landmarks x = landmark_positions(model, s.q);
+    for (const Vector2& v : {x.swing_toe, x.swing_ankle, x.swing_knee, x.hip, x.stance_knee, x.stance_ankle}) {
+      o << num(v.x()) << ' ' << num(v.y()) << ' ' << num(colour) << '\n';
+    }
+  };
+  const int exposures = 11;
+  for (int k = 0; k < exposures; ++k) {
+    const std::size_t i = (plan.size() - 1) * k / (exposures - 1);
+    polyline(stick, plan[i], plan[i].t / tf);
+    stick << '\n';
+  }
+  const int frame_count = 61;
+  for (int k = 0; k < frame_count; ++k) {
+    polyline(frames, plan[(plan.size() - 1) * k / (frame_count - 1)], 0);
+    frames << "\n\n";
+  }
+  const std::string id = "step_" + tag;
+  write_text(out / (id + "_angles.dat"), "# t/tf th1 th2 th3 th4 th6 (deg)\n" + angles.str());
+  write_text(out / (id + "_torques.dat"), "# t/tf T1 T2 T3 T4 T6 (N m)\n" + torques.str());
+  write_text(out / (id + "_path.dat"), "# swing ankle x y (m)\n" + path.str());
+  write_text(out / (id + "_stick.dat"), "# toe, ankle, knee, hip, knee, ankle (m), t/tf\n" + stick.str());
+  write_text(out / (id + "_frames.dat"), "# one stick figure per index\n" + frames.str());
+
+  const std::string names[] = {"{/Symbol q}_1 stance shank", "{/Symbol q}_2 stance thigh",
+                               "{/Symbol q}_3 swing thigh", "{/Symbol q}_4 swing shank",
+                               "{/Symbol q}_6 HAT"};
+  const std::string torque_names[] = {"T_1 ankle", "T_2 stance knee", "T_3 swing hip",
+                                      "T_4 swing knee", "T_6 stance hip"};
+  std::ostringstream fig2, fig4;
+  // Labels with spaces go through a gnuplot array (word() would split them).
+  const auto labelled_plot = [&](std::ostringstream& o, const std::string& data, const std::string* labels) {
+    o << "array L[5] = [";
+    for (int j = 0; j < 5; ++j) o << (j ? ", " : "") << '"' << labels[j] << '"';
+    o << "]\nplot for [j=1:5] '" << data << "' u 1:(column(j+1)) w l lw 2 t L[j]\n";
+  };
+  fig2 << "set title 'Joint angles (" << speed << " m/s, t_f = " << significant(tf, 3)
+       << " s)'\nset xlabel 't / t_f'\nset ylabel 'angle (deg)'\nset key below horizontal maxcols 3\nset grid\n";
+  labelled_plot(fig2, id + "_angles.dat", names);
+  fig4 << "set title 'Joint torques (" << speed << " m/s)'\nset xlabel 't / t_f'\n"
+       << "set ylabel 'torque (N m)'\nset key below horizontal maxcols 3\nset grid\n";
+  labelled_plot(fig4, id + "_torques.dat", torque_names);
+
+  std::ostringstream fig3;
+  fig3 << "set title 'First step, every t_f/10 (HAT not drawn)'\n"
+       << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nset key top right\n"
+       << "set cblabel 't / t_f'\nset palette defined (0 '#2166ac', 0.5 '#999999', 1 '#b2182b')\n"
+       << "set xrange [-0.3:*]\nset yrange [-0.05:*]\n"
+       << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n"
+       << "plot '" << id << "_stick.dat' u 1:2:3 w l lw 2 lc palette notitle, \\\n"
+       << "     '" << id << "_path.dat' u 1:2 w l dt 2 lw 2 lc rgb '#1b7837' t 'swing ankle path'\n";
+
+  std::ostringstream anim;
+  anim << "set title 'First step at " << speed << " m/s'\nset size ratio -1\nset xrange [-0.4:1.6]\n"
+       << "set yrange [-0.05:1.1]\nunset key\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+       << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n"
+       << "do for [i=0:" << frame_count - 1 << "] {\n  plot '" << id << "_path.dat' u 1:2 w l dt 2 lc rgb '#1b7837', \\\n"
+       << "       '" << id << "_frames.dat' index i u 1:2 w lp pt 7 ps 1 lw 4 lc rgb '#2166ac'\n}\n";
+
+  return {make_figure(out, id + "_fig2_angles", "Figure 2: joint angles against t/tf", fig2.str()),
+          make_figure(out, id + "_fig3_stick", "Figure 3: multiple-exposure stick figure", fig3.str()),
+          make_figure(out, id + "_fig4_torques", "Figure 4: joint torques against t/tf", fig4.str()),
+          make_figure(out, id + "_animation", "Animation of the step", anim.str(), true)};
+}
+
+// --- replay: plan against replay --------------------------------------------
+
+std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
+  const Json record = read_json(dir / "replay.json");
+  // The plan as named when the replay ran (relative to where it ran, or to
+  // the replay's parent), else the replay's default place (PLAN/replay), so
+  // that moved result trees still plot.
+  const fs::path named = fs::path(record.at("plan").get<std::string>()).parent_path();
+  fs::path plan_dir = dir.parent_path();
+  for (const fs::path& candidate : {named, dir.parent_path() / named}) {
+    if (fs::exists(candidate / "trajectory.csv")) {
+      plan_dir = candidate;
+      break;
+    }
+  }
+  const Trajectory plan = read_trajectory_csv(plan_dir / "trajectory.csv");
+  const Trajectory replayed = read_trajectory_csv(dir / "replay.csv");
+  const std::string id = "replay_" + dir.parent_path().filename().string() + "_" + dir.filename().string();
+  std::ostringstream p, r;
+  for (const TrajectorySample& s : plan) {
+    p << num(s.t);
+    for (Eigen::Index j = 0; j < 4; ++j) p << ' ' << num(s.q(j) * kDeg);
+    p << '\n';
+  }
+  for (const TrajectorySample& s : replayed) {
+    r << num(s.t);
+    for (Eigen::Index j = 0; j < 4; ++j) r << ' ' << num(s.q(j) * kDeg);
+    r << '\n';
+  }
+  write_text(out / (id + "_plan.dat"), "# t th1..th4 (deg)\n" + p.str());
+  write_text(out / (id + "_replay.dat"), "# t th1..th4 (deg)\n" + r.str());
+  const Json& integrator = record.at("integrator");
+  const std::string how = record.at("input").at("kind").get<std::string>() + " torques, " +
+                          integrator.at("method").get<std::string>() + " rtol " +
+                          significant(integrator.at("rtol").get<double>(), 1);
+  std::ostringstream a;
+  a << "set title 'Plan (solid), open-loop replay (dashed)'\n"
+    << "set label 1 '" << how << "' at graph 0.02, graph 0.06 font ',18'\n"
+    << "set xlabel 't (s)'\nset ylabel 'angle (deg)'\nset key outside right top\nset grid\n"
+    << "set xrange [0:" << num(plan.back().t) << "]\n"
+    << "array L[4] = ['{/Symbol q}_1', '{/Symbol q}_2', '{/Symbol q}_3', '{/Symbol q}_4']\n"
+    << "plot for [j=1:4] '" << id << "_plan.dat' u 1:(column(j+1)) w l lw 2 lc j t L[j], \\\n"
+    << "     for [j=1:4] '" << id << "_replay.dat' u 1:(column(j+1)) w l lw 2 dt 2 lc j notitle\n";
+  const NumericTable deviation = read_numeric_csv(dir / "deviation.csv");
+  std::ostringstream dd;
+  const std::size_t t_col = *deviation.column_index("t"), d_col = *deviation.column_index("max_dth");
+  for (const std::vector<double>& row : deviation.rows) {
+    dd << num(row[t_col]) << ' ' << num(std::max(row[d_col], 1e-12)) << '\n';
+  }
+  write_text(out / (id + "_deviation.dat"), "# t (s), largest joint-angle deviation (deg)\n" + dd.str());
+  std::ostringstream d;
+  d << "set title 'Replay deviation from the plan'\nset xlabel 't (s)'\n"
+    << "set ylabel 'deviation (deg)'\nset logscale y\nset format y '10^{%L}'\n"
+    << "set yrange [1e-10:1e3]\nset xrange [0:" << num(plan.back().t) << "]\nset grid\n"
+    << "set key bottom right font ',18'\n"
+    << "set label 1 '" << how << "' at graph 0.03, graph 0.92 font ',18'\n"
+    << "plot '" << id << "_deviation.dat' u 1:2 w l lw 2 t 'largest over joints', \\\n"
+    << "     1 w l dt 2 lc rgb 'gray' t '1 deg', 10 w l dt 2 lc rgb 'black' t '10 deg'\n";
+  return {make_figure(out, id + "_vs_plan", "Plan against the open-loop replay", a.str()),
+          make_figure(out, id + "_deviation", "Replay deviation over time", d.str())};
+}
+
+// --- study: bands, rates, errors ---------------------------------------------
+
+std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
+  const Json record = read_json(dir / "study.json");
+  const Json& study = record.at("study");
+  const std::vector<double> levels = study.at("levels").get<std::vector<double>>();
+  const double tf = record.at("plan_tf").get<double>();
+  const int points = study.at("output_points").get<int>();
+  const std::string tag = "study_" + dir.filename().string();
+  std::vector<Figure> figures;
+
+  std::vector<std::string> direct, inverse;
+  for (const Json& arm : study.at("arms")) {
+    (arm.at("side") == "direct" ? direct : inverse).push_back(arm.at("name").get<std::string>());
+  }
+  std::string level_tics = "set xtics (";
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    level_tics += (l ? ", " : "") + std::string("'") + format_double(levels[l]) + "' " + std::to_string(l);
+  }
+  level_tics += ")\nset xrange [-0.3:" + std::to_string(levels.size() - 0.7) + "]\nset xlabel 'noise level'\n";
+
+  const TextTable summary = read_text_csv(dir / "summary.csv");
+  const auto value = [&](const std::string& arm, double level, const std::string& metric,
+                         const std::string& field) -> std::string {
+    const std::size_t a = summary.column("arm"), lv = summary.column("level"),
+                      m = summary.column("metric"), f = summary.column(field);
+    for (const auto& row : summary.rows) {
+      if (row[a] == arm && std::stod(row[lv]) == level && row[m] == metric) return row[f].empty() ? "NaN" : row[f];
+    }
+    return "NaN";
+  };
+
+  if (!direct.empty()) {
+    // Deviation bands: at each output time, over the trials still running,
+    // while at least half of them are.
+    const TextTable curves = read_text_csv(dir / "deviation_curves.csv");
+    const std::size_t arm_col = curves.column("arm"), level_col = curves.column("level_index");
+    for (const std::string& arm : direct) {
+      std::ostringstream data;
+      data << "# t, then per level: median p5 p95 of the largest joint-angle deviation (deg)\n";
+      for (int i = 0; i < points; ++i) {
+        data << num(tf * i / (points - 1));
+        for (std::size_t l = 0; l < levels.size(); ++l) {
+          std::vector<double> v;
+          std::size_t trials = 0;
+          for (const auto& row : curves.rows) {
+            if (row[arm_col] != arm || std::stoul(row[level_col]) != l) continue;
+            ++trials;
+            const std::string& c = row[3 + i];
+            if (!c.empty()) v.push_back(std::max(std::stod(c), 1e-12));
+          }
+          if (trials > 0 && v.size() * 2 >= trials) {
+            std::sort(v.begin(), v.end());
+            const auto q = [&](double p) {
+              const double h = (v.size() - 1) * p;
+              const std::size_t lo = static_cast<std::size_t>(h), hi = std::min(lo + 1, v.size() - 1);
+              return v[lo] + (h - lo) * (v[hi] - v[lo]);
+            };
+            data << ' ' << num(q(0.5)) << ' ' << num(q(0.05)) << ' ' << num(q(0.95));
+          } else {
+            data << " NaN NaN NaN";
+          }
+        }
+        data << '\n';
+      }
+      const std::string id = tag + "_" + arm + "_deviation_bands";
+      write_text(out / (id + ".dat"), data.str());
+      std::ostringstream s;
+      s << "set title 'Deviation from the plan: " << label(arm) << "'\n"
+        << "set xlabel 't (s)'\nset ylabel 'deviation (deg)'\nset logscale y\n"
+        << "set format y '10^{%L}'\nset yrange [1e-6:1000]\nset xrange [0:" << num(tf) << "]\nset grid\n"
+        << "set key outside right top title 'level' box\n"
+        << "set label 1 'median, 5-95 % band' at graph 0.45, graph 0.08 font ',18'\n"
+        << "set style fill transparent solid 0.2 noborder\nplot ";
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        const int c = 2 + 3 * static_cast<int>(l);
+        s << (l ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c + 1 << ":" << c + 2
+          << " w filledcurves lc " << l + 1 << " notitle, '" << id << ".dat' u 1:" << c
+          << " w l lw 2 lc " << l + 1 << " t '" << format_double(levels[l]) << "'";
+      }
+      s << "\n";
+      figures.push_back(make_figure(out, id, "Deviation bands over time", s.str()));
+    }
+    // Violation rates and times against level, one panel each.
+    for (const std::string& arm : direct) {
+      const std::string kinds[] = {"any_violation", "ankle_scuff", "stance_knee_hyperextension",
+                                   "swing_knee_hyperextension", "trunk_tilt", "fall"};
+      std::ostringstream data;
+      data << "# level index, then per event: rate low high; then median t > 1 deg, median t to violation\n";
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        data << l;
+        for (const std::string& k : kinds) {
+          data << ' ' << value(arm, levels[l], k, "rate") << ' ' << value(arm, levels[l], k, "rate_low") << ' '
+               << value(arm, levels[l], k, "rate_high");
+        }
+        data << ' ' << value(arm, levels[l], "exceeds_1deg", "median") << ' '
+             << value(arm, levels[l], "any_violation", "median") << '\n';
+      }
+      const std::string id = tag + "_" + arm + "_violations";
+      write_text(out / (id + ".dat"), data.str());
+      std::ostringstream s;
+      s << "set multiplot layout 2,1 title 'Violations: " << label(arm) << "'\n" << level_tics
+        << "set lmargin at screen 0.17\nset rmargin at screen 0.62\nset key outside right center font ',17'\n"
+        << "unset xlabel\nset ylabel 'rate (95 % CI)'\nset yrange [-0.05:1.05]\nset grid\n"
+        << "array K[6] = ['any', 'ankle scuff', 'stance knee hyperext.', 'swing knee hyperext.', 'trunk tilt', 'fall']\n"
+        << "plot for [k=1:6] '" << id << ".dat' u ($1 + 0.04*(k-3.5)):(column(3*k-1)):(column(3*k)):(column(3*k+1)) "
+        << "w yerrorlines lw 2 t K[k]\n"
+        << "set xlabel 'noise level'\nset ylabel 'median t (s)'\nset yrange [0:*]\n"
+        << "plot '" << id << ".dat' u 1:20 w lp lw 2 pt 7 t 'to 1 deg', '' u 1:21 w lp lw 2 pt 5 t 'to first violation'\n"
+        << "unset multiplot\n";
+      figures.push_back(make_figure(out, id, "Violation rate against noise level", s.str(), false, true));
+    }
+  }
+  if (!inverse.empty()) {
+    std::ostringstream data;
+    data << "# level index, then per method: median and p95 of the relative RMS torque error\n";
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      data << l;
+      for (const std::string& arm : inverse) {
+        data << ' ' << value(arm, levels[l], "relative_rms_error", "median") << ' '
+             << value(arm, levels[l], "relative_rms_error", "p95");
+      }
+      data << '\n';
+    }
+    const std::string id = tag + "_inverse_errors";
+    write_text(out / (id + ".dat"), data.str());
+    std::ostringstream s;
+    s << "set title 'Torque error from noisy kinematics'\n" << level_tics
+      << "set ylabel 'RMS error / peak |T|'\nset logscale y\nset format y '10^{%L}'\nset grid\n"
+      << "set key outside right top title 'median; p95 dashed' box\nplot ";
+    for (std::size_t a = 0; a < inverse.size(); ++a) {
+      const int c = 2 + 2 * static_cast<int>(a);
+      s << (a ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c << " w lp lw 2 pt 7 lc " << a + 1
+        << " t '" << label(inverse[a]) << "', '' u 1:" << c + 1 << " w l lw 1 dt 2 lc " << a + 1 << " notitle";
+    }
+    s << "\n";
+    figures.push_back(make_figure(out, id, "Inverse torque error against noise level", s.str()));
+  }
+  return figures;
+}
+
+}  // namespace
+
+std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::path& out) {
+  std::vector<Figure> all;
+  for (const fs::path& d : dirs) {
+    std::vector<Figure> mine;
+    switch (result_kind(d)) {
+      case ResultKind::optimize: mine = step_figures(d, out); break;
+      case ResultKind::replay: mine = replay_figures(d, out); break;
+      case ResultKind::study: mine = study_figures(d, out); break;
+      case ResultKind::sweep: break;  // tabulated, not drawn
+      case ResultKind::unknown:
+        throw std::runtime_error(d.string() + ": no summary.json, replay.json or study.json to plot");
+    }
+    all.insert(all.end(), mine.begin(), mine.end());
+  }
+  return all;
+}
+
+bool gnuplot_available() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
+
+bool draw(const Figure& f) {
+  const fs::path dir = f.script.parent_path();
+  const std::string command = "cd '" + dir.string() + "' && gnuplot '" + f.script.filename().string() +
+                              "' > '" + f.id + ".log' 2>&1 < /dev/null";
+  if (std::system(command.c_str()) != 0) return false;
+  for (const fs::path& p : f.outputs) {
+    if (!fs::exists(p) || fs::file_size(p) == 0) return false;
+  }
+  fs::remove(dir / (f.id + ".log"));
+  return true;
+}
+
+}  // namespace gaitlab

@@ -1,0 +1,307 @@
+#include "report/result_tables.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "io/json_file.hpp"
+#include "io/numeric_csv.hpp"
+#include "io/text_csv.hpp"
+
+namespace gaitlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+Json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  try {
+    return Json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+}
+
+std::optional<double> number(const Json& j) {
+  if (j.is_number()) return j.get<double>();
+  return std::nullopt;
+}
+
+std::optional<double> cell_number(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  return std::stod(s);
+}
+
+std::string provenance(const Json& record, const std::string& what) {
+  std::string s = what;
+  if (record.contains("config_file")) s += ", config " + record["config_file"].get<std::string>();
+  if (record.contains("config") && record["config"].contains("config_file")) {
+    s += ", config " + record["config"]["config_file"].get<std::string>();
+  }
+  if (record.contains("study_file")) s += ", study " + record["study_file"].get<std::string>();
+  if (record.contains("gaitlab_version")) s += "; gaitlab " + record["gaitlab_version"].get<std::string>();
+  return s;
+}
+
+// summary.csv of a study, indexed by (arm, level, metric).
+struct StudySummary {
+  Json record;
+  std::vector<std::string> arms;  // in the study's order
+  std::map<std::string, std::string> side;
+  std::vector<double> levels;
+  std::map<std::tuple<std::string, double, std::string>, std::vector<std::string>> rows;
+  std::map<std::string, std::size_t> column;
+
+  explicit StudySummary(const fs::path& dir) {
+    record = read_json(dir / "study.json");
+    const TextTable t = read_text_csv(dir / "summary.csv");
+    for (std::size_t i = 0; i < t.columns.size(); ++i) column[t.columns[i]] = i;
+    for (const Json& arm : record.at("study").at("arms")) {
+      arms.push_back(arm.at("name").get<std::string>());
+      side[arms.back()] = arm.at("side").get<std::string>();
+    }
+    levels = record.at("study").at("levels").get<std::vector<double>>();
+    for (const auto& row : t.rows) {
+      rows[{row[column.at("arm")], std::stod(row[column.at("level")]), row[column.at("metric")]}] = row;
+    }
+  }
+  std::optional<double> get(const std::string& arm, double level, const std::string& metric,
+                            const std::string& field) const {
+    const auto it = rows.find({arm, level, metric});
+    if (it == rows.end()) return std::nullopt;
+    return cell_number(it->second[column.at(field)]);
+  }
+  std::vector<std::string> arms_on(const std::string& s) const {
+    std::vector<std::string> out;
+    for (const std::string& a : arms) {
+      if (side.at(a) == s) out.push_back(a);
+    }
+    return out;
+  }
+  std::string note(const std::string& units) const {
+    const Json& study = record.at("study");
+    return "Units: " + units + ". " + std::to_string(study.at("trials").get<int>()) +
+           " trials per arm and level, seed " + std::to_string(study.at("seed").get<std::uint64_t>()) +
+           ". " + provenance(record, "From gaitlab study");
+  }
+};
+
+}  // namespace
+
+Table speed_sweep_table(const fs::path& dir) {
+  const NumericTable t = read_numeric_csv(dir / "sweep.csv");
+  const Json record = read_json(dir / "sweep.json");
+  Table out{"speed_sweep",
+            "First step at each speed (the paper's 1.0-2.5 m/s)",
+            {"v (m/s)", "tf (s)", "step length X2(tf) (m)", "J (N^2 m s)", "T1 (N m)", "T2 (N m)",
+             "T3 (N m)", "T4 (N m)", "T6 (N m)", "feasible"},
+            {},
+            ""};
+  const auto col = [&](const std::string& name) { return *t.column_index(name); };
+  for (const std::vector<double>& r : t.rows) {
+    std::vector<std::string> row{format_double(r[col("speed")]), significant(r[col("tf")]),
+                                 significant(r[col("step_length")]), significant(r[col("J")])};
+    for (const char* c : {"T1_peak", "T2_peak", "T3_peak", "T4_peak", "T6_peak"}) {
+      row.push_back(significant(r[col(c)]));
+    }
+    row.push_back(r[col("feasible")] == 1.0 ? "yes" : "no");
+    out.rows.push_back(std::move(row));
+  }
+  const Json& config = record.at("config");
+  out.note = "Units as headed; T columns are peak |T| over the step. Solver " +
+             config.value("solver", std::string("?")) + ", " +
+             std::to_string(config.value("starts", 0)) + " starts per speed. " +
+             provenance(record, "From gaitlab sweep");
+  return out;
+}
+
+Table optimizer_table(const std::vector<fs::path>& dirs) {
+  Table out{"optimizers",
+            "Solvers on the first step",
+            {"solver", "constraints", "status", "J (N^2 m s)", "tf (s)", "violation",
+             "evaluations", "wall time (s)"},
+            {},
+            ""};
+  std::set<std::string> versions;
+  for (const fs::path& dir : dirs) {
+    const Json s = read_json(dir / "summary.json");
+    const Json& solver = s.at("solver");
+    const std::string name = solver.at("name").get<std::string>();
+    const bool simplex = name == "neldermead" || name == "sbplx";
+    std::string constraints = simplex ? solver.at("constraints").get<std::string>() : "native";
+    if (simplex && solver.at("restarts").get<int>() > 0) {
+      constraints += ", " + std::to_string(solver.at("restarts").get<int>()) + " restarts";
+    }
+    const Json& r = s.at("result");
+    out.rows.push_back({name, constraints, r.at("status").get<std::string>(), significant(number(r.at("cost"))),
+                        significant(number(s.at("step").at("tf"))), significant(number(r.at("violation")), 2),
+                        significant(number(r.at("evaluations"))), significant(number(r.at("wall_time_s")), 3)});
+    versions.insert(s.at("gaitlab_version").get<std::string>());
+  }
+  std::string v;
+  for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
+  out.note = "J = (1/d) int sum T^2 dt; violation in m, rad or m/s (tolerance 1e-6); evaluations over "
+             "all starts; wall time of the whole multi-start run. From gaitlab optimize, one directory "
+             "per solver; gaitlab " + v + ".";
+  return out;
+}
+
+Table integrator_table(const std::vector<fs::path>& dirs) {
+  Table out{"integrators",
+            "CVODE replays of the plan",
+            {"method", "rtol", "steps", "RHS evaluations", "Jacobians", "wall time (ms)",
+             "deviation at end (deg)", "end (s)", "first > 1 deg (s)"},
+            {},
+            ""};
+  std::set<std::string> versions;
+  std::vector<std::pair<std::pair<std::string, double>, std::vector<std::string>>> keyed;
+  for (const fs::path& dir : dirs) {
+    const Json r = read_json(dir / "replay.json");
+    const Json& integrator = r.at("integrator");
+    std::string method = integrator.at("method").get<std::string>() + "/" +
+                         integrator.at("iteration").get<std::string>();
+    if (integrator.at("iteration") == "newton") method += " (" + integrator.at("jacobian").get<std::string>() + ")";
+    const Json& sim = r.at("simulation");
+    const Json& stats = sim.at("stats");
+    const Json& dev = r.at("deviation");
+    keyed.push_back({{method, -integrator.at("rtol").get<double>()}, {method, significant(number(integrator.at("rtol")), 1),
+                        significant(number(stats.at("steps"))), significant(number(stats.at("rhs_evaluations"))),
+                        significant(number(stats.at("jacobian_evaluations"))),
+                        significant(number(sim.at("wall_time_s")).value_or(0) * 1e3, 3),
+                        significant(number(dev.at("final_angle_deg")), 3), significant(number(sim.at("end_time"))),
+                        significant(number(dev.at("first_exceeds_s").at("1_deg")), 3)}});
+    versions.insert(r.at("gaitlab_version").get<std::string>());
+  }
+  // By method, then from the loosest tolerance to the tightest.
+  std::sort(keyed.begin(), keyed.end());
+  for (auto& [key, row] : keyed) out.rows.push_back(std::move(row));
+  std::string v;
+  for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
+  out.note = "Deviation: the largest joint-angle difference from the plan at the run's end; wall time of "
+             "one CLI run. From gaitlab replay, one directory per method and tolerance; gaitlab " + v + ".";
+  return out;
+}
+
+Table direct_sensitivity_table(const fs::path& dir) {
+  const StudySummary s(dir);
+  Table out{"direct_sensitivity",
+            "Direct dynamics under perturbation",
+            {"perturbation", "level", "any violation (rate [95% CI])", "fall (rate)",
+             "median t to violation (s)", "median t > 1 deg (s)", "max deviation median (deg)",
+             "max deviation p95 (deg)"},
+            {},
+            s.note("times in s from the start of the step, deviations in deg; rates are fractions of trials")};
+  for (const std::string& arm : s.arms_on("direct")) {
+    for (double level : s.levels) {
+      out.rows.push_back({arm, format_double(level),
+                          rate_with_interval(s.get(arm, level, "any_violation", "rate"),
+                                             s.get(arm, level, "any_violation", "rate_low"),
+                                             s.get(arm, level, "any_violation", "rate_high")),
+                          rate(s.get(arm, level, "fall", "rate")),
+                          significant(s.get(arm, level, "any_violation", "median"), 3),
+                          significant(s.get(arm, level, "exceeds_1deg", "median"), 3),
+                          significant(s.get(arm, level, "max_deviation_deg", "median"), 3),
+                          significant(s.get(arm, level, "max_deviation_deg", "p95"), 3)});
+    }
+  }
+  return out;
+}
+
+Table inverse_sensitivity_table(const fs::path& dir) {
+  const StudySummary s(dir);
+  Table out{"inverse_sensitivity",
+            "Inverse dynamics from noisy kinematics",
+            {"level", "method", "T1 RMS (N m)", "T2 RMS (N m)", "T3 RMS (N m)", "T4 RMS (N m)",
+             "T6 RMS (N m)", "relative RMS median", "relative RMS p95"},
+            {},
+            s.note("torque errors in N m (medians over trials); relative = largest joint RMS error / the "
+                   "plan's largest |T|")};
+  for (double level : s.levels) {
+    for (const std::string& arm : s.arms_on("inverse")) {
+      std::vector<std::string> row{format_double(level), arm};
+      for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
+        row.push_back(significant(s.get(arm, level, "rms_error_" + std::string(j) + "_Nm", "median"), 3));
+      }
+      row.push_back(significant(s.get(arm, level, "relative_rms_error", "median"), 3));
+      row.push_back(significant(s.get(arm, level, "relative_rms_error", "p95"), 3));
+      out.rows.push_back(std::move(row));
+    }
+  }
+  return out;
+}
+
+Table paired_table(const fs::path& dir) {
+  const StudySummary s(dir);
+  Table out{"paired", "Direct and inverse dynamics at matched noise", {"level"}, {},
+            s.note("level = noise sigma / the signal's RMS (torques for the direct side, angle "
+                   "excursions for the inverse side); times in s; relative torque error as in the "
+                   "inverse table")};
+  const std::vector<std::string> direct = s.arms_on("direct"), inverse = s.arms_on("inverse");
+  for (const std::string& a : direct) {
+    out.header.insert(out.header.end(), {a + ": violation rate", a + ": median t > 1 deg (s)",
+                                         a + ": median t to violation (s)"});
+  }
+  for (const std::string& a : inverse) out.header.push_back(a + ": relative RMS error");
+  for (double level : s.levels) {
+    std::vector<std::string> row{format_double(level)};
+    for (const std::string& a : direct) {
+      row.push_back(rate_with_interval(s.get(a, level, "any_violation", "rate"),
+                                       s.get(a, level, "any_violation", "rate_low"),
+                                       s.get(a, level, "any_violation", "rate_high")));
+      row.push_back(significant(s.get(a, level, "exceeds_1deg", "median"), 3));
+      row.push_back(significant(s.get(a, level, "any_violation", "median"), 3));
+    }
+    for (const std::string& a : inverse) {
+      row.push_back(significant(s.get(a, level, "relative_rms_error", "median"), 3));
+    }
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+ResultKind result_kind(const fs::path& dir) {
+  if (fs::exists(dir / "sweep.csv")) return ResultKind::sweep;
+  if (fs::exists(dir / "replay.json")) return ResultKind::replay;
+  if (fs::exists(dir / "study.json")) return ResultKind::study;
+  if (fs::exists(dir / "summary.json")) return ResultKind::optimize;
+  return ResultKind::unknown;
+}
+
+std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
+  std::vector<fs::path> sweeps, optimizations, replays, studies;
+  for (const fs::path& d : dirs) {
+    switch (result_kind(d)) {
+      case ResultKind::sweep: sweeps.push_back(d); break;
+      case ResultKind::optimize: optimizations.push_back(d); break;
+      case ResultKind::replay: replays.push_back(d); break;
+      case ResultKind::study: studies.push_back(d); break;
+      case ResultKind::unknown:
+        throw std::runtime_error(d.string() + ": no sweep.csv, summary.json, replay.json or study.json");
+    }
+  }
+  std::vector<Table> out;
+  for (const fs::path& d : sweeps) out.push_back(speed_sweep_table(d));
+  if (!optimizations.empty()) out.push_back(optimizer_table(optimizations));
+  if (!replays.empty()) out.push_back(integrator_table(replays));
+  for (const fs::path& d : studies) {
+    const StudySummary s(d);
+    const bool direct = !s.arms_on("direct").empty(), inverse = !s.arms_on("inverse").empty();
+    const std::string stem = d.filename().string();
+    std::vector<Table> mine;
+    if (direct) mine.push_back(direct_sensitivity_table(d));
+    if (inverse) mine.push_back(inverse_sensitivity_table(d));
+    if (direct && inverse) mine.push_back(paired_table(d));
+    // Several studies of one kind: tell their tables apart by directory.
+    for (Table& t : mine) {
+      t.id += "_" + stem;
+      t.title += " (" + stem + ")";
+      out.push_back(std::move(t));
+    }
+  }
+  return out;
+}
+
+}  // namespace gaitlab
