@@ -65,7 +65,8 @@ gaitlab_library(gaitlab_model
   src/model/five_link_model.cpp
   src/model/link_trig.cpp
   src/model/kinematics.cpp
-  src/model/dynamics.cpp)
+  src/model/dynamics.cpp
+  src/model/leg_swap.cpp)
 target_link_libraries(gaitlab_model PUBLIC Eigen3::Eigen)
 
 gaitlab_library(gaitlab_trajectory
@@ -90,6 +91,7 @@ gaitlab_library(gaitlab_optim
   src/optim/nlopt_solver.cpp
   src/optim/starts.cpp
   src/optim/coordinate_weights.cpp
+  src/optim/step_segment.cpp
   src/optim/first_step_problem.cpp
   src/optim/kirk_problem.cpp
   src/optim/first_step_solution.cpp)

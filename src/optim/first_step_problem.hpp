@@ -1,8 +1,11 @@
 // The paper's first step as a nonlinear program (spec: "The paper's first
 // step"): from upright rest to touchdown at the desired speed, joint angles
 // parameterized by quintic plus Fourier series, torques by inverse dynamics,
-// cost by Simpson's rule, constraints on every quadrature node. Assembled
-// from named parts so that configs vary the problem without code changes.
+// cost by Simpson's rule, constraints on every quadrature node. Optionally
+// followed by the paper's periodic continuation: n steady steps on the other
+// leg that return to the first step's terminal state (docs/reproduction.md).
+// Assembled from named parts so that configs (and the named problem presets)
+// vary the problem without code changes.
 #pragma once
 
 #include <numbers>
@@ -14,6 +17,7 @@
 #include "model/link_trig.hpp"
 #include "optim/coordinate_weights.hpp"
 #include "optim/nlp_problem.hpp"
+#include "optim/step_segment.hpp"
 #include "trajectory/planned_motion.hpp"
 
 namespace gaitlab {
@@ -22,6 +26,19 @@ enum class PerformanceIndex {
   torque_squared_per_distance,  // (1/d) int sum T^2 dt   (the paper's, default)
   torque_squared,               // int sum T^2 dt
   absolute_work_per_distance,   // (1/d) int sum |T_m w_m| dt, |P| smoothed
+  torque_squared_per_duration,  // (1/tf) int sum T^2 dt
+  torque_squared_per_step_length,  // (1/X2(tf)) int sum T^2 dt
+};
+// How constraint 1 (hip speed = v) holds inside the steady steps.
+enum class SteadySpeed {
+  mean,           // step length / duration = v (an equality)
+  least_squares,  // weight * int (dX1/dt - v)^2 dt added to the cost
+};
+// Where the optional hip-height bound applies.
+enum class HipHeightBound {
+  none,
+  touchdown,  // at tf only
+  path,       // at every path-constraint point of every step and at tf
 };
 enum class Touchdown {
   ankle_velocity,     // swing-ankle velocity (x and y) zero at tf (spec)
@@ -45,6 +62,10 @@ HipCondition parse_hip_condition(const std::string& name);
 std::string hip_condition_name(HipCondition h);
 Clearance parse_clearance(const std::string& name);
 std::string clearance_name(Clearance c);
+SteadySpeed parse_steady_speed(const std::string& name);
+std::string steady_speed_name(SteadySpeed s);
+HipHeightBound parse_hip_height_bound(const std::string& name);
+std::string hip_height_bound_name(HipHeightBound h);
 
 inline constexpr double kRadPerDeg = std::numbers::pi / 180;
 
@@ -77,11 +98,20 @@ struct FirstStepDefinition {
   std::optional<double> fixed_duration;  // tf, s; free when empty
   double min_hip_travel = 0.05;          // m: d >= this (keeps J = E/d defined)
   double constraint_tolerance = 1e-6;    // m, rad, m/s alike
+  // The first step's initial accelerations thdd1..thdd4(0): free, or held at 0.
+  bool zero_initial_accelerations = false;
+  HipHeightBound hip_height_bound = HipHeightBound::none;
+  double min_hip_height = 0.85;  // fraction of the stance leg's length L1 + L2
+  // The periodic continuation: n steady steps (0: the first step alone).
+  int steady_steps = 0;
+  SteadySpeed steady_speed = SteadySpeed::mean;
+  double steady_speed_weight = 1e4;  // N^2 m s / (m/s)^2 per unit of J: least_squares only
   SearchBounds bounds;
 };
 
 // Throws std::invalid_argument naming the setting for a definition that
-// cannot be solved as posed (odd N, empty range, v <= 0, L1 + L2 != L3 + L4).
+// cannot be solved as posed (odd N, empty range, v <= 0, L1 + L2 != L3 + L4,
+// a continuation on asymmetric legs or without a foot at rest at touchdown).
 void validate(const FirstStepDefinition& definition, const FiveLinkModel& model);
 
 class FirstStepProblem final : public NlpProblem {
@@ -109,6 +139,23 @@ class FirstStepProblem final : public NlpProblem {
   double duration(std::span<const double> x) const;
   PlannedMotion motion(std::span<const double> x) const;
 
+  // The continuation's steady step (steady_steps > 0 only): its duration and
+  // motion in its own frame (stance foot at the origin, the first step's
+  // swing leg now the stance leg, t from its touchdown).
+  bool has_steady_step() const { return steady_.has_value(); }
+  double steady_duration(std::span<const double> x) const;
+  PlannedMotion steady_motion(std::span<const double> x) const;
+
+  // Per-step parts of the cost, for reports.
+  struct StepBreakdown {
+    double duration;     // s
+    double hip_travel;   // m: X1 at the end minus X1 at the start, in the step's frame
+    double step_length;  // m: the distance between the feet at its touchdown
+    double energy;       // the index's integral, e.g. int sum T^2 dt
+  };
+  StepBreakdown first_step_breakdown(std::span<const double> x) const;
+  StepBreakdown steady_step_breakdown(std::span<const double> x) const;
+
   // A rough step as the first start: straight legs at touchdown with a 25 deg
   // inverted V, stance leg turning at the speed's rate, tf = 0.6 s (or the
   // fixed tf), accelerations and Fourier coefficients zero; clipped to bounds.
@@ -116,27 +163,17 @@ class FirstStepProblem final : public NlpProblem {
 
  private:
   int free_coordinates() const { return 4; }  // th1..th4; th6 is held at 90 deg
-  int nodes() const { return definition_.intervals + 1; }
+  // Inequalities at tf: the knees (and the toe), the hip height.
+  std::size_t terminal_inequalities() const;
 
   FiveLinkModel model_;
   FirstStepDefinition definition_;
-  QuinticFourierBasis basis_;
-  std::array<CoordinateWeights, 5> coordinates_;
-  int tf_variable_ = -1;
   std::vector<std::string> names_;
   std::vector<std::string> equality_names_;
   std::vector<double> lower_, upper_;
-  int constraint_points() const {
-    return definition_.intervals * definition_.constraint_refinement - 1;
-  }
-
-  // Basis functions and tau-derivatives at the nodes: rows nodes, columns
-  // basis size; the basis at the interior path-constraint points; and
-  // Simpson's weights for a unit interval.
-  Eigen::MatrixXd basis_value_, basis_d1_, basis_d2_;
-  Eigen::MatrixXd constraint_basis_;
-
-  Eigen::VectorXd simpson_unit_;
+  std::optional<StepSegment> first_;   // always set after construction
+  std::optional<StepSegment> steady_;  // with steady_steps > 0
+  int tf_variable_ = -1;
 };
 
 }  // namespace gaitlab

@@ -1,0 +1,90 @@
+// One single-stance step of a walking NLP: five coordinates, each a quintic
+// plus Fourier series whose weights come from the decision vector, on its
+// own duration. It integrates the performance index over its nodes by
+// Simpson's rule and appends its path constraints, each with analytic
+// gradients. The first step and the steady step of the periodic continuation
+// are both segments (docs/optimizer.md, docs/reproduction.md).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/five_link_model.hpp"
+#include "optim/coordinate_weights.hpp"
+#include "optim/nlp_problem.hpp"
+#include "trajectory/planned_motion.hpp"
+
+namespace gaitlab {
+
+struct SegmentSettings {
+  int fourier_terms = 2;
+  int intervals = 100;              // Simpson intervals (even)
+  int constraint_refinement = 1;    // path-constraint points per interval
+  bool absolute_work = false;       // integrand sum |T w| (smoothed) instead of sum T^2
+  double power_smoothing = 1.0;     // W
+  bool toe_clearance = false;       // also -toe height <= 0 on the path
+  std::optional<double> min_hip_height;  // m: also h - hip height <= 0 on the path
+  // A speed-tracking integral int (dX1/dt - v)^2 dt, for a steady step whose
+  // hip should move at v throughout (the least-squares reading of constraint 1).
+  std::optional<double> tracked_speed;  // v, m/s
+};
+
+class StepSegment {
+ public:
+  // `duration_variable` indexes the segment's duration in x, or is -1 for the
+  // fixed `duration`.
+  StepSegment(const FiveLinkModel& model, const SegmentSettings& settings,
+              std::array<CoordinateWeights, 5> coordinates, int duration_variable, double duration);
+
+  const SegmentSettings& settings() const { return settings_; }
+  const CoordinateWeights& coordinate(Eigen::Index j) const { return coordinates_[j]; }
+  int duration_variable() const { return duration_variable_; }
+  double duration(std::span<const double> x) const {
+    return duration_variable_ >= 0 ? x[duration_variable_] : fixed_duration_;
+  }
+
+  // Per interior constraint point: th1 - th2, th4 - th3, -Y1, then -toe
+  // height and h - hip height when enabled.
+  int constraints_per_point() const;
+  int constraint_points() const {
+    return settings_.intervals * settings_.constraint_refinement - 1;
+  }
+  int inequality_count() const { return constraints_per_point() * constraint_points(); }
+  // "Y1 >= 0 at t = 0.41 s" for the segment's inequality i (t from the segment's start).
+  std::string inequality_name(std::size_t i, double duration) const;
+
+  struct Integrals {
+    double energy = 0;        // int phi dt: the performance index's integrand
+    double speed_error = 0;   // int (dX1/dt - v)^2 dt when tracked_speed is set
+    std::vector<double> d_energy;       // gradients in x (with gradients)
+    std::vector<double> d_speed_error;
+  };
+  // The integrals, and the path constraints appended to out.inequality (and
+  // their rows to out.inequality_jacobian, `dim` columns, with gradients).
+  void evaluate(std::span<const double> x, bool gradients, int dim, Integrals& integrals,
+                NlpEvaluation& out) const;
+
+  // Boundary states in time units.
+  Vector5 start_angles(std::span<const double> x) const;
+  Vector5 end_angles(std::span<const double> x) const;
+  Vector5 end_rates(std::span<const double> x) const;
+
+  PlannedMotion motion(std::span<const double> x) const;
+
+ private:
+  FiveLinkModel model_;  // a copy: problems holding segments may be moved
+  SegmentSettings settings_;
+  std::array<CoordinateWeights, 5> coordinates_;
+  int duration_variable_;
+  double fixed_duration_;
+  QuinticFourierBasis basis_;
+  // Basis functions and tau-derivatives at the nodes (rows), the basis at the
+  // interior path-constraint points, and Simpson's weights on [0, 1].
+  Eigen::MatrixXd basis_value_, basis_d1_, basis_d2_;
+  Eigen::MatrixXd constraint_basis_;
+  Eigen::VectorXd simpson_unit_;
+};
+
+}  // namespace gaitlab
