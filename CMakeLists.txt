@@ -93,6 +93,7 @@ gaitlab_library(gaitlab_optim
   src/optim/coordinate_weights.cpp
   src/optim/step_segment.cpp
   src/optim/first_step_problem.cpp
+  src/optim/problem_presets.cpp
   src/optim/kirk_problem.cpp
   src/optim/first_step_solution.cpp)
 target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_NLOPT})

@@ -6,6 +6,7 @@ add_executable(gaitlab_tests
   model/parameters_test.cpp
   model/kinematics_test.cpp
   model/dynamics_test.cpp
+  model/leg_swap_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/sample_motion_test.cpp
   trajectory/quintic_fourier_test.cpp
@@ -13,6 +14,7 @@ add_executable(gaitlab_tests
   optim/nlopt_solver_test.cpp
   optim/kirk_problem_test.cpp
   optim/first_step_problem_test.cpp
+  optim/problem_presets_test.cpp
   optim/first_step_solution_test.cpp
   signal/butterworth_test.cpp
   signal/differentiation_test.cpp

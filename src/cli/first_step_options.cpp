@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/first_step_summary.hpp"
+#include "optim/problem_presets.hpp"
 #include "io/numeric_csv.hpp"
 #include "io/trajectory_csv.hpp"
 #include "version.hpp"
@@ -85,14 +86,20 @@ po::options_description first_step_problem_options() {
   const FirstStepDefinition d;
   const SearchBounds& b = d.bounds;
   po::options_description o("First-step problem (docs/optimizer.md)");
-  o.add_options()("speed", number_with_default(d.speed), "desired hip speed at touchdown, m/s")(
+  std::string presets;
+  for (const ProblemPreset& p : problem_presets()) presets += (presets.empty() ? "" : ", ") + std::string(p.name);
+  o.add_options()("problem", po::value<std::string>()->default_value(kDefaultProblem),
+                  ("named reading of the paper's problem (docs/reproduction.md); options given "
+                   "explicitly override it: " + presets).c_str())(
+      "speed", number_with_default(d.speed), "desired hip speed at touchdown, m/s")(
       "fourier-terms", po::value<int>()->default_value(d.fourier_terms),
       "K, Fourier terms per joint")("intervals", po::value<int>()->default_value(d.intervals),
                                     "N, Simpson intervals (even); path constraints at every node")(
       "constraint-refinement", po::value<int>()->default_value(d.constraint_refinement),
       "path-constraint points per interval (1: the nodes only)")(
       "index", po::value<std::string>()->default_value(performance_index_name(d.index)),
-      "performance index: torque_squared_per_distance, torque_squared, absolute_work_per_distance")(
+      "performance index: torque_squared_per_distance, torque_squared, absolute_work_per_distance, "
+      "torque_squared_per_duration, torque_squared_per_step_length")(
       "power-smoothing", number_with_default(d.power_smoothing),
       "W, smoothing of |power| in absolute_work_per_distance")(
       "touchdown", po::value<std::string>()->default_value(touchdown_name(d.touchdown)),
@@ -104,6 +111,19 @@ po::options_description first_step_problem_options() {
                                                     po::value<std::string>()->default_value("free"),
                                                     "step duration: free, or a fixed value in s")(
       "min-hip-travel", number_with_default(d.min_hip_travel), "m, least forward hip travel")(
+      "zero-initial-accelerations", po::value<bool>()->default_value(d.zero_initial_accelerations),
+      "hold thdd1..thdd4(0) at zero instead of leaving them free")(
+      "hip-height-bound",
+      po::value<std::string>()->default_value(hip_height_bound_name(d.hip_height_bound)),
+      "hip height >= min-hip-height: none, touchdown, path")(
+      "min-hip-height", number_with_default(d.min_hip_height),
+      "fraction of the leg length L1 + L2, for hip-height-bound")(
+      "steady-steps", po::value<int>()->default_value(d.steady_steps),
+      "n steady steps of the periodic continuation (0: the first step alone)")(
+      "steady-speed", po::value<std::string>()->default_value(steady_speed_name(d.steady_speed)),
+      "constraint 1 in the steady step: mean (length / duration = v), least_squares")(
+      "steady-speed-weight", number_with_default(d.steady_speed_weight),
+      "weight of int (dX1/dt - v)^2 dt in the cost's numerator (least_squares)")(
       "constraint-tolerance", number_with_default(d.constraint_tolerance),
       "feasibility tolerance (m, rad, m/s)")(
       "tf-bounds", po::value<std::string>()->default_value(range_text(b.duration)),
@@ -150,26 +170,44 @@ po::options_description solver_options() {
 }
 
 FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
-  FirstStepDefinition d;
-  d.speed = vm["speed"].as<double>();
-  d.fourier_terms = vm["fourier-terms"].as<int>();
-  d.intervals = vm["intervals"].as<int>();
-  d.constraint_refinement = vm["constraint-refinement"].as<int>();
-  d.index = parse_performance_index(vm["index"].as<std::string>());
-  d.power_smoothing = vm["power-smoothing"].as<double>();
-  d.touchdown = parse_touchdown(vm["touchdown"].as<std::string>());
-  d.hip = parse_hip_condition(vm["hip"].as<std::string>());
-  d.clearance = parse_clearance(vm["clearance"].as<std::string>());
-  const std::string tf = vm["tf"].as<std::string>();
-  if (tf != "free") d.fixed_duration = parse_number(tf, "tf");
-  d.min_hip_travel = vm["min-hip-travel"].as<double>();
-  d.constraint_tolerance = vm["constraint-tolerance"].as<double>();
-  d.bounds.duration = parse_range(vm["tf-bounds"].as<std::string>(), "tf-bounds");
-  const Range angle = parse_range(vm["angle-bounds-deg"].as<std::string>(), "angle-bounds-deg");
-  d.bounds.terminal_angle = {angle.lower * kRadPerDeg, angle.upper * kRadPerDeg};
-  d.bounds.terminal_rate = parse_range(vm["rate-bounds"].as<std::string>(), "rate-bounds");
-  d.bounds.acceleration = parse_range(vm["accel-bounds"].as<std::string>(), "accel-bounds");
-  d.bounds.fourier = parse_range(vm["fourier-bounds"].as<std::string>(), "fourier-bounds");
+  FirstStepDefinition d = problem_preset(vm["problem"].as<std::string>());
+  // The preset's values stand unless the option was given (command line or config).
+  const auto given = [&](const char* name) {
+    return vm.count(name) != 0 && !vm[name].defaulted();
+  };
+  const auto text = [&](const char* name) { return vm[name].as<std::string>(); };
+  if (given("speed")) d.speed = vm["speed"].as<double>();
+  if (given("fourier-terms")) d.fourier_terms = vm["fourier-terms"].as<int>();
+  if (given("intervals")) d.intervals = vm["intervals"].as<int>();
+  if (given("constraint-refinement")) d.constraint_refinement = vm["constraint-refinement"].as<int>();
+  if (given("index")) d.index = parse_performance_index(text("index"));
+  if (given("power-smoothing")) d.power_smoothing = vm["power-smoothing"].as<double>();
+  if (given("touchdown")) d.touchdown = parse_touchdown(text("touchdown"));
+  if (given("hip")) d.hip = parse_hip_condition(text("hip"));
+  if (given("clearance")) d.clearance = parse_clearance(text("clearance"));
+  if (given("tf")) {
+    const std::string tf = text("tf");
+    d.fixed_duration.reset();
+    if (tf != "free") d.fixed_duration = parse_number(tf, "tf");
+  }
+  if (given("min-hip-travel")) d.min_hip_travel = vm["min-hip-travel"].as<double>();
+  if (given("constraint-tolerance")) d.constraint_tolerance = vm["constraint-tolerance"].as<double>();
+  if (given("zero-initial-accelerations")) {
+    d.zero_initial_accelerations = vm["zero-initial-accelerations"].as<bool>();
+  }
+  if (given("hip-height-bound")) d.hip_height_bound = parse_hip_height_bound(text("hip-height-bound"));
+  if (given("min-hip-height")) d.min_hip_height = vm["min-hip-height"].as<double>();
+  if (given("steady-steps")) d.steady_steps = vm["steady-steps"].as<int>();
+  if (given("steady-speed")) d.steady_speed = parse_steady_speed(text("steady-speed"));
+  if (given("steady-speed-weight")) d.steady_speed_weight = vm["steady-speed-weight"].as<double>();
+  if (given("tf-bounds")) d.bounds.duration = parse_range(text("tf-bounds"), "tf-bounds");
+  if (given("angle-bounds-deg")) {
+    const Range angle = parse_range(text("angle-bounds-deg"), "angle-bounds-deg");
+    d.bounds.terminal_angle = {angle.lower * kRadPerDeg, angle.upper * kRadPerDeg};
+  }
+  if (given("rate-bounds")) d.bounds.terminal_rate = parse_range(text("rate-bounds"), "rate-bounds");
+  if (given("accel-bounds")) d.bounds.acceleration = parse_range(text("accel-bounds"), "accel-bounds");
+  if (given("fourier-bounds")) d.bounds.fourier = parse_range(text("fourier-bounds"), "fourier-bounds");
   return d;
 }
 
@@ -234,13 +272,16 @@ void write_first_step_outputs(const std::filesystem::path& out, const FirstStepP
                               const FirstStepSolution& solution, const SolverOptions& solver,
                               const MultiStartSettings& starts, double seconds, Json config,
                               int samples) {
-  const Trajectory plan = planned_trajectory(problem, solution.search.best.x, samples);
-  GaitColumns gait = gait_columns(problem.model(), plan);
-  write_trajectory_csv(out / "trajectory.csv", plan,
+  WalkingPlan plan = walking_plan(problem, solution.search.best.x, samples);
+  GaitColumns gait = gait_columns(problem.model(), plan.samples);
+  write_trajectory_csv(out / "trajectory.csv", plan.samples,
                        {{"X1", std::move(gait.X1)},
                         {"X2", std::move(gait.X2)},
                         {"Y1", std::move(gait.Y1)},
-                        {"Ytoe", std::move(gait.toe_height)}});
+                        {"Ytoe", std::move(gait.toe_height)},
+                        {"step", std::move(plan.step)},
+                        {"stance_leg", std::move(plan.stance_leg)},
+                        {"stance_x", std::move(plan.stance_x)}});
   Json summary = {
       {"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", std::move(config)}};
   summary.update(first_step_summary(problem, solution, solver, starts, seconds));

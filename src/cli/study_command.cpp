@@ -14,6 +14,7 @@
 #include "cli/integrator_options.hpp"
 #include "experiments/study_files.hpp"
 #include "io/plan_file.hpp"
+#include "optim/problem_presets.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {
@@ -196,8 +197,8 @@ LoadedStudy load_study(const std::filesystem::path& file, const std::filesystem:
     const std::string dir = vm["plan"].as<std::string>();
     return {s, {{"plan", dir}}, read_plan_file(dir)};
   }
-  // Optimize first, with the optimizer's defaults, into OUT/plan.
-  FirstStepDefinition d;
+  // Optimize first, with the optimizer's defaults (its default problem), into OUT/plan.
+  FirstStepDefinition d = problem_preset(kDefaultProblem);
   d.speed = vm["speed"].as<double>();
   const FirstStepProblem problem(FiveLinkModel(), d);
   const auto began = std::chrono::steady_clock::now();

@@ -19,6 +19,34 @@ Json run_json(const SolveResult& r) {
           {"nlopt", r.message}};
 }
 
+Json peaks_json(const std::array<PeakTorque, 5>& peak) {
+  Json peaks = Json::object();
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    peaks["T" + std::to_string(kLinkNumber[j])] = {{"magnitude", peak[j].magnitude},
+                                                   {"time", peak[j].time}};
+  }
+  return peaks;
+}
+
+Json step_json(const StepReport& s, std::size_t index) {
+  return {{"step", index},
+          {"stance_leg", index % 2 + 1},
+          {"duration", s.duration},
+          {"step_length", s.step_length},
+          {"hip_travel", s.hip_travel},
+          {"energy", s.energy},
+          {"energy_per_distance", s.energy / s.hip_travel},
+          {"mean_hip_speed", s.mean_hip_speed},
+          {"hip_speed_rms_error", s.hip_speed_rms_error},
+          {"lowest_hip_height", margin_json(s.lowest_hip)},
+          {"peak_torque", peaks_json(s.peak_torque)},
+          {"margins",
+           {{"stance_knee_th2_minus_th1", margin_json(s.stance_knee)},
+            {"swing_knee_th3_minus_th4", margin_json(s.swing_knee)},
+            {"ankle_clearance_Y1", margin_json(s.ankle_clearance)},
+            {"toe_clearance", margin_json(s.toe_clearance)}}}};
+}
+
 }  // namespace
 
 Json model_json(const ModelParameters& p) {
@@ -40,6 +68,12 @@ Json problem_json(const FirstStepDefinition& d) {
           {"tf", d.fixed_duration ? Json(*d.fixed_duration) : Json("free")},
           {"min_hip_travel", d.min_hip_travel},
           {"constraint_tolerance", d.constraint_tolerance},
+          {"zero_initial_accelerations", d.zero_initial_accelerations},
+          {"hip_height_bound", hip_height_bound_name(d.hip_height_bound)},
+          {"min_hip_height", d.min_hip_height},
+          {"steady_steps", d.steady_steps},
+          {"steady_speed", steady_speed_name(d.steady_speed)},
+          {"steady_speed_weight", d.steady_speed_weight},
           {"bounds",
            {{"tf", range_json(d.bounds.duration)},
             {"terminal_angle", range_json(d.bounds.terminal_angle)},
@@ -75,11 +109,9 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
     evaluations += run.evaluations;
     runs.push_back(run_json(run));
   }
-  Json peaks = Json::object();
-  for (Eigen::Index j = 0; j < 5; ++j) {
-    peaks["T" + std::to_string(kLinkNumber[j])] = {{"magnitude", r.peak_torque[j].magnitude},
-                                                   {"time", r.peak_torque[j].time}};
-  }
+  const Json peaks = peaks_json(r.peak_torque);
+  Json steps = Json::array();
+  for (std::size_t i = 0; i < r.steps.size(); ++i) steps.push_back(step_json(r.steps[i], i));
   Json residuals = Json::object();
   for (const auto& [name, value] : r.terminal_residuals) residuals[name] = value;
   Json active = Json::array();
@@ -88,7 +120,7 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
         {{"variable", b.variable}, {"value", b.value}, {"bound", b.at_lower ? "lower" : "upper"}});
   }
   const NlpProblem& nlp = problem;
-  return {
+  Json summary = {
       {"problem", problem_json(problem.definition())},
       {"model", model_json(problem.model().parameters())},
       {"solver", solver_json(solver, starts)},
@@ -128,6 +160,12 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
         {"lower", nlp.lower_bounds()},
         {"upper", nlp.upper_bounds()}}},
       {"starts", runs}};
+  summary["steps"] = std::move(steps);
+  if (problem.has_steady_step()) {
+    summary["periodicity_error"] = r.periodicity_error;
+    summary["steady_plan"] = plan_json(problem.steady_motion(best.x));
+  }
+  return summary;
 }
 
 }  // namespace gaitlab

@@ -47,6 +47,19 @@ enum class Columns { kinematics, trajectory, torques, angles };
 // at least one row, strictly increasing time.
 NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Columns columns) {
   NumericTable table = read_numeric_csv(path);
+  // A walking plan (a `step` column) holds each step in its own stance
+  // frame, with the angles jumping at every support exchange: tools that
+  // integrate or differentiate take its first step, which starts at rest.
+  if (const auto step = table.column_index("step")) {
+    std::size_t kept = 0;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      if (table.rows[r][*step] != 0) continue;
+      if (kept != r) table.rows[kept] = std::move(table.rows[r]);  // (self-move empties a vector)
+      table.line_numbers[kept++] = table.line_numbers[r];
+    }
+    table.rows.resize(kept);
+    table.line_numbers.resize(kept);
+  }
   map.t = require_column(table, path, "t");
   if (columns != Columns::torques) map.q = require_columns(table, path, "th");
   if (columns == Columns::kinematics || columns == Columns::trajectory) {

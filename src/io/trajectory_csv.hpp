@@ -16,6 +16,8 @@ const std::vector<std::string>& kinematics_column_names();  // t, th*, thd*, thd
 const std::vector<std::string>& trajectory_column_names();  // the above, then T1..T6
 
 // Reads the columns t, th*, thd*, thdd* by header name (others are ignored).
+// Of a walking plan (a file with a `step` column, e.g. the periodic
+// continuation's) every reader takes the rows of step 0, the first step.
 // Throws std::runtime_error "FILE:LINE: ..." for a missing column, a cell that
 // is not a finite number, times that do not increase, or no data rows.
 Kinematics read_kinematics_csv(const std::filesystem::path& path);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "model/kinematics.hpp"
+#include "model/leg_swap.hpp"
 #include "optim/starts.hpp"
 
 namespace gaitlab {
@@ -18,6 +19,45 @@ void track_minimum(PathMargin& m, double value, double t) {
   }
 }
 
+StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, double speed) {
+  StepReport r;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  r.lowest_hip = r.stance_knee = r.swing_knee = r.ankle_clearance = r.toe_clearance = {inf, 0};
+  const double t0 = plan.front().t;
+  r.duration = plan.back().t - t0;
+  const GaitMeasures start = gait_measures(model, plan.front().q);
+  const GaitMeasures end = gait_measures(model, plan.back().q);
+  r.step_length = end.X2;
+  r.hip_travel = end.X1 - start.X1;
+  r.mean_hip_speed = r.hip_travel / r.duration;
+  const ChainPoint hip = hip_point(model);
+  double squared_speed_error = 0;
+  const int n = static_cast<int>(plan.size());
+  for (int i = 0; i < n; ++i) {
+    const TrajectorySample& s = plan[i];
+    const double t = s.t - t0;
+    for (Eigen::Index j = 0; j < 5; ++j) {
+      if (std::abs(s.torque(j)) > r.peak_torque[j].magnitude) {
+        r.peak_torque[j] = {std::abs(s.torque(j)), t};
+      }
+    }
+    const Landmarks p = landmark_positions(model, s.q);
+    track_minimum(r.lowest_hip, p.hip.y(), t);
+    const double speed_error = (jacobian(hip, s.q) * s.qd).x() - speed;
+    squared_speed_error += speed_error * speed_error;
+    // The path constraints hold on 0 < t < T, so by continuity at T too; at
+    // t = 0 they hold by construction (the start state is a touchdown state
+    // or upright rest).
+    if (i == 0) continue;
+    track_minimum(r.stance_knee, s.q(kLink2) - s.q(kLink1), t);
+    track_minimum(r.swing_knee, s.q(kLink3) - s.q(kLink4), t);
+    track_minimum(r.ankle_clearance, p.swing_ankle.y(), t);
+    track_minimum(r.toe_clearance, p.swing_toe.y(), t);
+  }
+  r.hip_speed_rms_error = std::sqrt(squared_speed_error / n);
+  return r;
+}
+
 }  // namespace
 
 FirstStepReport describe(const FirstStepProblem& problem, std::span<const double> x,
@@ -25,6 +65,7 @@ FirstStepReport describe(const FirstStepProblem& problem, std::span<const double
   const FiveLinkModel& model = problem.model();
   const PlannedMotion motion = problem.motion(x);
   const Trajectory plan = planned_trajectory(problem, x, fine_points);
+  const double speed = problem.definition().speed;
   FirstStepReport r;
   r.fine_points = fine_points;
   r.duration = motion.duration();
@@ -35,50 +76,53 @@ FirstStepReport describe(const FirstStepProblem& problem, std::span<const double
     r.terminal_residuals.emplace_back(problem.equality_names()[i], e.equality[i]);
   }
 
-  const GaitMeasures start = gait_measures(model, plan.front().q);
-  const GaitMeasures end = gait_measures(model, plan.back().q);
-  r.step_length = end.X2;
-  r.hip_travel = end.X1 - start.X1;
+  StepReport first = describe_step(model, plan, speed);
+  first.energy = problem.first_step_breakdown(x).energy;
+  r.step_length = first.step_length;
+  r.hip_travel = first.hip_travel;
+  r.lowest_hip = first.lowest_hip;
+  r.peak_torque = first.peak_torque;
+  r.stance_knee = first.stance_knee;
+  r.swing_knee = first.swing_knee;
+  r.ankle_clearance = first.ankle_clearance;
+  r.toe_clearance = first.toe_clearance;
+  r.steps.push_back(first);
 
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  r.lowest_hip = r.stance_knee = r.swing_knee = r.ankle_clearance = r.toe_clearance = {inf, 0};
-  std::vector<Landmarks> points;
-  for (const TrajectorySample& s : plan) points.push_back(landmark_positions(model, s.q));
   double knee_curvature = 0, clearance_curvature = 0;
   int straight = 0;
   const double h = r.duration / (fine_points - 1);
+  std::vector<double> Y1(fine_points);
+  for (int i = 0; i < fine_points; ++i) Y1[i] = landmark_positions(model, plan[i].q).swing_ankle.y();
   for (int i = 0; i < fine_points; ++i) {
     const TrajectorySample& s = plan[i];
-    for (Eigen::Index j = 0; j < 5; ++j) {
-      if (std::abs(s.torque(j)) > r.peak_torque[j].magnitude) {
-        r.peak_torque[j] = {std::abs(s.torque(j)), s.t};
-      }
-    }
-    const Landmarks& p = points[i];
-    track_minimum(r.lowest_hip, p.hip.y(), s.t);
     if (std::abs(s.q(kLink2) - s.q(kLink1)) < kRadPerDeg) ++straight;
-    // The path constraints hold on 0 < t < tf, so by continuity at tf too;
-    // at t = 0 they hold by construction (upright, both feet at the origin).
-    if (i == 0) continue;
-    track_minimum(r.stance_knee, s.q(kLink2) - s.q(kLink1), s.t);
-    track_minimum(r.swing_knee, s.q(kLink3) - s.q(kLink4), s.t);
-    track_minimum(r.ankle_clearance, p.swing_ankle.y(), s.t);
-    track_minimum(r.toe_clearance, p.swing_toe.y(), s.t);
-    if (i == fine_points - 1) continue;
+    if (i == 0 || i == fine_points - 1) continue;
     // The knee quantities' second derivatives are exact (qdd); the ankle
     // height's by a central difference on the fine grid.
     knee_curvature = std::max({knee_curvature, std::abs(s.qdd(kLink2) - s.qdd(kLink1)),
                                std::abs(s.qdd(kLink3) - s.qdd(kLink4))});
-    const double Y1_second =
-        (points[i + 1].swing_ankle.y() - 2 * p.swing_ankle.y() + points[i - 1].swing_ankle.y()) /
-        (h * h);
-    clearance_curvature = std::max(clearance_curvature, std::abs(Y1_second));
+    clearance_curvature =
+        std::max(clearance_curvature, std::abs((Y1[i + 1] - 2 * Y1[i] + Y1[i - 1]) / (h * h)));
   }
   r.straight_stance_knee_fraction = static_cast<double>(straight) / fine_points;
   const FirstStepDefinition& d = problem.definition();
   const double node_spacing = r.duration / (d.intervals * d.constraint_refinement);
   r.interpolation_bound_knee = node_spacing * node_spacing / 8 * knee_curvature;
   r.interpolation_bound_clearance = node_spacing * node_spacing / 8 * clearance_curvature;
+
+  if (problem.has_steady_step()) {
+    const PlannedMotion steady = problem.steady_motion(x);
+    StepReport s = describe_step(
+        model, with_inverse_dynamics_torques(model, steady.sample(fine_points)), speed);
+    s.energy = problem.steady_step_breakdown(x).energy;
+    r.steps.push_back(s);
+    const KinematicSample touchdown = motion.at(motion.duration());
+    const KinematicSample begin = steady.at(0.0), finish = steady.at(steady.duration());
+    r.periodicity_error = std::max({(begin.q - swap_legs(touchdown.q)).cwiseAbs().maxCoeff(),
+                                    (begin.qd - swap_legs(touchdown.qd)).cwiseAbs().maxCoeff(),
+                                    (finish.q - touchdown.q).cwiseAbs().maxCoeff(),
+                                    (finish.qd - touchdown.qd).cwiseAbs().maxCoeff()});
+  }
 
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double lo = problem.lower_bounds()[i], hi = problem.upper_bounds()[i];
@@ -125,6 +169,27 @@ std::string worst_violation(const FirstStepProblem& problem, std::span<const dou
 Trajectory planned_trajectory(const FirstStepProblem& problem, std::span<const double> x,
                               int points) {
   return with_inverse_dynamics_torques(problem.model(), problem.motion(x).sample(points));
+}
+
+WalkingPlan walking_plan(const FirstStepProblem& problem, std::span<const double> x, int points) {
+  WalkingPlan w;
+  w.samples = planned_trajectory(problem, x, points);
+  w.step.assign(w.samples.size(), 0.0);
+  w.stance_leg.assign(w.samples.size(), 1.0);
+  w.stance_x.assign(w.samples.size(), 0.0);
+  if (!problem.has_steady_step()) return w;
+  const double tf = problem.duration(x);
+  const double step = position(swing_ankle_point(problem.model()), w.samples.back().q).x();
+  Trajectory steady =
+      with_inverse_dynamics_torques(problem.model(), problem.steady_motion(x).sample(points));
+  for (std::size_t i = 1; i < steady.size(); ++i) {
+    steady[i].t += tf;
+    w.samples.push_back(steady[i]);
+    w.step.push_back(1.0);
+    w.stance_leg.push_back(2.0);
+    w.stance_x.push_back(step);
+  }
+  return w;
 }
 
 }  // namespace gaitlab

@@ -39,6 +39,19 @@ struct ActiveBound {
   bool at_lower;
 };
 
+// One single-stance step of the plan on the fine grid, in its own frame.
+struct StepReport {
+  double duration = 0;     // s
+  double step_length = 0;  // m: the feet's distance at its touchdown
+  double hip_travel = 0;   // m
+  double energy = 0;       // the index's integral over the step (Simpson, the NLP's nodes)
+  std::array<PeakTorque, 5> peak_torque;  // T order (T1, T2, T3, T4, T6); times from the step's start
+  PathMargin lowest_hip;
+  PathMargin stance_knee, swing_knee, ankle_clearance, toe_clearance;  // interior points
+  double mean_hip_speed = 0;       // hip travel / duration, m/s
+  double hip_speed_rms_error = 0;  // RMS of dX1/dt - v over the fine grid, m/s
+};
+
 struct FirstStepReport {
   double duration = 0;                    // tf, s
   double cost = 0;                        // J in the problem's index
@@ -60,6 +73,12 @@ struct FirstStepReport {
   std::vector<ActiveBound> active_bounds;  // within 1e-6 of the range
   // Fraction of the step with |th2 - th1| < 1 deg (the paper: "more than half").
   double straight_stance_knee_fraction = 0;
+  // The first step, then the steady step of the periodic continuation.
+  std::vector<StepReport> steps;
+  // Continuation only: the largest difference, in rad and rad/s, between the
+  // steady step's ends (from its motion) and the leg-swapped touchdown state
+  // and the touchdown state (from the first step's motion).
+  double periodicity_error = 0;
 };
 
 FirstStepReport describe(const FirstStepProblem& problem, std::span<const double> x,
@@ -81,5 +100,16 @@ std::string worst_violation(const FirstStepProblem& problem, std::span<const dou
 // The plan at `points` equally spaced times with inverse-dynamics torques.
 Trajectory planned_trajectory(const FirstStepProblem& problem, std::span<const double> x,
                               int points);
+
+// The first step and, for a continuation, the steady step after it, each at
+// `points` equally spaced times in its own stance frame; the steady step's
+// times continue from tf, without repeating the touchdown instant.
+struct WalkingPlan {
+  Trajectory samples;
+  std::vector<double> step;        // 0 the first step, 1 the steady step
+  std::vector<double> stance_leg;  // 1 the first step's stance leg, 2 the other
+  std::vector<double> stance_x;    // m, the stance ankle's forward position
+};
+WalkingPlan walking_plan(const FirstStepProblem& problem, std::span<const double> x, int points);
 
 }  // namespace gaitlab

@@ -184,7 +184,7 @@ TEST(CliOptimize, WritesTheTrajectoryAndSummary) {
   const std::string text = read_text(dir / "trajectory.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
-            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe");
+            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe,step,stance_leg,stance_x");
   const Json summary = Json::parse(read_text(dir / "summary.json"));
   EXPECT_EQ(summary["command"], "optimize");
   EXPECT_EQ(summary["problem"]["speed"], 2.3);
@@ -294,6 +294,33 @@ TEST(CliSimulate, BadTorqueFilesAndOptionsAreRefused) {
   r = gaitlab(dir, "simulate --initial rest --torques " + (dir / "t.csv").string() + " --out " +
                        (dir / "o.csv").string());
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset) {
+  TempDir dir;
+  // A coarse grid and one start: the files' shape is under test, not the optimum.
+  const CommandResult r = gaitlab(dir, "optimize --problem periodic1 --steady-steps 3 --starts 1 "
+                                       "--intervals 20 --out " + dir.path().string());
+  ASSERT_TRUE(r.status == 0 || r.status == 3) << r.err;
+  const Json summary = Json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(summary["config"]["problem"], "periodic1");
+  EXPECT_EQ(summary["problem"]["steady_steps"], 3);    // the explicit option
+  EXPECT_EQ(summary["problem"]["steady_speed"], "mean");  // the preset's
+  ASSERT_EQ(summary["steps"].size(), 2u);
+  EXPECT_EQ(summary["steps"][1]["stance_leg"], 2);
+  EXPECT_TRUE(summary.contains("steady_plan"));
+  // Periodic by construction: the steady step's ends are the touchdown state
+  // and its swap, to roundoff.
+  EXPECT_LT(summary["periodicity_error"].get<double>(), 1e-9);
+  const NumericTable table = read_numeric_csv(dir / "trajectory.csv");
+  ASSERT_EQ(table.rows.size(), 201u + 200u);  // the touchdown instant once
+  const std::size_t step = *table.column_index("step"), x = *table.column_index("stance_x");
+  EXPECT_EQ(table.rows[200][step], 0.0);
+  EXPECT_EQ(table.rows[201][step], 1.0);
+  EXPECT_EQ(table.rows[201][x], table.rows[200][*table.column_index("X2")]);
+  // Readers take the first step of a walking plan.
+  EXPECT_EQ(read_trajectory_csv(dir / "trajectory.csv").size(), 201u);
+  EXPECT_EQ(gaitlab(dir, "optimize --problem nope").status, 2);
 }
 
 TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {

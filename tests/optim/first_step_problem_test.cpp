@@ -82,6 +82,103 @@ TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForEveryVariant) {
   expect_gradients_match(fixed, near_nominal(fixed, 43));
 }
 
+TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForTheContinuation) {
+  FirstStepDefinition d;
+  d.intervals = 20;
+  d.steady_steps = 3;
+  d.hip_height_bound = HipHeightBound::path;
+  d.zero_initial_accelerations = true;
+  for (SteadySpeed speed : {SteadySpeed::mean, SteadySpeed::least_squares}) {
+    for (PerformanceIndex index :
+         {PerformanceIndex::torque_squared_per_distance, PerformanceIndex::torque_squared_per_duration,
+          PerformanceIndex::torque_squared_per_step_length, PerformanceIndex::absolute_work_per_distance}) {
+      d.steady_speed = speed;
+      d.index = index;
+      const FirstStepProblem p(FiveLinkModel(), d);
+      SCOPED_TRACE(steady_speed_name(speed) + " " + performance_index_name(index));
+      expect_gradients_match(p, near_nominal(p, 45));
+    }
+  }
+}
+
+TEST(FirstStepProblem, ContinuationVariablesAndConstraints) {
+  FirstStepDefinition d;
+  d.steady_steps = 1;
+  d.zero_initial_accelerations = true;
+  d.hip_height_bound = HipHeightBound::touchdown;
+  const FirstStepProblem p(FiveLinkModel(), d);
+  // First step without thdd(0): 4 * (3 + 4) + tf; steady step: per joint
+  // thdd(0), thdd(T), 2K Fourier, then its duration.
+  EXPECT_EQ(p.dimension(), 4u * 7 + 1 + 4 * (2 + 4) + 1);
+  EXPECT_EQ(p.variable_names().front(), "th1(tf)");
+  EXPECT_EQ(p.variable_names()[29], "s:thdd1(0)");
+  EXPECT_EQ(p.variable_names().back(), "s:T");
+  EXPECT_EQ(p.equality_names().back(), "steady step length - v T");
+  // Both steps' path points, the knees and the hip height at tf, the hip travel.
+  EXPECT_EQ(p.inequality_count(), 3u * 99 + 3 + 3 * 99 + 1);
+  EXPECT_EQ(p.inequality_name(3 * 99 + 2, p.nominal_start()), "hip height >= minimum at tf");
+  EXPECT_EQ(p.inequality_name(3 * 99 + 3 + 2, p.nominal_start()).substr(0, 27),
+            "steady step: Y1 >= 0 at t =");
+}
+
+TEST(FirstStepProblem, ContinuationCostIsEnergyOverDistanceOfAllSteps) {
+  // (E_1 + n E_s) / (d_1 + n d_s), each E by Simpson's rule on its own
+  // motion evaluated point by point; the steady step's hip travel is the
+  // step length (it goes from the swapped touchdown state to the touchdown state).
+  FirstStepDefinition d;
+  d.steady_steps = 3;
+  const FirstStepProblem p(FiveLinkModel(), d);
+  const std::vector<double> x = near_nominal(p, 46);
+  const auto energy = [&](const PlannedMotion& motion) {
+    std::vector<double> integrand;
+    for (const KinematicSample& s : motion.sample(d.intervals + 1)) {
+      integrand.push_back(inverse_dynamics(p.model(), s.q, s.qd, s.qdd).squaredNorm());
+    }
+    return simpson_integral(integrand, motion.duration());
+  };
+  const ModelParameters& m = p.model().parameters();
+  const KinematicSample end = p.motion(x).at(p.duration(x));
+  const double d1 = m.L1 * std::cos(end.q(kLink1)) + m.L2 * std::cos(end.q(kLink2));
+  const double step = d1 - m.L3 * std::cos(end.q(kLink3)) - m.L4 * std::cos(end.q(kLink4));
+  const double expected = (energy(p.motion(x)) + 3 * energy(p.steady_motion(x))) / (d1 + 3 * step);
+  NlpEvaluation e;
+  p.evaluate(x, false, e);
+  EXPECT_NEAR(e.cost, expected, 1e-10 * expected);
+  EXPECT_NEAR(e.equality.back(), step - d.speed * p.steady_duration(x), 1e-14);
+}
+
+TEST(FirstStepProblem, ZeroSteadyStepsIsTheFirstStepProblem) {
+  // Continuation settings without steady steps change nothing: the same
+  // variables, constraints and values, bit for bit.
+  FirstStepDefinition d;
+  d.steady_speed = SteadySpeed::least_squares;
+  d.steady_speed_weight = 123;
+  const FirstStepProblem spec(FiveLinkModel(), FirstStepDefinition{});
+  const FirstStepProblem none(FiveLinkModel(), d);
+  EXPECT_EQ(none.variable_names(), spec.variable_names());
+  EXPECT_EQ(none.equality_names(), spec.equality_names());
+  const std::vector<double> x = near_nominal(spec, 47);
+  NlpEvaluation a, b;
+  spec.evaluate(x, true, a);
+  none.evaluate(x, true, b);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.cost_gradient, b.cost_gradient);
+  EXPECT_EQ(a.inequality, b.inequality);
+  EXPECT_EQ(a.equality_jacobian, b.equality_jacobian);
+}
+
+TEST(FirstStepProblem, RefusesAContinuationTheSwapCannotDescribe) {
+  FirstStepDefinition d;
+  d.steady_steps = 1;
+  ModelParameters m;
+  m.M1 = 5;
+  EXPECT_NE(test::error_of([&] { FirstStepProblem(FiveLinkModel(m), d); }).find("model.M1"),
+            std::string::npos);
+  d.touchdown = Touchdown::vertical_velocity;
+  EXPECT_NE(test::error_of([&] { FirstStepProblem(FiveLinkModel(), d); }).find("ankle_velocity"),
+            std::string::npos);
+}
+
 TEST(FirstStepProblem, DecisionVectorAndConstraintCounts) {
   const FirstStepProblem p(FiveLinkModel(), FirstStepDefinition{});
   // Per joint th1..th4: thdd(0), th(tf), thd(tf), thdd(tf), 2K Fourier; then tf.
@@ -163,6 +260,11 @@ TEST(FirstStepProblem, VariantNamesRoundTrip) {
   }
   EXPECT_EQ(hip_condition_name(parse_hip_condition("velocity_vector")), "velocity_vector");
   EXPECT_EQ(clearance_name(parse_clearance("ankle_and_toe")), "ankle_and_toe");
+  for (const char* n : {"torque_squared_per_duration", "torque_squared_per_step_length"}) {
+    EXPECT_EQ(performance_index_name(parse_performance_index(n)), n);
+  }
+  EXPECT_EQ(steady_speed_name(parse_steady_speed("least_squares")), "least_squares");
+  EXPECT_EQ(hip_height_bound_name(parse_hip_height_bound("path")), "path");
   EXPECT_EQ(
       test::error_of([] { parse_touchdown("heel"); }),
       "unknown touchdown condition 'heel' (choices: ankle_velocity, vertical_velocity, none)");

@@ -56,6 +56,49 @@ TEST(FirstStepSolution, ReportDescribesTheTouchdown) {
   }
 }
 
+TEST(FirstStepSolution, ContinuationIsPeriodicOnTheFineGrid) {
+  FirstStepDefinition d;
+  d.steady_steps = 1;
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  MultiStartSettings starts;
+  starts.starts = 2;
+  const FirstStepSolution s = solve_first_step(problem, SolverOptions{}, starts);
+  ASSERT_TRUE(is_feasible(s.search.best.status)) << worst_violation(problem, s.search.best.x);
+  const FirstStepReport& r = s.report;
+  ASSERT_EQ(r.steps.size(), 2u);
+  // The steady step's ends, from its own motion, against the first step's
+  // touchdown state and its swap: shared variables, so equal to roundoff.
+  EXPECT_LT(r.periodicity_error, 1e-12);
+  // Physically continuous through the swap: with the new stance foot at
+  // rest to the constraint tolerance, the hip's velocity and the kinetic
+  // energy seen from either foot agree to that tolerance times the chain's
+  // size (|dv| <= tol, |dKE| <= m |v| tol).
+  const FiveLinkModel& model = problem.model();
+  const WalkingPlan plan = walking_plan(problem, s.search.best.x, 2001);
+  const TrajectorySample& touchdown = plan.samples[2000];
+  const KinematicSample start = problem.steady_motion(s.search.best.x).at(0.0);
+  const ChainPoint hip = hip_point(model);
+  const double tol = problem.constraint_tolerance();
+  const Vector2 before = jacobian(hip, touchdown.q) * touchdown.qd;
+  const Vector2 after = jacobian(hip, start.q) * start.qd;
+  EXPECT_LT((before - after).norm(), 2 * tol);
+  const double mass = 79.94;
+  EXPECT_NEAR(kinetic_energy(model, start.q, start.qd),
+              kinetic_energy(model, touchdown.q, touchdown.qd), 2 * mass * 2.3 * tol + 1e-9);
+  // Constraint 1 in the mean: the steady step covers its length at v.
+  EXPECT_NEAR(r.steps[1].mean_hip_speed, d.speed, tol / r.steps[1].duration);
+  EXPECT_NEAR(r.steps[1].hip_travel, r.steps[0].step_length, 1e-12);
+  // The steady step's path constraints on the fine grid, within the
+  // tolerance and the interpolation allowance of the first step's grid
+  // (the same N, similar duration and curvature).
+  EXPECT_GE(r.steps[1].stance_knee.minimum, -(tol + 10 * r.interpolation_bound_knee));
+  EXPECT_GE(r.steps[1].ankle_clearance.minimum, -(tol + 1e-3));
+  // The file's rows: the touchdown instant once, then the steady step.
+  EXPECT_EQ(plan.samples.size(), 4001u);
+  EXPECT_GT(plan.samples[2001].t, touchdown.t);
+  EXPECT_EQ(plan.stance_x[2001], r.steps[0].step_length);
+}
+
 TEST(FirstStepSolution, AnImpossibleStepIsReportedInfeasible) {
   // tf fixed at 0.3 s with terminal rates within +-0.5 rad/s: the hip's speed
   // at touchdown is at most (L1 + L2) * 2 * 0.5 < 1 m/s, far from 2.3.
