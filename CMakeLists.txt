@@ -131,7 +131,8 @@ gaitlab_library(gaitlab_experiments
   experiments/study.cpp
   experiments/trial.cpp
   experiments/study_runner.cpp
-  experiments/study_files.cpp)
+  experiments/study_files.cpp
+  experiments/reproduction.cpp)
 target_link_libraries(gaitlab_experiments PUBLIC gaitlab_integrators gaitlab_signal gaitlab_io)
 
 
@@ -157,6 +158,7 @@ add_executable(gaitlab
   src/cli/first_step_options.cpp
   src/cli/optimize_command.cpp
   src/cli/sweep_command.cpp
+  src/cli/reproduce_command.cpp
   src/cli/integrator_options.cpp
   src/cli/simulate_command.cpp
   src/cli/replay_command.cpp

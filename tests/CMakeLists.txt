@@ -25,6 +25,7 @@ add_executable(gaitlab_tests
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
   experiments/study_test.cpp
+  experiments/reproduction_test.cpp
   report/report_test.cpp
   io/atomic_file_test.cpp
   io/numeric_csv_test.cpp

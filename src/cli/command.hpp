@@ -59,5 +59,6 @@ Command study_command();
 Command merge_command();
 Command tables_command();
 Command plot_command();
+Command reproduce_command();
 
 }  // namespace gaitlab::cli

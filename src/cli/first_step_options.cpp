@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "io/first_step_summary.hpp"
-#include "optim/problem_presets.hpp"
 #include "io/numeric_csv.hpp"
 #include "io/trajectory_csv.hpp"
+#include "optim/problem_presets.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {
@@ -87,11 +87,14 @@ po::options_description first_step_problem_options() {
   const SearchBounds& b = d.bounds;
   po::options_description o("First-step problem (docs/optimizer.md)");
   std::string presets;
-  for (const ProblemPreset& p : problem_presets()) presets += (presets.empty() ? "" : ", ") + std::string(p.name);
+  for (const ProblemPreset& p : problem_presets())
+    presets += (presets.empty() ? "" : ", ") + std::string(p.name);
   o.add_options()("problem", po::value<std::string>()->default_value(kDefaultProblem),
                   ("named reading of the paper's problem (docs/reproduction.md); options given "
-                   "explicitly override it: " + presets).c_str())(
-      "speed", number_with_default(d.speed), "desired hip speed at touchdown, m/s")(
+                   "explicitly override it: " +
+                   presets)
+                      .c_str())("speed", number_with_default(d.speed),
+                                "desired hip speed at touchdown, m/s")(
       "fourier-terms", po::value<int>()->default_value(d.fourier_terms),
       "K, Fourier terms per joint")("intervals", po::value<int>()->default_value(d.intervals),
                                     "N, Simpson intervals (even); path constraints at every node")(
@@ -172,14 +175,13 @@ po::options_description solver_options() {
 FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
   FirstStepDefinition d = problem_preset(vm["problem"].as<std::string>());
   // The preset's values stand unless the option was given (command line or config).
-  const auto given = [&](const char* name) {
-    return vm.count(name) != 0 && !vm[name].defaulted();
-  };
+  const auto given = [&](const char* name) { return vm.count(name) != 0 && !vm[name].defaulted(); };
   const auto text = [&](const char* name) { return vm[name].as<std::string>(); };
   if (given("speed")) d.speed = vm["speed"].as<double>();
   if (given("fourier-terms")) d.fourier_terms = vm["fourier-terms"].as<int>();
   if (given("intervals")) d.intervals = vm["intervals"].as<int>();
-  if (given("constraint-refinement")) d.constraint_refinement = vm["constraint-refinement"].as<int>();
+  if (given("constraint-refinement"))
+    d.constraint_refinement = vm["constraint-refinement"].as<int>();
   if (given("index")) d.index = parse_performance_index(text("index"));
   if (given("power-smoothing")) d.power_smoothing = vm["power-smoothing"].as<double>();
   if (given("touchdown")) d.touchdown = parse_touchdown(text("touchdown"));
@@ -191,11 +193,13 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
     if (tf != "free") d.fixed_duration = parse_number(tf, "tf");
   }
   if (given("min-hip-travel")) d.min_hip_travel = vm["min-hip-travel"].as<double>();
-  if (given("constraint-tolerance")) d.constraint_tolerance = vm["constraint-tolerance"].as<double>();
+  if (given("constraint-tolerance"))
+    d.constraint_tolerance = vm["constraint-tolerance"].as<double>();
   if (given("zero-initial-accelerations")) {
     d.zero_initial_accelerations = vm["zero-initial-accelerations"].as<bool>();
   }
-  if (given("hip-height-bound")) d.hip_height_bound = parse_hip_height_bound(text("hip-height-bound"));
+  if (given("hip-height-bound"))
+    d.hip_height_bound = parse_hip_height_bound(text("hip-height-bound"));
   if (given("min-hip-height")) d.min_hip_height = vm["min-hip-height"].as<double>();
   if (given("steady-steps")) d.steady_steps = vm["steady-steps"].as<int>();
   if (given("steady-speed")) d.steady_speed = parse_steady_speed(text("steady-speed"));
@@ -205,9 +209,12 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
     const Range angle = parse_range(text("angle-bounds-deg"), "angle-bounds-deg");
     d.bounds.terminal_angle = {angle.lower * kRadPerDeg, angle.upper * kRadPerDeg};
   }
-  if (given("rate-bounds")) d.bounds.terminal_rate = parse_range(text("rate-bounds"), "rate-bounds");
-  if (given("accel-bounds")) d.bounds.acceleration = parse_range(text("accel-bounds"), "accel-bounds");
-  if (given("fourier-bounds")) d.bounds.fourier = parse_range(text("fourier-bounds"), "fourier-bounds");
+  if (given("rate-bounds"))
+    d.bounds.terminal_rate = parse_range(text("rate-bounds"), "rate-bounds");
+  if (given("accel-bounds"))
+    d.bounds.acceleration = parse_range(text("accel-bounds"), "accel-bounds");
+  if (given("fourier-bounds"))
+    d.bounds.fourier = parse_range(text("fourier-bounds"), "fourier-bounds");
   return d;
 }
 

@@ -149,8 +149,9 @@ std::array<CoordinateWeights, 5> first_step_coordinates(const FirstStepDefinitio
     std::vector<WeightSource> s(nb);
     s[0] = {-1, kUpright, 0};
     s[1] = {-1, 0.0, 1};
-    s[2] = d.zero_initial_accelerations ? WeightSource{-1, 0.0, 2}
-                                        : WeightSource{add("thdd" + n + "(0)", d.bounds.acceleration), 0, 2};
+    s[2] = d.zero_initial_accelerations
+               ? WeightSource{-1, 0.0, 2}
+               : WeightSource{add("thdd" + n + "(0)", d.bounds.acceleration), 0, 2};
     s[3] = {add("th" + n + "(tf)", d.bounds.terminal_angle), 0, 0};
     s[4] = {add("thd" + n + "(tf)", d.bounds.terminal_rate), 0, 1};
     s[5] = {add("thdd" + n + "(tf)", d.bounds.acceleration), 0, 2};
@@ -211,7 +212,8 @@ SegmentSettings segment_settings(const FirstStepDefinition& d, const ModelParame
   s.absolute_work = d.index == PerformanceIndex::absolute_work_per_distance;
   s.power_smoothing = d.power_smoothing;
   s.toe_clearance = d.clearance == Clearance::ankle_and_toe;
-  if (d.hip_height_bound == HipHeightBound::path) s.min_hip_height = d.min_hip_height * (p.L1 + p.L2);
+  if (d.hip_height_bound == HipHeightBound::path)
+    s.min_hip_height = d.min_hip_height * (p.L1 + p.L2);
   return s;
 }
 
@@ -238,8 +240,7 @@ FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition defi
     if (d.steady_speed == SteadySpeed::least_squares) steady_settings.tracked_speed = d.speed;
     steady_.emplace(model_, steady_settings, std::move(steady), duration, 0.0);
   }
-  first_.emplace(model_, settings, std::move(first), tf_variable_,
-                 d.fixed_duration.value_or(0.0));
+  first_.emplace(model_, settings, std::move(first), tf_variable_, d.fixed_duration.value_or(0.0));
 
   equality_names_.push_back("Y1(tf)");
   if (d.touchdown == Touchdown::ankle_velocity) equality_names_.push_back("ankle vx(tf)");
@@ -274,7 +275,8 @@ std::string FirstStepProblem::inequality_name(std::size_t i, std::span<const dou
   if (i < path + terminal_inequalities()) {
     std::vector<const char*> kinds{"th2 >= th1", "th3 >= th4"};
     if (definition_.clearance == Clearance::ankle_and_toe) kinds.push_back("toe height >= 0");
-    if (definition_.hip_height_bound != HipHeightBound::none) kinds.push_back("hip height >= minimum");
+    if (definition_.hip_height_bound != HipHeightBound::none)
+      kinds.push_back("hip height >= minimum");
     return std::string(kinds[i - path]) + " at tf";
   }
   return "steady step: " +
@@ -283,7 +285,9 @@ std::string FirstStepProblem::inequality_name(std::size_t i, std::span<const dou
 
 double FirstStepProblem::duration(std::span<const double> x) const { return first_->duration(x); }
 
-PlannedMotion FirstStepProblem::motion(std::span<const double> x) const { return first_->motion(x); }
+PlannedMotion FirstStepProblem::motion(std::span<const double> x) const {
+  return first_->motion(x);
+}
 
 double FirstStepProblem::steady_duration(std::span<const double> x) const {
   if (!steady_) throw std::logic_error("steady_duration: the problem has no steady step");
@@ -310,7 +314,8 @@ std::vector<double> FirstStepProblem::nominal_start() const {
   }
   if (tf_variable_ >= 0) x[tf_variable_] = 0.6;
   // The steady step covers the step length 2 L sin(lean) at the speed.
-  if (steady_) x[steady_->duration_variable()] = 2 * (p.L1 + p.L2) * std::sin(lean) / definition_.speed;
+  if (steady_)
+    x[steady_->duration_variable()] = 2 * (p.L1 + p.L2) * std::sin(lean) / definition_.speed;
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lower_[i], upper_[i]);
   return x;
 }
@@ -334,8 +339,8 @@ FirstStepProblem::StepBreakdown FirstStepProblem::first_step_breakdown(
   StepSegment::Integrals integrals;
   first_->evaluate(x, false, static_cast<int>(dimension()), integrals, scratch);
   const Vector5 qf = first_->end_angles(x);
-  const double travel =
-      position(hip_point(model_), qf).x() - position(hip_point(model_), Vector5::Constant(kUpright)).x();
+  const double travel = position(hip_point(model_), qf).x() -
+                        position(hip_point(model_), Vector5::Constant(kUpright)).x();
   return {duration(x), travel, position(swing_ankle_point(model_), qf).x(), integrals.energy};
 }
 
@@ -413,8 +418,8 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
   }
   const double weight = d.steady_speed_weight;
   const bool tracking = steady_ && d.steady_speed == SteadySpeed::least_squares;
-  const double numerator =
-      first.energy + (steady_ ? n * steady.energy : 0.0) + (tracking ? n * weight * steady.speed_error : 0.0);
+  const double numerator = first.energy + (steady_ ? n * steady.energy : 0.0) +
+                           (tracking ? n * weight * steady.speed_error : 0.0);
   out.cost = numerator / norm.value;
 
   const Vector2 v_hip = J_hip * qdf, v_ankle = J_ankle * qdf;

@@ -23,10 +23,10 @@
 namespace gaitlab {
 
 enum class PerformanceIndex {
-  torque_squared_per_distance,  // (1/d) int sum T^2 dt   (the paper's, default)
-  torque_squared,               // int sum T^2 dt
-  absolute_work_per_distance,   // (1/d) int sum |T_m w_m| dt, |P| smoothed
-  torque_squared_per_duration,  // (1/tf) int sum T^2 dt
+  torque_squared_per_distance,     // (1/d) int sum T^2 dt   (the paper's, default)
+  torque_squared,                  // int sum T^2 dt
+  absolute_work_per_distance,      // (1/d) int sum |T_m w_m| dt, |P| smoothed
+  torque_squared_per_duration,     // (1/tf) int sum T^2 dt
   torque_squared_per_step_length,  // (1/X2(tf)) int sum T^2 dt
 };
 // How constraint 1 (hip speed = v) holds inside the steady steps.

@@ -92,7 +92,8 @@ FirstStepReport describe(const FirstStepProblem& problem, std::span<const double
   int straight = 0;
   const double h = r.duration / (fine_points - 1);
   std::vector<double> Y1(fine_points);
-  for (int i = 0; i < fine_points; ++i) Y1[i] = landmark_positions(model, plan[i].q).swing_ankle.y();
+  for (int i = 0; i < fine_points; ++i)
+    Y1[i] = landmark_positions(model, plan[i].q).swing_ankle.y();
   for (int i = 0; i < fine_points; ++i) {
     const TrajectorySample& s = plan[i];
     if (std::abs(s.q(kLink2) - s.q(kLink1)) < kRadPerDeg) ++straight;

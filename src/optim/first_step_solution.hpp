@@ -45,10 +45,11 @@ struct StepReport {
   double step_length = 0;  // m: the feet's distance at its touchdown
   double hip_travel = 0;   // m
   double energy = 0;       // the index's integral over the step (Simpson, the NLP's nodes)
-  std::array<PeakTorque, 5> peak_torque;  // T order (T1, T2, T3, T4, T6); times from the step's start
+  std::array<PeakTorque, 5>
+      peak_torque;  // T order (T1, T2, T3, T4, T6); times from the step's start
   PathMargin lowest_hip;
   PathMargin stance_knee, swing_knee, ankle_clearance, toe_clearance;  // interior points
-  double mean_hip_speed = 0;       // hip travel / duration, m/s
+  double mean_hip_speed = 0;                                           // hip travel / duration, m/s
   double hip_speed_rms_error = 0;  // RMS of dX1/dt - v over the fine grid, m/s
 };
 

@@ -337,13 +337,14 @@ SolveResult solve_once(const NlpProblem& problem, std::span<const double> start,
 
 // The order in which results are preferred: feasible first, then by cost, an
 // infeasible one by its violation.
+
+}  // namespace
+
 bool better(const SolveResult& a, const SolveResult& b) {
   const bool fa = is_feasible(a.status), fb = is_feasible(b.status);
   if (fa != fb) return fa;
   return fa ? a.cost < b.cost : a.violation < b.violation;
 }
-
-}  // namespace
 
 SolveResult solve(const NlpProblem& problem, std::span<const double> start,
                   const SolverOptions& options) {

@@ -78,6 +78,10 @@ struct SolveResult {
 SolveResult solve(const NlpProblem& problem, std::span<const double> start,
                   const SolverOptions& options);
 
+// The multi-start order: a feasible result beats an infeasible one; then
+// the lower cost, or among infeasible ones the lower violation.
+bool better(const SolveResult& a, const SolveResult& b);
+
 struct MultiStartResult {
   SolveResult best;  // lowest cost among feasible results, else lowest violation
   std::size_t best_start = 0;

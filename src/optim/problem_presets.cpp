@@ -30,7 +30,9 @@ constexpr ProblemPreset kPresets[] = {
     {"unnormalized", "cost int sum T^2 dt, not divided by the distance",
      changed<[](FirstStepDefinition& d) { d.index = PerformanceIndex::torque_squared; }>},
     {"per_duration", "cost divided by tf instead of the hip's travel",
-     changed<[](FirstStepDefinition& d) { d.index = PerformanceIndex::torque_squared_per_duration; }>},
+     changed<[](FirstStepDefinition& d) {
+       d.index = PerformanceIndex::torque_squared_per_duration;
+     }>},
     {"per_step_length", "cost divided by the step length X2(tf) instead of the hip's travel",
      changed<[](FirstStepDefinition& d) {
        d.index = PerformanceIndex::torque_squared_per_step_length;
@@ -41,6 +43,11 @@ constexpr ProblemPreset kPresets[] = {
      changed<[](FirstStepDefinition& d) { d.hip_height_bound = HipHeightBound::touchdown; }>},
     {"hip_height_path", "hip at least 85 % of leg length throughout the step",
      changed<[](FirstStepDefinition& d) { d.hip_height_bound = HipHeightBound::path; }>},
+    {"velocity_vector_hip_height_path", "velocity_vector and hip_height_path together",
+     changed<[](FirstStepDefinition& d) {
+       d.hip = HipCondition::velocity_vector;
+       d.hip_height_bound = HipHeightBound::path;
+     }>},
     {"periodic1", "paper's continuation: one steady step, mean speed v, cost over both steps",
      changed<[](FirstStepDefinition& d) { periodic(d, 1); }>},
     {"periodic3", "paper's continuation: three steady steps, mean speed v",
@@ -55,6 +62,18 @@ constexpr ProblemPreset kPresets[] = {
      changed<[](FirstStepDefinition& d) {
        d.steady_steps = 3;
        d.steady_speed = SteadySpeed::least_squares;
+     }>},
+    {"periodic1_hip_height_path", "periodic1 with the hip at least 85 % of leg length throughout",
+     changed<[](FirstStepDefinition& d) {
+       periodic(d, 1);
+       d.hip_height_bound = HipHeightBound::path;
+     }>},
+    {"periodic3_least_squares_hip_height_path",
+     "periodic3_least_squares with the hip at least 85 % of leg length throughout",
+     changed<[](FirstStepDefinition& d) {
+       d.steady_steps = 3;
+       d.steady_speed = SteadySpeed::least_squares;
+       d.hip_height_bound = HipHeightBound::path;
      }>},
 };
 

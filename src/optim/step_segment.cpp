@@ -58,8 +58,9 @@ StepSegment::StepSegment(const FiveLinkModel& model, const SegmentSettings& sett
   }
   constraint_basis_.resize(constraint_points(), nb);
   for (int c = 0; c < constraint_points(); ++c) {
-    basis_.evaluate(static_cast<double>(c + 1) / (settings_.intervals * settings_.constraint_refinement),
-                    v, d1, d2);
+    basis_.evaluate(
+        static_cast<double>(c + 1) / (settings_.intervals * settings_.constraint_refinement), v, d1,
+        d2);
     constraint_basis_.row(c) = v;
   }
   const std::vector<double> w = simpson_weights(settings_.intervals, 1.0);
@@ -108,8 +109,8 @@ PlannedMotion StepSegment::motion(std::span<const double> x) const {
                         coordinates_[4].trajectory(x, T, K)});
 }
 
-void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim, Integrals& out_integrals,
-                           NlpEvaluation& out) const {
+void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
+                           Integrals& out_integrals, NlpEvaluation& out) const {
   const SegmentSettings& s = settings_;
   const int n = settings_.intervals + 1, nb = basis_.size();
   const double tf = duration(x);
@@ -149,8 +150,8 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim, I
     const double w = tf * simpson_unit_(i);
     if (tracking) {
       // dX1/dt = -L1 sin(th1) thd1 - L2 sin(th2) thd2 (the hip's forward speed).
-      const double e = -p.L1 * trig.sin_q(kLink1) * qd(kLink1) - p.L2 * trig.sin_q(kLink2) * qd(kLink2) -
-                       *s.tracked_speed;
+      const double e = -p.L1 * trig.sin_q(kLink1) * qd(kLink1) -
+                       p.L2 * trig.sin_q(kLink2) * qd(kLink2) - *s.tracked_speed;
       speed_error += w * e * e;
       if (gradients) {
         SQ(i, kLink1) = w * 2 * e * (-p.L1 * trig.cos_q(kLink1) * qd(kLink1));
@@ -202,10 +203,11 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim, I
   if (!gradients) return;
 
   // Integrals: d/dW per coordinate, then through the weights to x.
-  const auto integral_gradient = [&](const auto& gq, const auto& gqd, const auto* gqdd, double explicit_tf,
-                                     double value, std::vector<double>& grad) {
+  const auto integral_gradient = [&](const auto& gq, const auto& gqd, const auto* gqdd,
+                                     double explicit_tf, double value, std::vector<double>& grad) {
     grad.assign(dim, 0.0);
-    Eigen::Matrix<double, Eigen::Dynamic, 5> dW = basis_value_.transpose() * gq + basis_d1_.transpose() * gqd / tf;
+    Eigen::Matrix<double, Eigen::Dynamic, 5> dW =
+        basis_value_.transpose() * gq + basis_d1_.transpose() * gqd / tf;
     if (gqdd) dW += basis_d2_.transpose() * (*gqdd) / (tf * tf);
     for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
       coordinates_[j].add_gradient(dW.col(j), 1.0, x, tf_powers, duration_variable_, grad.data());
@@ -215,7 +217,8 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim, I
   };
   integral_gradient(GQ, GQD, &GQDD, d_energy_d_tf, energy, out_integrals.d_energy);
   if (tracking) {
-    integral_gradient(SQ, SQD, static_cast<const Eigen::Matrix<double, Eigen::Dynamic, 5>*>(nullptr),
+    integral_gradient(SQ, SQD,
+                      static_cast<const Eigen::Matrix<double, Eigen::Dynamic, 5>*>(nullptr),
                       d_speed_d_tf, speed_error, out_integrals.d_speed_error);
   }
 
@@ -227,7 +230,8 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim, I
     double* g = &out.inequality_jacobian[row++ * dim];
     for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
       if (dg_dq(j) == 0) continue;
-      coordinates_[j].add_gradient(constraint_basis_.row(c), dg_dq(j), x, tf_powers, duration_variable_, g);
+      coordinates_[j].add_gradient(constraint_basis_.row(c), dg_dq(j), x, tf_powers,
+                                   duration_variable_, g);
     }
   };
   for (int c = 0; c < constraint_points(); ++c) {

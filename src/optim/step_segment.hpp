@@ -20,11 +20,11 @@ namespace gaitlab {
 
 struct SegmentSettings {
   int fourier_terms = 2;
-  int intervals = 100;              // Simpson intervals (even)
-  int constraint_refinement = 1;    // path-constraint points per interval
-  bool absolute_work = false;       // integrand sum |T w| (smoothed) instead of sum T^2
-  double power_smoothing = 1.0;     // W
-  bool toe_clearance = false;       // also -toe height <= 0 on the path
+  int intervals = 100;                   // Simpson intervals (even)
+  int constraint_refinement = 1;         // path-constraint points per interval
+  bool absolute_work = false;            // integrand sum |T w| (smoothed) instead of sum T^2
+  double power_smoothing = 1.0;          // W
+  bool toe_clearance = false;            // also -toe height <= 0 on the path
   std::optional<double> min_hip_height;  // m: also h - hip height <= 0 on the path
   // A speed-tracking integral int (dX1/dt - v)^2 dt, for a steady step whose
   // hip should move at v throughout (the least-squares reading of constraint 1).
@@ -56,9 +56,9 @@ class StepSegment {
   std::string inequality_name(std::size_t i, double duration) const;
 
   struct Integrals {
-    double energy = 0;        // int phi dt: the performance index's integrand
-    double speed_error = 0;   // int (dX1/dt - v)^2 dt when tracked_speed is set
-    std::vector<double> d_energy;       // gradients in x (with gradients)
+    double energy = 0;             // int phi dt: the performance index's integrand
+    double speed_error = 0;        // int (dX1/dt - v)^2 dt when tracked_speed is set
+    std::vector<double> d_energy;  // gradients in x (with gradients)
     std::vector<double> d_speed_error;
   };
   // The integrals, and the path constraints appended to out.inequality (and

@@ -58,7 +58,8 @@ Figure make_figure(const fs::path& out, const std::string& id, const std::string
   } else {
     for (const bool png : {true, false}) {
       const std::string ext = png ? "png" : "svg";
-      s << "reset session\n" << terminal(png, tall) << "\nset output '" << id << '.' << ext << "'\n"
+      s << "reset session\n"
+        << terminal(png, tall) << "\nset output '" << id << '.' << ext << "'\n"
         << body << "\nunset output\n";
       f.outputs.push_back(out / (id + "." + ext));
     }
@@ -81,7 +82,8 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
   const Json summary = read_json(dir / "summary.json");
   ModelParameters p;
-  for (const ParameterField& f : parameter_fields()) p.*f.member = summary.at("model").at(f.key).get<double>();
+  for (const ParameterField& f : parameter_fields())
+    p.*f.member = summary.at("model").at(f.key).get<double>();
   const FiveLinkModel model(p);
   const double tf = plan.back().t;
   const std::string tag = dir.filename().string();
@@ -102,7 +104,8 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   }
   const auto polyline = [&](std::ostringstream& o, const TrajectorySample& s, double colour) {
     const Landmarks x = landmark_positions(model, s.q);
-    for (const Vector2& v : {x.swing_toe, x.swing_ankle, x.swing_knee, x.hip, x.stance_knee, x.stance_ankle}) {
+    for (const Vector2& v :
+         {x.swing_toe, x.swing_ankle, x.swing_knee, x.hip, x.stance_knee, x.stance_ankle}) {
       o << num(v.x()) << ' ' << num(v.y()) << ' ' << num(colour) << '\n';
     }
   };
@@ -121,7 +124,8 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   write_text(out / (id + "_angles.dat"), "# t/tf th1 th2 th3 th4 th6 (deg)\n" + angles.str());
   write_text(out / (id + "_torques.dat"), "# t/tf T1 T2 T3 T4 T6 (N m)\n" + torques.str());
   write_text(out / (id + "_path.dat"), "# swing ankle x y (m)\n" + path.str());
-  write_text(out / (id + "_stick.dat"), "# toe, ankle, knee, hip, knee, ankle (m), t/tf\n" + stick.str());
+  write_text(out / (id + "_stick.dat"),
+             "# toe, ankle, knee, hip, knee, ankle (m), t/tf\n" + stick.str());
   write_text(out / (id + "_frames.dat"), "# one stick figure per index\n" + frames.str());
 
   const std::string names[] = {"{/Symbol q}_1 stance shank", "{/Symbol q}_2 stance thigh",
@@ -131,13 +135,15 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
                                       "T_4 swing knee", "T_6 stance hip"};
   std::ostringstream fig2, fig4;
   // Labels with spaces go through a gnuplot array (word() would split them).
-  const auto labelled_plot = [&](std::ostringstream& o, const std::string& data, const std::string* labels) {
+  const auto labelled_plot = [&](std::ostringstream& o, const std::string& data,
+                                 const std::string* labels) {
     o << "array L[5] = [";
     for (int j = 0; j < 5; ++j) o << (j ? ", " : "") << '"' << labels[j] << '"';
     o << "]\nplot for [j=1:5] '" << data << "' u 1:(column(j+1)) w l lw 2 t L[j]\n";
   };
   fig2 << "set title 'Joint angles (" << speed << " m/s, t_f = " << significant(tf, 3)
-       << " s)'\nset xlabel 't / t_f'\nset ylabel 'angle (deg)'\nset key below horizontal maxcols 3\nset grid\n";
+       << " s)'\nset xlabel 't / t_f'\nset ylabel 'angle (deg)'\nset key below horizontal maxcols "
+          "3\nset grid\n";
   labelled_plot(fig2, id + "_angles.dat", names);
   fig4 << "set title 'Joint torques (" << speed << " m/s)'\nset xlabel 't / t_f'\n"
        << "set ylabel 'torque (N m)'\nset key below horizontal maxcols 3\nset grid\n";
@@ -150,19 +156,24 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
        << "set xrange [-0.3:*]\nset yrange [-0.05:*]\n"
        << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n"
        << "plot '" << id << "_stick.dat' u 1:2:3 w l lw 2 lc palette notitle, \\\n"
-       << "     '" << id << "_path.dat' u 1:2 w l dt 2 lw 2 lc rgb '#1b7837' t 'swing ankle path'\n";
+       << "     '" << id
+       << "_path.dat' u 1:2 w l dt 2 lw 2 lc rgb '#1b7837' t 'swing ankle path'\n";
 
   std::ostringstream anim;
-  anim << "set title 'First step at " << speed << " m/s'\nset size ratio -1\nset xrange [-0.4:1.6]\n"
+  anim << "set title 'First step at " << speed
+       << " m/s'\nset size ratio -1\nset xrange [-0.4:1.6]\n"
        << "set yrange [-0.05:1.1]\nunset key\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
        << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n"
-       << "do for [i=0:" << frame_count - 1 << "] {\n  plot '" << id << "_path.dat' u 1:2 w l dt 2 lc rgb '#1b7837', \\\n"
-       << "       '" << id << "_frames.dat' index i u 1:2 w lp pt 7 ps 1 lw 4 lc rgb '#2166ac'\n}\n";
+       << "do for [i=0:" << frame_count - 1 << "] {\n  plot '" << id
+       << "_path.dat' u 1:2 w l dt 2 lc rgb '#1b7837', \\\n"
+       << "       '" << id
+       << "_frames.dat' index i u 1:2 w lp pt 7 ps 1 lw 4 lc rgb '#2166ac'\n}\n";
 
-  return {make_figure(out, id + "_fig2_angles", "Figure 2: joint angles against t/tf", fig2.str()),
-          make_figure(out, id + "_fig3_stick", "Figure 3: multiple-exposure stick figure", fig3.str()),
-          make_figure(out, id + "_fig4_torques", "Figure 4: joint torques against t/tf", fig4.str()),
-          make_figure(out, id + "_animation", "Animation of the step", anim.str(), true)};
+  return {
+      make_figure(out, id + "_fig2_angles", "Figure 2: joint angles against t/tf", fig2.str()),
+      make_figure(out, id + "_fig3_stick", "Figure 3: multiple-exposure stick figure", fig3.str()),
+      make_figure(out, id + "_fig4_torques", "Figure 4: joint torques against t/tf", fig4.str()),
+      make_figure(out, id + "_animation", "Animation of the step", anim.str(), true)};
 }
 
 // --- replay: plan against replay --------------------------------------------
@@ -182,7 +193,8 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
   }
   const Trajectory plan = read_trajectory_csv(plan_dir / "trajectory.csv");
   const Trajectory replayed = read_trajectory_csv(dir / "replay.csv");
-  const std::string id = "replay_" + dir.parent_path().filename().string() + "_" + dir.filename().string();
+  const std::string id =
+      "replay_" + dir.parent_path().filename().string() + "_" + dir.filename().string();
   std::ostringstream p, r;
   for (const TrajectorySample& s : plan) {
     p << num(s.t);
@@ -210,11 +222,13 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
     << "     for [j=1:4] '" << id << "_replay.dat' u 1:(column(j+1)) w l lw 2 dt 2 lc j notitle\n";
   const NumericTable deviation = read_numeric_csv(dir / "deviation.csv");
   std::ostringstream dd;
-  const std::size_t t_col = *deviation.column_index("t"), d_col = *deviation.column_index("max_dth");
+  const std::size_t t_col = *deviation.column_index("t"),
+                    d_col = *deviation.column_index("max_dth");
   for (const std::vector<double>& row : deviation.rows) {
     dd << num(row[t_col]) << ' ' << num(std::max(row[d_col], 1e-12)) << '\n';
   }
-  write_text(out / (id + "_deviation.dat"), "# t (s), largest joint-angle deviation (deg)\n" + dd.str());
+  write_text(out / (id + "_deviation.dat"),
+             "# t (s), largest joint-angle deviation (deg)\n" + dd.str());
   std::ostringstream d;
   d << "set title 'Replay deviation from the plan'\nset xlabel 't (s)'\n"
     << "set ylabel 'deviation (deg)'\nset logscale y\nset format y '10^{%L}'\n"
@@ -244,9 +258,11 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
   }
   std::string level_tics = "set xtics (";
   for (std::size_t l = 0; l < levels.size(); ++l) {
-    level_tics += (l ? ", " : "") + std::string("'") + format_double(levels[l]) + "' " + std::to_string(l);
+    level_tics +=
+        (l ? ", " : "") + std::string("'") + format_double(levels[l]) + "' " + std::to_string(l);
   }
-  level_tics += ")\nset xrange [-0.3:" + std::to_string(levels.size() - 0.7) + "]\nset xlabel 'noise level'\n";
+  level_tics += ")\nset xrange [-0.3:" + std::to_string(levels.size() - 0.7) +
+                "]\nset xlabel 'noise level'\n";
 
   const TextTable summary = read_text_csv(dir / "summary.csv");
   const auto value = [&](const std::string& arm, double level, const std::string& metric,
@@ -254,7 +270,8 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
     const std::size_t a = summary.column("arm"), lv = summary.column("level"),
                       m = summary.column("metric"), f = summary.column(field);
     for (const auto& row : summary.rows) {
-      if (row[a] == arm && std::stod(row[lv]) == level && row[m] == metric) return row[f].empty() ? "NaN" : row[f];
+      if (row[a] == arm && std::stod(row[lv]) == level && row[m] == metric)
+        return row[f].empty() ? "NaN" : row[f];
     }
     return "NaN";
   };
@@ -282,7 +299,8 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
             std::sort(v.begin(), v.end());
             const auto q = [&](double p) {
               const double h = (v.size() - 1) * p;
-              const std::size_t lo = static_cast<std::size_t>(h), hi = std::min(lo + 1, v.size() - 1);
+              const std::size_t lo = static_cast<std::size_t>(h),
+                                hi = std::min(lo + 1, v.size() - 1);
               return v[lo] + (h - lo) * (v[hi] - v[lo]);
             };
             data << ' ' << num(q(0.5)) << ' ' << num(q(0.05)) << ' ' << num(q(0.95));
@@ -297,7 +315,8 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
       std::ostringstream s;
       s << "set title 'Deviation from the plan: " << label(arm) << "'\n"
         << "set xlabel 't (s)'\nset ylabel 'deviation (deg)'\nset logscale y\n"
-        << "set format y '10^{%L}'\nset yrange [1e-6:1000]\nset xrange [0:" << num(tf) << "]\nset grid\n"
+        << "set format y '10^{%L}'\nset yrange [1e-6:1000]\nset xrange [0:" << num(tf)
+        << "]\nset grid\n"
         << "set key outside right top title 'level' box\n"
         << "set label 1 'median, 5-95 % band' at graph 0.45, graph 0.08 font ',18'\n"
         << "set style fill transparent solid 0.2 noborder\nplot ";
@@ -312,14 +331,17 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
     }
     // Violation rates and times against level, one panel each.
     for (const std::string& arm : direct) {
-      const std::string kinds[] = {"any_violation", "ankle_scuff", "stance_knee_hyperextension",
-                                   "swing_knee_hyperextension", "trunk_tilt", "fall"};
+      const std::string kinds[] = {
+          "any_violation", "ankle_scuff", "stance_knee_hyperextension", "swing_knee_hyperextension",
+          "trunk_tilt",    "fall"};
       std::ostringstream data;
-      data << "# level index, then per event: rate low high; then median t > 1 deg, median t to violation\n";
+      data << "# level index, then per event: rate low high; then median t > 1 deg, median t to "
+              "violation\n";
       for (std::size_t l = 0; l < levels.size(); ++l) {
         data << l;
         for (const std::string& k : kinds) {
-          data << ' ' << value(arm, levels[l], k, "rate") << ' ' << value(arm, levels[l], k, "rate_low") << ' '
+          data << ' ' << value(arm, levels[l], k, "rate") << ' '
+               << value(arm, levels[l], k, "rate_low") << ' '
                << value(arm, levels[l], k, "rate_high");
         }
         data << ' ' << value(arm, levels[l], "exceeds_1deg", "median") << ' '
@@ -328,16 +350,23 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
       const std::string id = tag + "_" + arm + "_violations";
       write_text(out / (id + ".dat"), data.str());
       std::ostringstream s;
-      s << "set multiplot layout 2,1 title 'Violations: " << label(arm) << "'\n" << level_tics
-        << "set lmargin at screen 0.17\nset rmargin at screen 0.62\nset key outside right center font ',17'\n"
+      s << "set multiplot layout 2,1 title 'Violations: " << label(arm) << "'\n"
+        << level_tics
+        << "set lmargin at screen 0.17\nset rmargin at screen 0.62\nset key outside right center "
+           "font ',17'\n"
         << "unset xlabel\nset ylabel 'rate (95 % CI)'\nset yrange [-0.05:1.05]\nset grid\n"
-        << "array K[6] = ['any', 'ankle scuff', 'stance knee hyperext.', 'swing knee hyperext.', 'trunk tilt', 'fall']\n"
-        << "plot for [k=1:6] '" << id << ".dat' u ($1 + 0.04*(k-3.5)):(column(3*k-1)):(column(3*k)):(column(3*k+1)) "
+        << "array K[6] = ['any', 'ankle scuff', 'stance knee hyperext.', 'swing knee hyperext.', "
+           "'trunk tilt', 'fall']\n"
+        << "plot for [k=1:6] '" << id
+        << ".dat' u ($1 + 0.04*(k-3.5)):(column(3*k-1)):(column(3*k)):(column(3*k+1)) "
         << "w yerrorlines lw 2 t K[k]\n"
         << "set xlabel 'noise level'\nset ylabel 'median t (s)'\nset yrange [0:*]\n"
-        << "plot '" << id << ".dat' u 1:20 w lp lw 2 pt 7 t 'to 1 deg', '' u 1:21 w lp lw 2 pt 5 t 'to first violation'\n"
+        << "plot '" << id
+        << ".dat' u 1:20 w lp lw 2 pt 7 t 'to 1 deg', '' u 1:21 w lp lw 2 pt 5 t 'to first "
+           "violation'\n"
         << "unset multiplot\n";
-      figures.push_back(make_figure(out, id, "Violation rate against noise level", s.str(), false, true));
+      figures.push_back(
+          make_figure(out, id, "Violation rate against noise level", s.str(), false, true));
     }
   }
   if (!inverse.empty()) {
@@ -354,18 +383,62 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
     const std::string id = tag + "_inverse_errors";
     write_text(out / (id + ".dat"), data.str());
     std::ostringstream s;
-    s << "set title 'Torque error from noisy kinematics'\n" << level_tics
+    s << "set title 'Torque error from noisy kinematics'\n"
+      << level_tics
       << "set ylabel 'RMS error / peak |T|'\nset logscale y\nset format y '10^{%L}'\nset grid\n"
       << "set key outside right top title 'median; p95 dashed' box\nplot ";
     for (std::size_t a = 0; a < inverse.size(); ++a) {
       const int c = 2 + 2 * static_cast<int>(a);
-      s << (a ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c << " w lp lw 2 pt 7 lc " << a + 1
-        << " t '" << label(inverse[a]) << "', '' u 1:" << c + 1 << " w l lw 1 dt 2 lc " << a + 1 << " notitle";
+      s << (a ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c << " w lp lw 2 pt 7 lc "
+        << a + 1 << " t '" << label(inverse[a]) << "', '' u 1:" << c + 1 << " w l lw 1 dt 2 lc "
+        << a + 1 << " notitle";
     }
     s << "\n";
     figures.push_back(make_figure(out, id, "Inverse torque error against noise level", s.str()));
   }
   return figures;
+}
+
+// --- reproduce: what the paper's duration costs ------------------------------
+
+std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& out) {
+  const TextTable t = read_text_csv(dir / "reproduction.csv");
+  const Json record = read_json(dir / "reproduction.json");
+  const double paper_tf = record.at("paper_tf").get<double>();
+  // J at each fixed tf, one series per reading, with the free optimum beside it.
+  std::map<std::string, std::ostringstream> fixed, free;
+  for (const std::vector<std::string>& r : t.rows) {
+    const std::string& group = r[t.column("group")];
+    if (r[t.column("feasible")] != "1") continue;
+    const std::string& variant = r[t.column("variant")];
+    const std::string point = r[t.column("tf")] + ' ' + r[t.column("J")] + '\n';
+    if (group == "fixed_tf") fixed[variant] << point;
+    if (group == "variant") free[variant] << point;
+  }
+  if (fixed.empty()) return {};
+  const std::string id = "reproduction_" + dir.filename().string() + "_cost_vs_tf";
+  std::ostringstream plot;
+  plot << "set title 'Cost against a fixed t_f (" << record.at("config").value("speed", 0.0)
+       << " m/s); open circles: free t_f'\nset xlabel 't_f (s)'\nset ylabel 'J (N^2 m s)'\n"
+       << "set logscale y\nset grid\nset key top right\n"
+       << "set arrow 1 from " << num(paper_tf) << ", graph 0 to " << num(paper_tf)
+       << ", graph 1 nohead dt 2 lc rgb 'black'\n"
+       << "set label 1 'paper' at " << num(paper_tf) << ", graph 0.95 offset 0.5,0\nplot ";
+  int k = 0;
+  for (auto& [variant, points] : fixed) {
+    const std::string data = id + "_" + variant + ".dat";
+    write_text(out / data, "# tf (s) J\n" + points.str());
+    plot << (k ? ", \\\n     " : "") << "'" << data << "' u 1:2 w lp pt 7 lw 2 lc " << k + 1
+         << " t '" << label(variant) << "'";
+    if (free.count(variant)) {
+      const std::string optimum = id + "_" + variant + "_free.dat";
+      write_text(out / optimum, "# tf (s) J\n" + free[variant].str());
+      plot << ", '" << optimum << "' u 1:2 w p pt 6 ps 2 lc " << k + 1 << " notitle";
+    }
+    ++k;
+  }
+  plot << "\n";
+  return {make_figure(out, id, "Cost against a fixed tf, the paper's tf marked", plot.str())};
 }
 
 }  // namespace
@@ -375,12 +448,23 @@ std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::p
   for (const fs::path& d : dirs) {
     std::vector<Figure> mine;
     switch (result_kind(d)) {
-      case ResultKind::optimize: mine = step_figures(d, out); break;
-      case ResultKind::replay: mine = replay_figures(d, out); break;
-      case ResultKind::study: mine = study_figures(d, out); break;
-      case ResultKind::sweep: break;  // tabulated, not drawn
+      case ResultKind::optimize:
+        mine = step_figures(d, out);
+        break;
+      case ResultKind::replay:
+        mine = replay_figures(d, out);
+        break;
+      case ResultKind::study:
+        mine = study_figures(d, out);
+        break;
+      case ResultKind::sweep:
+        break;  // tabulated, not drawn
+      case ResultKind::reproduction:
+        mine = reproduction_figures(d, out);
+        break;
       case ResultKind::unknown:
-        throw std::runtime_error(d.string() + ": no summary.json, replay.json or study.json to plot");
+        throw std::runtime_error(d.string() +
+                                 ": no summary.json, replay.json or study.json to plot");
     }
     all.insert(all.end(), mine.begin(), mine.end());
   }
@@ -391,8 +475,9 @@ bool gnuplot_available() { return std::system("gnuplot --version > /dev/null 2>&
 
 bool draw(const Figure& f) {
   const fs::path dir = f.script.parent_path();
-  const std::string command = "cd '" + dir.string() + "' && gnuplot '" + f.script.filename().string() +
-                              "' > '" + f.id + ".log' 2>&1 < /dev/null";
+  const std::string command = "cd '" + dir.string() + "' && gnuplot '" +
+                              f.script.filename().string() + "' > '" + f.id +
+                              ".log' 2>&1 < /dev/null";
   if (std::system(command.c_str()) != 0) return false;
   for (const fs::path& p : f.outputs) {
     if (!fs::exists(p) || fs::file_size(p) == 0) return false;

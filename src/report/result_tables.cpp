@@ -9,6 +9,7 @@
 #include "io/json_file.hpp"
 #include "io/numeric_csv.hpp"
 #include "io/text_csv.hpp"
+#include "model/types.hpp"
 
 namespace gaitlab {
 namespace {
@@ -42,7 +43,8 @@ std::string provenance(const Json& record, const std::string& what) {
     s += ", config " + record["config"]["config_file"].get<std::string>();
   }
   if (record.contains("study_file")) s += ", study " + record["study_file"].get<std::string>();
-  if (record.contains("gaitlab_version")) s += "; gaitlab " + record["gaitlab_version"].get<std::string>();
+  if (record.contains("gaitlab_version"))
+    s += "; gaitlab " + record["gaitlab_version"].get<std::string>();
   return s;
 }
 
@@ -65,7 +67,8 @@ struct StudySummary {
     }
     levels = record.at("study").at("levels").get<std::vector<double>>();
     for (const auto& row : t.rows) {
-      rows[{row[column.at("arm")], std::stod(row[column.at("level")]), row[column.at("metric")]}] = row;
+      rows[{row[column.at("arm")], std::stod(row[column.at("level")]), row[column.at("metric")]}] =
+          row;
     }
   }
   std::optional<double> get(const std::string& arm, double level, const std::string& metric,
@@ -84,8 +87,9 @@ struct StudySummary {
   std::string note(const std::string& units) const {
     const Json& study = record.at("study");
     return "Units: " + units + ". " + std::to_string(study.at("trials").get<int>()) +
-           " trials per arm and level, seed " + std::to_string(study.at("seed").get<std::uint64_t>()) +
-           ". " + provenance(record, "From gaitlab study");
+           " trials per arm and level, seed " +
+           std::to_string(study.at("seed").get<std::uint64_t>()) + ". " +
+           provenance(record, "From gaitlab study");
   }
 };
 
@@ -121,8 +125,8 @@ Table speed_sweep_table(const fs::path& dir) {
 Table optimizer_table(const std::vector<fs::path>& dirs) {
   Table out{"optimizers",
             "Solvers on the first step",
-            {"solver", "constraints", "status", "J (N^2 m s)", "tf (s)", "violation",
-             "evaluations", "wall time (s)"},
+            {"solver", "constraints", "status", "J (N^2 m s)", "tf (s)", "violation", "evaluations",
+             "wall time (s)"},
             {},
             ""};
   std::set<std::string> versions;
@@ -136,16 +140,19 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
       constraints += ", " + std::to_string(solver.at("restarts").get<int>()) + " restarts";
     }
     const Json& r = s.at("result");
-    out.rows.push_back({name, constraints, r.at("status").get<std::string>(), significant(number(r.at("cost"))),
-                        significant(number(s.at("step").at("tf"))), significant(number(r.at("violation")), 2),
-                        significant(number(r.at("evaluations"))), significant(number(r.at("wall_time_s")), 3)});
+    out.rows.push_back(
+        {name, constraints, r.at("status").get<std::string>(), significant(number(r.at("cost"))),
+         significant(number(s.at("step").at("tf"))), significant(number(r.at("violation")), 2),
+         significant(number(r.at("evaluations"))), significant(number(r.at("wall_time_s")), 3)});
     versions.insert(s.at("gaitlab_version").get<std::string>());
   }
   std::string v;
   for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
-  out.note = "J = (1/d) int sum T^2 dt; violation in m, rad or m/s (tolerance 1e-6); evaluations over "
-             "all starts; wall time of the whole multi-start run. From gaitlab optimize, one directory "
-             "per solver; gaitlab " + v + ".";
+  out.note =
+      "J = (1/d) int sum T^2 dt; violation in m, rad or m/s (tolerance 1e-6); evaluations over "
+      "all starts; wall time of the whole multi-start run. From gaitlab optimize, one directory "
+      "per solver; gaitlab " +
+      v + ".";
   return out;
 }
 
@@ -163,16 +170,20 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
     const Json& integrator = r.at("integrator");
     std::string method = integrator.at("method").get<std::string>() + "/" +
                          integrator.at("iteration").get<std::string>();
-    if (integrator.at("iteration") == "newton") method += " (" + integrator.at("jacobian").get<std::string>() + ")";
+    if (integrator.at("iteration") == "newton")
+      method += " (" + integrator.at("jacobian").get<std::string>() + ")";
     const Json& sim = r.at("simulation");
     const Json& stats = sim.at("stats");
     const Json& dev = r.at("deviation");
-    keyed.push_back({{method, -integrator.at("rtol").get<double>()}, {method, significant(number(integrator.at("rtol")), 1),
-                        significant(number(stats.at("steps"))), significant(number(stats.at("rhs_evaluations"))),
-                        significant(number(stats.at("jacobian_evaluations"))),
-                        significant(number(sim.at("wall_time_s")).value_or(0) * 1e3, 3),
-                        significant(number(dev.at("final_angle_deg")), 3), significant(number(sim.at("end_time"))),
-                        significant(number(dev.at("first_exceeds_s").at("1_deg")), 3)}});
+    keyed.push_back(
+        {{method, -integrator.at("rtol").get<double>()},
+         {method, significant(number(integrator.at("rtol")), 1),
+          significant(number(stats.at("steps"))), significant(number(stats.at("rhs_evaluations"))),
+          significant(number(stats.at("jacobian_evaluations"))),
+          significant(number(sim.at("wall_time_s")).value_or(0) * 1e3, 3),
+          significant(number(dev.at("final_angle_deg")), 3),
+          significant(number(sim.at("end_time"))),
+          significant(number(dev.at("first_exceeds_s").at("1_deg")), 3)}});
     versions.insert(r.at("gaitlab_version").get<std::string>());
   }
   // By method, then from the loosest tolerance to the tightest.
@@ -180,8 +191,10 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
   for (auto& [key, row] : keyed) out.rows.push_back(std::move(row));
   std::string v;
   for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
-  out.note = "Deviation: the largest joint-angle difference from the plan at the run's end; wall time of "
-             "one CLI run. From gaitlab replay, one directory per method and tolerance; gaitlab " + v + ".";
+  out.note =
+      "Deviation: the largest joint-angle difference from the plan at the run's end; wall time of "
+      "one CLI run. From gaitlab replay, one directory per method and tolerance; gaitlab " +
+      v + ".";
   return out;
 }
 
@@ -193,7 +206,8 @@ Table direct_sensitivity_table(const fs::path& dir) {
              "median t to violation (s)", "median t > 1 deg (s)", "max deviation median (deg)",
              "max deviation p95 (deg)"},
             {},
-            s.note("times in s from the start of the step, deviations in deg; rates are fractions of trials")};
+            s.note("times in s from the start of the step, deviations in deg; rates are fractions "
+                   "of trials")};
   for (const std::string& arm : s.arms_on("direct")) {
     for (double level : s.levels) {
       out.rows.push_back({arm, format_double(level),
@@ -212,18 +226,20 @@ Table direct_sensitivity_table(const fs::path& dir) {
 
 Table inverse_sensitivity_table(const fs::path& dir) {
   const StudySummary s(dir);
-  Table out{"inverse_sensitivity",
-            "Inverse dynamics from noisy kinematics",
-            {"level", "method", "T1 RMS (N m)", "T2 RMS (N m)", "T3 RMS (N m)", "T4 RMS (N m)",
-             "T6 RMS (N m)", "relative RMS median", "relative RMS p95"},
-            {},
-            s.note("torque errors in N m (medians over trials); relative = largest joint RMS error / the "
-                   "plan's largest |T|")};
+  Table out{
+      "inverse_sensitivity",
+      "Inverse dynamics from noisy kinematics",
+      {"level", "method", "T1 RMS (N m)", "T2 RMS (N m)", "T3 RMS (N m)", "T4 RMS (N m)",
+       "T6 RMS (N m)", "relative RMS median", "relative RMS p95"},
+      {},
+      s.note("torque errors in N m (medians over trials); relative = largest joint RMS error / the "
+             "plan's largest |T|")};
   for (double level : s.levels) {
     for (const std::string& arm : s.arms_on("inverse")) {
       std::vector<std::string> row{format_double(level), arm};
       for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
-        row.push_back(significant(s.get(arm, level, "rms_error_" + std::string(j) + "_Nm", "median"), 3));
+        row.push_back(
+            significant(s.get(arm, level, "rms_error_" + std::string(j) + "_Nm", "median"), 3));
       }
       row.push_back(significant(s.get(arm, level, "relative_rms_error", "median"), 3));
       row.push_back(significant(s.get(arm, level, "relative_rms_error", "p95"), 3));
@@ -235,7 +251,10 @@ Table inverse_sensitivity_table(const fs::path& dir) {
 
 Table paired_table(const fs::path& dir) {
   const StudySummary s(dir);
-  Table out{"paired", "Direct and inverse dynamics at matched noise", {"level"}, {},
+  Table out{"paired",
+            "Direct and inverse dynamics at matched noise",
+            {"level"},
+            {},
             s.note("level = noise sigma / the signal's RMS (torques for the direct side, angle "
                    "excursions for the inverse side); times in s; relative torque error as in the "
                    "inverse table")};
@@ -262,7 +281,65 @@ Table paired_table(const fs::path& dir) {
   return out;
 }
 
+Table reproduction_table(const fs::path& dir) {
+  const TextTable t = read_text_csv(dir / "reproduction.csv");
+  const Json record = read_json(dir / "reproduction.json");
+  const double paper_tf = record.at("paper_tf").get<double>();
+  Table out{"reproduction",
+            "The paper's 2.3 m/s first step under each reading (paper: tf = " +
+                format_double(paper_tf) + " s)",
+            {"reading", "tf (s)", "tf - paper (s)", "step length (m)", "J", "T1 (N m @ s)",
+             "T2 (N m @ s)", "T3 (N m @ s)", "T4 (N m @ s)", "T6 (N m @ s)", "lowest hip (% leg)",
+             "C1 stance > swing", "C2 T1 largest near tf", "C3 T4 smallest", "C4 th1 ~ th2 > half",
+             "result"},
+            {},
+            ""};
+  const auto cell = [&](const std::vector<std::string>& r, const char* name) -> const std::string& {
+    return r[t.column(name)];
+  };
+  const auto value = [&](const std::vector<std::string>& r, const char* name) {
+    return std::stod(cell(r, name));
+  };
+  const auto yes = [&](const std::vector<std::string>& r, const char* name) {
+    return std::string(cell(r, name) == "1" ? "yes" : "no");
+  };
+  for (const std::vector<std::string>& r : t.rows) {
+    std::vector<std::string> row{cell(r, "label"), significant(value(r, "tf")),
+                                 significant(value(r, "tf_minus_paper"), 3),
+                                 significant(value(r, "step_length")), significant(value(r, "J"))};
+    for (int n : kLinkNumber) {
+      const std::string T = "T" + std::to_string(n);
+      row.push_back(significant(value(r, (T + "_peak").c_str())) + " @ " +
+                    significant(value(r, (T + "_peak_t").c_str()), 3));
+    }
+    row.push_back(significant(100 * value(r, "lowest_hip_fraction"), 3));
+    for (const char* c : {"claim_stance_exceeds_swing", "claim_T1_largest_near_tf",
+                          "claim_T4_smallest", "claim_straight_stance_knee"}) {
+      row.push_back(yes(r, c));
+    }
+    std::string result = cell(r, "feasible") == "1" ? "feasible" : "infeasible";
+    if (cell(r, "group") != "paper_era" && cell(r, "feasible") == "1") {
+      result += (cell(r, "stable") == "1" ? ", stable (" : ", not stable (") + cell(r, "starts") +
+                " starts)";
+    }
+    row.push_back(result);
+    out.rows.push_back(std::move(row));
+  }
+  const Json& config = record.at("config");
+  out.note =
+      "Peak |T| over the first step and when (s from its start). Claims (docs/reproduction.md): "
+      "C1 int(T1^2+T2^2+T6^2) > int(T3^2+T4^2); C2 T1 has the largest peak, at t >= 0.9 tf; "
+      "C3 T4 the smallest peak; C4 |th2 - th1| < 1 deg on more than half the step. "
+      "Stable: the best of the first half of the starts equals the best of all (starts "
+      "doubled from " +
+      std::to_string(config.value("starts", 0)) + " until so, at most " +
+      std::to_string(config.value("max-starts", 0)) + "). " +
+      provenance(record, "From gaitlab reproduce");
+  return out;
+}
+
 ResultKind result_kind(const fs::path& dir) {
+  if (fs::exists(dir / "reproduction.csv")) return ResultKind::reproduction;
   if (fs::exists(dir / "sweep.csv")) return ResultKind::sweep;
   if (fs::exists(dir / "replay.json")) return ResultKind::replay;
   if (fs::exists(dir / "study.json")) return ResultKind::study;
@@ -271,15 +348,28 @@ ResultKind result_kind(const fs::path& dir) {
 }
 
 std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
-  std::vector<fs::path> sweeps, optimizations, replays, studies;
+  std::vector<fs::path> sweeps, optimizations, replays, studies, reproductions;
   for (const fs::path& d : dirs) {
     switch (result_kind(d)) {
-      case ResultKind::sweep: sweeps.push_back(d); break;
-      case ResultKind::optimize: optimizations.push_back(d); break;
-      case ResultKind::replay: replays.push_back(d); break;
-      case ResultKind::study: studies.push_back(d); break;
+      case ResultKind::sweep:
+        sweeps.push_back(d);
+        break;
+      case ResultKind::optimize:
+        optimizations.push_back(d);
+        break;
+      case ResultKind::replay:
+        replays.push_back(d);
+        break;
+      case ResultKind::study:
+        studies.push_back(d);
+        break;
+      case ResultKind::reproduction:
+        reproductions.push_back(d);
+        break;
       case ResultKind::unknown:
-        throw std::runtime_error(d.string() + ": no sweep.csv, summary.json, replay.json or study.json");
+        throw std::runtime_error(d.string() +
+                                 ": no sweep.csv, summary.json, replay.json, study.json or "
+                                 "reproduction.csv");
     }
   }
   std::vector<Table> out;
@@ -301,6 +391,7 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
       out.push_back(std::move(t));
     }
   }
+  for (const fs::path& d : reproductions) out.push_back(reproduction_table(d));
   return out;
 }
 

@@ -1,7 +1,7 @@
-// The six tables of a study of the paper's problem, each built from the
+// The tables of a study of the paper's problem, each built from the
 // files the commands wrote (never from numbers typed in): the speed sweep,
 // the optimizers, the integrators, and the direct, inverse and paired
-// sensitivity studies.
+// sensitivity studies, and the reproduction study.
 #pragma once
 
 #include <filesystem>
@@ -23,7 +23,10 @@ Table direct_sensitivity_table(const std::filesystem::path& dir);
 Table inverse_sensitivity_table(const std::filesystem::path& dir);
 Table paired_table(const std::filesystem::path& dir);
 
-enum class ResultKind { sweep, optimize, replay, study, unknown };
+// From DIR/reproduction.csv and DIR/reproduction.json (gaitlab reproduce).
+Table reproduction_table(const std::filesystem::path& dir);
+
+enum class ResultKind { sweep, optimize, replay, study, reproduction, unknown };
 // What a result directory holds, by the files in it.
 ResultKind result_kind(const std::filesystem::path& dir);
 

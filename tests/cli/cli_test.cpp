@@ -70,7 +70,8 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   EXPECT_EQ(r.err.rfind("gaitlab: unknown command 'frobnicate' (commands: inverse, merge, ", 0), 0u)
       << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  for (const char* c : {"optimize", "plot", "replay", "sample", "simulate", "study", "sweep", "tables"}) {
+  for (const char* c :
+       {"optimize", "plot", "replay", "sample", "simulate", "study", "sweep", "tables"}) {
     EXPECT_NE(r.err.find(c), std::string::npos) << c;
   }
   r = gaitlab(dir, "sample --out x.csv --bogus 3");
@@ -299,12 +300,14 @@ TEST(CliSimulate, BadTorqueFilesAndOptionsAreRefused) {
 TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset) {
   TempDir dir;
   // A coarse grid and one start: the files' shape is under test, not the optimum.
-  const CommandResult r = gaitlab(dir, "optimize --problem periodic1 --steady-steps 3 --starts 1 "
-                                       "--intervals 20 --out " + dir.path().string());
+  const CommandResult r = gaitlab(dir,
+                                  "optimize --problem periodic1 --steady-steps 3 --starts 1 "
+                                  "--intervals 20 --out " +
+                                      dir.path().string());
   ASSERT_TRUE(r.status == 0 || r.status == 3) << r.err;
   const Json summary = Json::parse(read_text(dir / "summary.json"));
   EXPECT_EQ(summary["config"]["problem"], "periodic1");
-  EXPECT_EQ(summary["problem"]["steady_steps"], 3);    // the explicit option
+  EXPECT_EQ(summary["problem"]["steady_steps"], 3);       // the explicit option
   EXPECT_EQ(summary["problem"]["steady_speed"], "mean");  // the preset's
   ASSERT_EQ(summary["steps"].size(), 2u);
   EXPECT_EQ(summary["steps"][1]["stance_leg"], 2);

@@ -71,8 +71,8 @@ TEST(LegSwap, PreservesEnergyWithTheSwingFootOnTheGroundAtRest) {
     EXPECT_NEAR(kinetic_energy(model, swap_legs(s.q), swap_legs(s.qd)), ke, 1e-12 * (ke + 1));
     EXPECT_NEAR(potential_energy(model, swap_legs(s.q)), pe, 1e-12 * pe);
     // And the hip is the same point: its height agrees.
-    EXPECT_NEAR(position(hip_point(model), swap_legs(s.q)).y(),
-                position(hip_point(model), s.q).y(), 1e-14);
+    EXPECT_NEAR(position(hip_point(model), swap_legs(s.q)).y(), position(hip_point(model), s.q).y(),
+                1e-14);
   }
 }
 

@@ -89,9 +89,10 @@ TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForTheContinuation) {
   d.hip_height_bound = HipHeightBound::path;
   d.zero_initial_accelerations = true;
   for (SteadySpeed speed : {SteadySpeed::mean, SteadySpeed::least_squares}) {
-    for (PerformanceIndex index :
-         {PerformanceIndex::torque_squared_per_distance, PerformanceIndex::torque_squared_per_duration,
-          PerformanceIndex::torque_squared_per_step_length, PerformanceIndex::absolute_work_per_distance}) {
+    for (PerformanceIndex index : {PerformanceIndex::torque_squared_per_distance,
+                                   PerformanceIndex::torque_squared_per_duration,
+                                   PerformanceIndex::torque_squared_per_step_length,
+                                   PerformanceIndex::absolute_work_per_distance}) {
       d.steady_speed = speed;
       d.index = index;
       const FirstStepProblem p(FiveLinkModel(), d);

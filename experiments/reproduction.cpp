@@ -1,0 +1,242 @@
+#include "experiments/reproduction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "optim/problem_presets.hpp"
+#include "optim/starts.hpp"
+#include "trajectory/quadrature.hpp"
+
+namespace gaitlab {
+namespace {
+
+constexpr int kFinePoints = 2001;
+
+double squared_integral(const Trajectory& plan, std::initializer_list<Eigen::Index> joints) {
+  std::vector<double> f;
+  f.reserve(plan.size());
+  for (const TrajectorySample& s : plan) {
+    double v = 0;
+    for (Eigen::Index j : joints) v += s.torque(j) * s.torque(j);
+    f.push_back(v);
+  }
+  return simpson_integral(f, plan.back().t - plan.front().t);
+}
+
+// Torque order in T vectors: (T1, T2, T3, T4, T6).
+constexpr Eigen::Index kT1 = 0, kT2 = 1, kT3 = 2, kT4 = 3, kT6 = 4;
+
+bool stable(const MultiStartResult& search) {
+  const std::size_t half = (search.runs.size() + 1) / 2;
+  double best_half = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < half; ++i) {
+    if (is_feasible(search.runs[i].status)) best_half = std::min(best_half, search.runs[i].cost);
+  }
+  return is_feasible(search.best.status) &&
+         best_half - search.best.cost <= 1e-6 * std::abs(search.best.cost);
+}
+
+ReproductionRow finished(const FiveLinkModel& model, const FirstStepProblem& problem,
+                         ReproductionRow row) {
+  const std::vector<double>& x = row.solution.search.best.x;
+  row.claims = paper_claims(planned_trajectory(problem, x, kFinePoints), row.solution.report);
+  const ModelParameters& p = model.parameters();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const StepReport& s : row.solution.report.steps)
+    lowest = std::min(lowest, s.lowest_hip.minimum);
+  row.lowest_hip = lowest;
+  row.lowest_hip_fraction = lowest / (p.L1 + p.L2);
+  return row;
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+PaperClaims paper_claims(const Trajectory& plan, const FirstStepReport& r) {
+  PaperClaims c;
+  c.stance_exceeds_swing =
+      squared_integral(plan, {kT1, kT2, kT6}) > squared_integral(plan, {kT3, kT4});
+  Eigen::Index largest = 0, smallest = 0;
+  for (Eigen::Index j = 1; j < 5; ++j) {
+    if (r.peak_torque[j].magnitude > r.peak_torque[largest].magnitude) largest = j;
+    if (r.peak_torque[j].magnitude < r.peak_torque[smallest].magnitude) smallest = j;
+  }
+  c.largest_is_T1_near_touchdown = largest == kT1 && r.peak_torque[kT1].time >= 0.9 * r.duration;
+  c.T4_smallest = smallest == kT4;
+  c.straight_stance_knee = r.straight_stance_knee_fraction > 0.5;
+  return c;
+}
+
+SearchBounds widened(const SearchBounds& b, double scale) {
+  SearchBounds w = b;
+  const auto times = [scale](Range r) { return Range{r.lower * scale, r.upper * scale}; };
+  w.fourier = times(b.fourier);
+  w.acceleration = times(b.acceleration);
+  w.terminal_rate = times(b.terminal_rate);
+  const double half = std::min(70.0 * scale, 88.0) * kRadPerDeg;
+  w.terminal_angle = {90 * kRadPerDeg - half, 90 * kRadPerDeg + half};
+  w.duration.upper = b.duration.upper * scale;
+  return w;
+}
+
+void validate(const ReproductionSettings& s) {
+  require(std::isfinite(s.speed) && s.speed > 0, "speed must be a positive number (m/s)");
+  require(!s.variants.empty(), "variants: name at least one problem preset");
+  for (const auto* list :
+       {&s.variants, &s.bounds_variants, &s.fixed_tf_variants, &s.paper_era_variants}) {
+    for (const std::string& v : *list) problem_preset(v);  // throws naming the choices
+  }
+  require(s.starts >= 2, "starts must be at least 2 (stability compares half of them with all)");
+  require(s.max_starts >= s.starts, "max-starts must be at least starts");
+  for (double scale : s.bounds_scales) {
+    require(std::isfinite(scale) && scale >= 1, "bounds-scales must be numbers >= 1");
+  }
+  for (double tf : s.fixed_tf_values) {
+    require(std::isfinite(tf) && tf > 0, "fixed-tf-values must be positive (s)");
+  }
+  for (int e : s.paper_era_evaluations) require(e > 0, "paper-era-evals must be positive");
+  for (int r : s.paper_era_restarts) require(r >= 0, "paper-era-restarts must not be negative");
+  for (double tf : s.paper_era_start_tf) {
+    require(std::isfinite(tf) && tf > 0, "paper-era-start-tf must be positive (s)");
+  }
+  require(s.min_hip_fraction > 0 && s.min_hip_fraction < 1, "min-hip-fraction must be in (0, 1)");
+}
+
+std::string ReproductionRow::label() const {
+  char text[128];
+  if (group == "bounds") {
+    std::snprintf(text, sizeof text, "%s, box x%g", variant.c_str(), bounds_scale);
+  } else if (group == "fixed_tf") {
+    std::snprintf(text, sizeof text, "%s, tf = %g s", variant.c_str(), start_tf);
+  } else if (group == "paper_era") {
+    if (restarts > 0) {
+      std::snprintf(text, sizeof text, "%s, NM %d evals, %d restarts, from tf %g s",
+                    variant.c_str(), max_evaluations, restarts, start_tf);
+    } else {
+      std::snprintf(text, sizeof text, "%s, NM %d evals from tf %g s", variant.c_str(),
+                    max_evaluations, start_tf);
+    }
+  } else {
+    return variant;
+  }
+  return text;
+}
+
+std::vector<ReproductionRow> run_reproduction(
+    const FiveLinkModel& model, const ReproductionSettings& s,
+    const std::function<void(const ReproductionRow&)>& progress) {
+  validate(s);
+  MultiStartSettings starts;
+  starts.starts = s.starts;
+  starts.spread = s.spread;
+  starts.seed = s.seed;
+  starts.threads = s.threads;
+  std::vector<ReproductionRow> rows;
+  const auto record = [&](ReproductionRow row) {
+    rows.push_back(std::move(row));
+    if (progress) progress(rows.back());
+  };
+  const auto multistart = [&](const std::string& group, const std::string& variant, double scale,
+                              double fixed_tf) {
+    ReproductionRow row;
+    row.group = group;
+    row.variant = variant;
+    row.bounds_scale = scale;
+    row.definition = problem_preset(variant);
+    row.definition.speed = s.speed;
+    row.definition.bounds = widened(row.definition.bounds, scale);
+    if (fixed_tf > 0) {
+      row.start_tf = fixed_tf;
+      row.definition.fixed_duration = fixed_tf;
+    }
+    const FirstStepProblem problem(model, row.definition);
+    // Enough starts that the best is stable: double them until it is (each
+    // start is seeded by its index, so the first n are the same in 2n).
+    row.solution = solve_first_step(problem, SolverOptions{}, starts);
+    MultiStartResult& search = row.solution.search;
+    for (std::size_t n = search.runs.size();
+         !stable(search) && n < static_cast<std::size_t>(s.max_starts); n = search.runs.size()) {
+      const std::vector<std::vector<double>> all =
+          perturbed_starts(problem, problem.nominal_start(), 2 * n, s.spread, s.seed);
+      const MultiStartResult more =
+          solve_multistart(problem, std::vector<std::vector<double>>(all.begin() + n, all.end()),
+                           SolverOptions{}, s.threads);
+      for (std::size_t i = 0; i < more.runs.size(); ++i) {
+        search.runs.push_back(more.runs[i]);
+        if (better(more.runs[i], search.best)) {
+          search.best = more.runs[i];
+          search.best_start = n + i;
+        }
+      }
+      row.solution.report = describe(problem, search.best.x);
+    }
+    row.stable = stable(search);
+    record(finished(model, problem, std::move(row)));
+  };
+  for (const std::string& v : s.variants) multistart("variant", v, 1.0, 0.0);
+  for (const std::string& v : s.bounds_variants) {
+    for (double scale : s.bounds_scales) multistart("bounds", v, scale, 0.0);
+  }
+  // What the paper's duration costs: the same problem with tf held there.
+  for (const std::string& v : s.fixed_tf_variants) {
+    for (double tf : s.fixed_tf_values) multistart("fixed_tf", v, 1.0, tf);
+  }
+  // The paper's solver as it might have been run: one simplex on an exact
+  // penalty from a rough start, stopped by an evaluation budget.
+  for (const std::string& v : s.paper_era_variants) {
+    for (int restarts : s.paper_era_restarts) {
+      for (double tf : s.paper_era_start_tf) {
+        for (int evaluations : s.paper_era_evaluations) {
+          ReproductionRow row;
+          row.restarts = restarts;
+          row.group = "paper_era";
+          row.variant = v;
+          row.max_evaluations = evaluations;
+          row.start_tf = tf;
+          row.definition = problem_preset(v);
+          row.definition.speed = s.speed;
+          const FirstStepProblem problem(model, row.definition);
+          std::vector<double> start = problem.nominal_start();
+          const auto& names = problem.variable_names();
+          const auto at = std::find(names.begin(), names.end(), "tf");
+          if (at != names.end()) start[at - names.begin()] = tf;
+          SolverOptions nm;
+          nm.algorithm = Algorithm::nelder_mead;
+          nm.constraints = ConstraintHandling::penalty;
+          nm.max_evaluations = evaluations;
+          nm.restarts = restarts;
+          row.solution.search = solve_multistart(problem, {start}, nm, 1);
+          row.solution.report = describe(problem, row.solution.search.best.x);
+          record(finished(model, problem, std::move(row)));
+        }
+      }
+    }
+  }
+  return rows;
+}
+
+const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows,
+                                        const std::string& group, bool physical_only,
+                                        double min_hip_fraction) {
+  const ReproductionRow* best = nullptr;
+  for (const ReproductionRow& r : rows) {
+    if (r.group != group || !r.stable) continue;
+    // A hip-height bound holds to the constraint tolerance (1e-6 m).
+    if (physical_only && r.lowest_hip_fraction < min_hip_fraction - 1e-6) continue;
+    const double gap = std::abs(r.solution.report.duration - kPaperDuration);
+    if (!best || gap < std::abs(best->solution.report.duration - kPaperDuration) ||
+        (gap == std::abs(best->solution.report.duration - kPaperDuration) &&
+         r.claims.held() > best->claims.held())) {
+      best = &r;
+    }
+  }
+  return best;
+}
+
+}  // namespace gaitlab

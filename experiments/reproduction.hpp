@@ -1,0 +1,98 @@
+// The reproduction study (docs/reproduction.md): the paper's 2.3 m/s case
+// solved under every named reading of its problem, with the search box
+// widened, and by Nelder-Mead runs as the paper's own might have been made,
+// each compared with what the paper reports (tf = 0.61 s and four claims).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "optim/first_step_solution.hpp"
+
+namespace gaitlab {
+
+inline constexpr double kPaperDuration = 0.61;  // s, the paper's tf at 2.3 m/s
+
+// The paper's four claims about its 2.3 m/s first step (spec: "Paper's
+// result"), as tested on a plan's first step.
+struct PaperClaims {
+  // "Stance torques larger than swing torques": int (T1^2 + T2^2 + T6^2) dt
+  // exceeds int (T3^2 + T4^2) dt (the cost's own measure of size).
+  bool stance_exceeds_swing = false;
+  // "Largest |T| is T1 near t = tf": T1 has the largest peak, at t >= 0.9 tf.
+  bool largest_is_T1_near_touchdown = false;
+  bool T4_smallest = false;  // T4 has the smallest peak
+  // "th1 ~ th2 for more than half the step": |th2 - th1| < 1 deg on > 50 % of it.
+  bool straight_stance_knee = false;
+  int held() const {
+    return stance_exceeds_swing + largest_is_T1_near_touchdown + T4_smallest + straight_stance_knee;
+  }
+};
+
+// `plan`: the first step on a fine grid with its torques.
+PaperClaims paper_claims(const Trajectory& plan, const FirstStepReport& report);
+
+// The box widened by `scale`: Fourier coefficients, accelerations and
+// terminal rates times scale; terminal angles 90 +- min(70 scale, 88) deg;
+// the upper bound on each step's duration times scale.
+SearchBounds widened(const SearchBounds& bounds, double scale);
+
+struct ReproductionSettings {
+  double speed = 2.3;                 // m/s
+  std::vector<std::string> variants;  // problem presets
+  int starts = 24;                    // per solve, doubled until stable (ReproductionRow::stable)
+  int max_starts = 192;               // the doubling's limit
+  double spread = 0.1;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+  std::vector<std::string> bounds_variants;  // presets re-solved in wider boxes
+  std::vector<double> bounds_scales;
+  std::vector<std::string> fixed_tf_variants;   // presets re-solved with tf held fixed
+  std::vector<double> fixed_tf_values;          // s
+  std::vector<std::string> paper_era_variants;  // presets run as the paper might have
+  std::vector<int> paper_era_evaluations;       // Nelder-Mead evaluation limits
+  std::vector<double> paper_era_start_tf;       // s, the start's duration
+  std::vector<int> paper_era_restarts{0};       // simplex restarts within the budget
+  double min_hip_fraction = 0.85;  // a "physical step": hip >= this * (L1 + L2) throughout
+};
+
+// Throws std::invalid_argument naming the setting (an unknown preset, an
+// empty list, a scale below 1, ...).
+void validate(const ReproductionSettings& settings);
+
+struct ReproductionRow {
+  std::string group;    // "variant", "bounds", "fixed_tf" or "paper_era"
+  std::string variant;  // the preset
+  double bounds_scale = 1;
+  int max_evaluations = 0;  // paper_era: the Nelder-Mead limit
+  int restarts = 0;         // paper_era: its restarts
+  double start_tf = 0;      // paper_era: the start's tf; fixed_tf: the fixed tf, s
+  FirstStepDefinition definition;
+  FirstStepSolution solution;
+  // Multi-start solves: the best of the first half of the starts is the best
+  // of all of them (feasible, J within 1e-6 relative): doubling the starts
+  // did not move it. Solves double their starts until stable or max_starts.
+  bool stable = false;
+  PaperClaims claims;
+  double lowest_hip = 0;           // m, over every step
+  double lowest_hip_fraction = 0;  // the same, of L1 + L2
+  // "spec", "spec, box x4", "spec, tf = 0.61 s", "spec, NM 5000 evals from tf 0.6 s",
+  // "spec, NM 5000 evals, 20 restarts, from tf 0.6 s"
+  std::string label() const;
+};
+
+// Solves every run in order (the variants, the bounds study, the fixed-tf
+// runs, the paper-era runs), calling `progress` after each.
+std::vector<ReproductionRow> run_reproduction(
+    const FiveLinkModel& model, const ReproductionSettings& settings,
+    const std::function<void(const ReproductionRow&)>& progress = {});
+
+// The feasible, stable row of `group` whose tf is nearest the paper's,
+// optionally only among physical steps; nullptr when none qualifies.
+const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows,
+                                        const std::string& group, bool physical_only,
+                                        double min_hip_fraction);
+
+}  // namespace gaitlab

@@ -1,0 +1,120 @@
+#include "experiments/reproduction.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+
+namespace gaitlab {
+namespace {
+
+// A report and plan built by hand, so each claim's test is seen to turn on
+// the quantity it names.
+struct Fixture {
+  Trajectory plan;
+  FirstStepReport report;
+};
+
+Fixture claims_fixture() {
+  Fixture f;
+  f.report.duration = 1.0;
+  const double peaks[5] = {300, 200, 100, 20, 150};  // T1, T2, T3, T4, T6
+  for (int j = 0; j < 5; ++j) f.report.peak_torque[j] = {peaks[j], 0.5};
+  f.report.peak_torque[0].time = 0.95;
+  f.report.straight_stance_knee_fraction = 0.6;
+  for (int i = 0; i <= 10; ++i) {
+    TrajectorySample s;
+    s.t = i / 10.0;
+    s.q = s.qd = s.qdd = Vector5::Zero();
+    s.torque << 3, 2, 1, 0.5, 1;  // stance (T1, T2, T6) dominate
+    f.plan.push_back(s);
+  }
+  return f;
+}
+
+TEST(Reproduction, PaperClaimsTurnOnWhatTheyName) {
+  Fixture f = claims_fixture();
+  PaperClaims c = paper_claims(f.plan, f.report);
+  EXPECT_EQ(c.held(), 4);
+  f.report.peak_torque[0].time = 0.85;  // T1's peak before 0.9 tf
+  EXPECT_FALSE(paper_claims(f.plan, f.report).largest_is_T1_near_touchdown);
+  f = claims_fixture();
+  f.report.peak_torque[1].magnitude = 400;  // T2 the largest
+  EXPECT_FALSE(paper_claims(f.plan, f.report).largest_is_T1_near_touchdown);
+  f = claims_fixture();
+  f.report.peak_torque[2].magnitude = 10;  // T3 below T4
+  EXPECT_FALSE(paper_claims(f.plan, f.report).T4_smallest);
+  f = claims_fixture();
+  f.report.straight_stance_knee_fraction = 0.5;  // "more than half": strict
+  EXPECT_FALSE(paper_claims(f.plan, f.report).straight_stance_knee);
+  f = claims_fixture();
+  for (TrajectorySample& s : f.plan) s.torque << 1, 1, 3, 0.5, 1;  // 3 < 9.25
+  c = paper_claims(f.plan, f.report);
+  EXPECT_FALSE(c.stance_exceeds_swing);
+  EXPECT_EQ(c.held(), 3);
+}
+
+TEST(Reproduction, WidenedBoxScalesEveryRangeAndKeepsAnglesInAHalfTurn) {
+  const SearchBounds b;
+  const SearchBounds w = widened(b, 4);
+  EXPECT_EQ(w.fourier.upper, 4 * b.fourier.upper);
+  EXPECT_EQ(w.acceleration.lower, 4 * b.acceleration.lower);
+  EXPECT_EQ(w.terminal_rate.upper, 4 * b.terminal_rate.upper);
+  EXPECT_EQ(w.duration.upper, 4 * b.duration.upper);
+  EXPECT_EQ(w.duration.lower, b.duration.lower);
+  EXPECT_NEAR(w.terminal_angle.lower, 2 * kRadPerDeg, 1e-15);
+  EXPECT_NEAR(w.terminal_angle.upper, 178 * kRadPerDeg, 1e-15);
+  const SearchBounds same = widened(b, 1);
+  EXPECT_NEAR(same.terminal_angle.lower, b.terminal_angle.lower, 1e-15);
+  EXPECT_EQ(same.fourier.lower, b.fourier.lower);
+}
+
+TEST(Reproduction, RefusesSettingsItCannotRun) {
+  ReproductionSettings s;
+  EXPECT_NE(test::error_of([&] { validate(s); }).find("variants"), std::string::npos);
+  s.variants = {"spec", "paper"};
+  EXPECT_NE(test::error_of([&] { validate(s); }).find("unknown problem 'paper'"),
+            std::string::npos);
+  s.variants = {"spec"};
+  s.bounds_scales = {0.5};
+  EXPECT_NE(test::error_of([&] { validate(s); }).find("bounds-scales"), std::string::npos);
+  s.bounds_scales = {};
+  s.starts = 1;
+  EXPECT_NE(test::error_of([&] { validate(s); }).find("starts"), std::string::npos);
+}
+
+TEST(Reproduction, RunsEachGroupAndPicksTheReadingNearestThePaper) {
+  ReproductionSettings s;
+  s.variants = {"spec", "hip_height_touchdown"};
+  s.starts = 2;
+  s.max_starts = 4;
+  s.fixed_tf_variants = {"spec"};
+  s.fixed_tf_values = {0.61};
+  s.paper_era_variants = {"spec"};
+  s.paper_era_evaluations = {300};
+  s.paper_era_start_tf = {0.6};
+  std::vector<std::string> seen;
+  const std::vector<ReproductionRow> rows = run_reproduction(
+      FiveLinkModel(), s, [&](const ReproductionRow& r) { seen.push_back(r.label()); });
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(seen, (std::vector<std::string>{"spec", "hip_height_touchdown", "spec, tf = 0.61 s",
+                                            "spec, NM 300 evals from tf 0.6 s"}));
+  // The fixed-tf run holds tf where asked; the paper-era run spends its budget.
+  EXPECT_EQ(rows[2].solution.report.duration, 0.61);
+  EXPECT_LE(rows[3].solution.search.best.evaluations, 300 + 1);
+  // The hip bound at touchdown holds to its tolerance; the spec's step falls below it.
+  EXPECT_GE(rows[1].lowest_hip_fraction, 0.85 - 1e-6);
+  EXPECT_LT(rows[0].lowest_hip_fraction, 0.85);
+  for (const ReproductionRow& r : rows) {
+    EXPECT_DOUBLE_EQ(r.lowest_hip_fraction, r.lowest_hip / 0.95);  // L1 + L2 rounds to 0.95 + 1 ulp
+  }
+  // Whichever is nearer 0.61 s among stable rows; only the bounded one is physical.
+  const ReproductionRow* physical = closest_to_paper(rows, "variant", true, 0.85);
+  if (rows[1].stable) {
+    ASSERT_NE(physical, nullptr);
+    EXPECT_EQ(physical->variant, "hip_height_touchdown");
+  }
+  EXPECT_EQ(closest_to_paper(rows, "bounds", false, 0.85), nullptr);
+}
+
+}  // namespace
+}  // namespace gaitlab
