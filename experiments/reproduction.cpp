@@ -142,6 +142,26 @@ std::vector<ReproductionRow> run_reproduction(
     rows.push_back(std::move(row));
     if (progress) progress(rows.back());
   };
+  // Appends runs from `extra` starts to a row's search and takes a better
+  // best; true when one of them is the new best.
+  const auto add_starts = [&](const FirstStepProblem& problem, ReproductionRow& row,
+                              const std::vector<std::vector<double>>& extra) {
+    if (extra.empty()) return false;
+    MultiStartResult& search = row.solution.search;
+    const std::size_t n = search.runs.size();
+    const MultiStartResult more = solve_multistart(problem, extra, SolverOptions{}, s.threads);
+    bool improved = false;
+    for (std::size_t i = 0; i < more.runs.size(); ++i) {
+      search.runs.push_back(more.runs[i]);
+      if (better(more.runs[i], search.best)) {
+        search.best = more.runs[i];
+        search.best_start = n + i;
+        improved = true;
+      }
+    }
+    if (improved) row.solution.report = describe(problem, search.best.x);
+    return improved;
+  };
   const auto multistart = [&](const std::string& group, const std::string& variant, double scale,
                               double fixed_tf) {
     ReproductionRow row;
@@ -159,33 +179,76 @@ std::vector<ReproductionRow> run_reproduction(
     // Enough starts that the best is stable: double them until it is (each
     // start is seeded by its index, so the first n are the same in 2n).
     row.solution = solve_first_step(problem, SolverOptions{}, starts);
-    MultiStartResult& search = row.solution.search;
-    for (std::size_t n = search.runs.size();
-         !stable(search) && n < static_cast<std::size_t>(s.max_starts); n = search.runs.size()) {
+    for (std::size_t n = row.solution.search.runs.size();
+         !stable(row.solution.search) && n < static_cast<std::size_t>(s.max_starts);
+         n = row.solution.search.runs.size()) {
       const std::vector<std::vector<double>> all =
           perturbed_starts(problem, problem.nominal_start(), 2 * n, s.spread, s.seed);
-      const MultiStartResult more =
-          solve_multistart(problem, std::vector<std::vector<double>>(all.begin() + n, all.end()),
-                           SolverOptions{}, s.threads);
-      for (std::size_t i = 0; i < more.runs.size(); ++i) {
-        search.runs.push_back(more.runs[i]);
-        if (better(more.runs[i], search.best)) {
-          search.best = more.runs[i];
-          search.best_start = n + i;
-        }
-      }
-      row.solution.report = describe(problem, search.best.x);
+      add_starts(problem, row, std::vector<std::vector<double>>(all.begin() + n, all.end()));
     }
-    row.stable = stable(search);
-    record(finished(model, problem, std::move(row)));
+    row.stable = stable(row.solution.search);
+    return row;
   };
-  for (const std::string& v : s.variants) multistart("variant", v, 1.0, 0.0);
+  const auto best_x = [](const ReproductionRow& r) { return r.solution.search.best.x; };
+
+  // The variants, then each re-solved from the others' optima where they
+  // share a decision vector: a reading that relaxes another (touchdown-only
+  // hip bound against the path bound) must do at least as well, and random
+  // starts alone did not always find that basin.
+  std::vector<ReproductionRow> variants;
+  std::vector<FirstStepProblem> problems;
+  for (const std::string& v : s.variants) {
+    variants.push_back(multistart("variant", v, 1.0, 0.0));
+    problems.emplace_back(model, variants.back().definition);
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    std::vector<std::vector<double>> extra;
+    std::vector<std::string> from;
+    for (std::size_t j = 0; j < variants.size(); ++j) {
+      if (j == i || problems[j].variable_names() != problems[i].variable_names()) continue;
+      if (!is_feasible(variants[j].solution.search.best.status)) continue;
+      extra.push_back(best_x(variants[j]));
+      from.push_back(variants[j].variant);
+    }
+    const std::size_t before = variants[i].solution.search.runs.size();
+    if (add_starts(problems[i], variants[i], extra)) {
+      variants[i].best_from = from[variants[i].solution.search.best_start - before];
+    }
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    record(finished(model, problems[i], std::move(variants[i])));
+  }
+
+  // Wider boxes contain the narrower: each also starts from the previous
+  // box's optimum (and the variant's own, for the first box).
   for (const std::string& v : s.bounds_variants) {
-    for (double scale : s.bounds_scales) multistart("bounds", v, scale, 0.0);
+    std::vector<double> previous;
+    std::string previous_name;
+    for (const ReproductionRow& r : rows) {
+      if (r.group == "variant" && r.variant == v && r.bounds_scale == 1) {
+        previous = best_x(r);
+        previous_name = v;
+      }
+    }
+    for (double scale : s.bounds_scales) {
+      ReproductionRow row = multistart("bounds", v, scale, 0.0);
+      const FirstStepProblem problem(model, row.definition);
+      if (!previous.empty() && add_starts(problem, row, {previous})) {
+        row.best_from = previous_name;
+      }
+      previous = best_x(row);
+      char name[96];
+      std::snprintf(name, sizeof name, "%s, box x%g", v.c_str(), scale);
+      previous_name = name;
+      record(finished(model, problem, std::move(row)));
+    }
   }
   // What the paper's duration costs: the same problem with tf held there.
   for (const std::string& v : s.fixed_tf_variants) {
-    for (double tf : s.fixed_tf_values) multistart("fixed_tf", v, 1.0, tf);
+    for (double tf : s.fixed_tf_values) {
+      ReproductionRow row = multistart("fixed_tf", v, 1.0, tf);
+      record(finished(model, FirstStepProblem(model, row.definition), std::move(row)));
+    }
   }
   // The paper's solver as it might have been run: one simplex on an exact
   // penalty from a rough start, stopped by an evaluation budget.

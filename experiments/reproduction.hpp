@@ -75,6 +75,9 @@ struct ReproductionRow {
   // of all of them (feasible, J within 1e-6 relative): doubling the starts
   // did not move it. Solves double their starts until stable or max_starts.
   bool stable = false;
+  // Empty when the best came from a random start; else the run whose optimum
+  // started it ("hip_height_path", "spec, box x2").
+  std::string best_from;
   PaperClaims claims;
   double lowest_hip = 0;           // m, over every step
   double lowest_hip_fraction = 0;  // the same, of L1 + L2

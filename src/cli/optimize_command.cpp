@@ -41,6 +41,14 @@ void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, 
       "\n  margins on %d points: th2-th1 %.2g rad, th3-th4 %.2g rad, Y1 %.2g m, toe %.2g m\n",
       r.fine_points, r.stance_knee.minimum, r.swing_knee.minimum, r.ankle_clearance.minimum,
       r.toe_clearance.minimum);
+  if (r.steps.size() > 1) {
+    const StepReport& st = r.steps[1];
+    std::printf(
+        "  steady step (x%d, other leg): T = %.4g s, length %.4g m, mean hip speed %.4g m/s "
+        "(rms error %.2g), lowest hip %.4g m, periodicity error %.2g\n",
+        problem.definition().steady_steps, st.duration, st.step_length, st.mean_hip_speed,
+        st.hip_speed_rms_error, st.lowest_hip.minimum, r.periodicity_error);
+  }
   std::printf("  active bounds:");
   if (r.active_bounds.empty()) std::printf(" none");
   for (const ActiveBound& b : r.active_bounds) {
