@@ -8,6 +8,7 @@
 
 #include "io/json_file.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/dynamics.hpp"
 #include "support/temp_dir.hpp"
@@ -324,6 +325,26 @@ TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset
   // Readers take the first step of a walking plan.
   EXPECT_EQ(read_trajectory_csv(dir / "trajectory.csv").size(), 201u);
   EXPECT_EQ(gaitlab(dir, "optimize --problem nope").status, 2);
+}
+
+TEST(CliReproduce, WritesTheStudyAndItsTable) {
+  TempDir dir;
+  const std::string out = (dir / "repro").string();
+  const CommandResult r = gaitlab(
+      dir, "reproduce --variants 'spec hip_height_touchdown' --starts 2 --max-starts 2 "
+           "--paper-era-variants spec --paper-era-evals 300 --paper-era-start-tf 0.6 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TextTable rows = read_text_csv(dir / "repro" / "reproduction.csv");
+  ASSERT_EQ(rows.rows.size(), 3u);
+  EXPECT_EQ(rows.rows[2][rows.column("label")], "spec, NM 300 evals from tf 0.6 s");
+  EXPECT_TRUE(std::filesystem::exists(dir / "repro" / "variants" / "spec" / "summary.json"));
+  const Json record = Json::parse(read_text(dir / "repro" / "reproduction.json"));
+  EXPECT_EQ(record["paper_tf"], 0.61);
+  EXPECT_TRUE(record.contains("closest_physical_reading"));
+  ASSERT_EQ(gaitlab(dir, "tables " + out + " --out " + (dir / "tables").string()).status, 0);
+  EXPECT_NE(read_text(dir / "tables" / "table_reproduction.md").find("| spec |"), std::string::npos);
+  EXPECT_EQ(gaitlab(dir, "reproduce --variants 'spec nope' --out " + out).status, 2);
+  EXPECT_EQ(gaitlab(dir, "reproduce --bounds-scales 'x' --out " + out).status, 2);
 }
 
 TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {

@@ -18,14 +18,16 @@ const fs::path kGolden = fs::path(GAITLAB_SOURCE_DIR) / "tests/report/golden";
 
 std::vector<fs::path> fixture_dirs() {
   return {kFixtures / "sweep", kFixtures / "plan",         kFixtures / "cobyla",
-          kFixtures / "plan/replay", kFixtures / "bdf", kFixtures / "paired"};
+          kFixtures / "plan/replay", kFixtures / "bdf", kFixtures / "paired",
+          kFixtures / "reproduction"};
 }
 
 TEST(Report, TablesMatchTheirGoldenFilesInEveryFormat) {
   // The fixtures are real outputs (fixtures/README.md); the golden files are
   // these tables as reviewed when the format was set.
   const std::vector<Table> tables = tables_for(fixture_dirs());
-  ASSERT_EQ(tables.size(), 6u);  // sweep, optimizers, integrators, direct, inverse, paired
+  // sweep, optimizers, integrators, direct, inverse, paired, reproduction
+  ASSERT_EQ(tables.size(), 7u);
   for (const Table& t : tables) {
     for (TableFormat f : {TableFormat::markdown, TableFormat::csv, TableFormat::latex}) {
       const fs::path golden = kGolden / ("table_" + t.id + "." + table_extension(f));
@@ -59,8 +61,8 @@ TEST(Report, PlotWritesAScriptPerFigureAndGnuplotDrawsThem) {
   const std::vector<Figure> figures = write_figures(fixture_dirs(), dir.path());
   // plan: Figures 2-4 and the animation; cobyla: the same; two replays: two
   // each; the paired study: bands and violations for its direct arm, and the
-  // inverse errors.
-  EXPECT_EQ(figures.size(), 4u + 4u + 2u + 2u + 3u);
+  // inverse errors; the reproduction: cost against fixed tf.
+  EXPECT_EQ(figures.size(), 4u + 4u + 2u + 2u + 3u + 1u);
   for (const Figure& f : figures) {
     EXPECT_TRUE(fs::exists(f.script)) << f.id;
     EXPECT_GT(fs::file_size(f.script), 100u) << f.id;
