@@ -6,7 +6,7 @@ JOBS      ?= $(shell nproc)
 GAITLAB   := $(BUILD)/gaitlab
 RESULTS   ?= results
 
-.PHONY: demo test deps build sanitize bench format clean results-doc
+.PHONY: demo test deps build sanitize bench format clean results-doc reproduction
 
 demo: build
 	GAITLAB=$(GAITLAB) RESULTS=$(RESULTS) scripts/demo
@@ -29,6 +29,13 @@ sanitize: deps
 	cmake --build $(ASAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS)
+
+# The reproduction study (docs/reproduction.md), about 4 minutes on 2 cores,
+# then its table and figure.
+reproduction: build
+	$(GAITLAB) --config experiments/reproduction.ini reproduce --out $(RESULTS)/reproduction
+	for f in md csv tex; do $(GAITLAB) tables $(RESULTS)/reproduction --format $$f --out $(RESULTS)/tables; done
+	$(GAITLAB) plot $(RESULTS)/reproduction --out $(RESULTS)/figures
 
 # docs/results.md and docs/figures/ from the last `make demo`.
 results-doc: build

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "optim/problem_presets.hpp"
 #include "optim/starts.hpp"
@@ -45,11 +47,30 @@ ReproductionRow finished(const FiveLinkModel& model, const FirstStepProblem& pro
   row.claims = paper_claims(planned_trajectory(problem, x, kFinePoints), row.solution.report);
   const ModelParameters& p = model.parameters();
   double lowest = std::numeric_limits<double>::infinity();
-  for (const StepReport& s : row.solution.report.steps)
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const StepReport& s : row.solution.report.steps) {
     lowest = std::min(lowest, s.lowest_hip.minimum);
+    shortest = std::min(shortest, s.step_length);
+  }
   row.lowest_hip = lowest;
   row.lowest_hip_fraction = lowest / (p.L1 + p.L2);
+  row.shortest_step_fraction = shortest / (p.L1 + p.L2);
   return row;
+}
+
+// `x` of `from` as a point of `to`: each variable `to` shares by name takes
+// its value from x, the rest (none, or tf when `to` fixes it) the nominal
+// start's.
+std::vector<double> carried_over(const FirstStepProblem& from, const std::vector<double>& x,
+                                 const FirstStepProblem& to) {
+  std::vector<double> y = to.nominal_start();
+  const std::vector<std::string>& names = from.variable_names();
+  const std::vector<std::string>& wanted = to.variable_names();
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    const auto at = std::find(names.begin(), names.end(), wanted[i]);
+    if (at != names.end()) y[i] = x[at - names.begin()];
+  }
+  return y;
 }
 
 void require(bool ok, const std::string& message) {
@@ -105,7 +126,10 @@ void validate(const ReproductionSettings& s) {
   for (double tf : s.paper_era_start_tf) {
     require(std::isfinite(tf) && tf > 0, "paper-era-start-tf must be positive (s)");
   }
-  require(s.min_hip_fraction > 0 && s.min_hip_fraction < 1, "min-hip-fraction must be in (0, 1)");
+  require(s.physical.min_hip_fraction > 0 && s.physical.min_hip_fraction < 1,
+          "min-hip-fraction must be in (0, 1)");
+  require(s.physical.min_step_fraction >= 0 && s.physical.min_step_fraction < 2,
+          "min-step-fraction must be in [0, 2)");
 }
 
 std::string ReproductionRow::label() const {
@@ -244,10 +268,39 @@ std::vector<ReproductionRow> run_reproduction(
     }
   }
   // What the paper's duration costs: the same problem with tf held there.
+  // Each also starts from the free-tf optimum and from the previous fixed
+  // tf's, carried over by variable name: random starts alone found another
+  // basin than the free solve did.
   for (const std::string& v : s.fixed_tf_variants) {
+    // The variants' rows come first, in the settings' order.
+    const auto free_row = std::find(s.variants.begin(), s.variants.end(), v);
+    std::optional<FirstStepProblem> free_problem;
+    std::vector<double> free_x;
+    if (free_row != s.variants.end()) {
+      const ReproductionRow& r = rows[free_row - s.variants.begin()];
+      free_problem.emplace(model, r.definition);
+      free_x = best_x(r);
+    }
+    std::optional<std::pair<std::string, std::vector<double>>> previous;
     for (double tf : s.fixed_tf_values) {
       ReproductionRow row = multistart("fixed_tf", v, 1.0, tf);
-      record(finished(model, FirstStepProblem(model, row.definition), std::move(row)));
+      const FirstStepProblem problem(model, row.definition);
+      std::vector<std::vector<double>> extra;
+      std::vector<std::string> from;
+      if (free_problem) {
+        extra.push_back(carried_over(*free_problem, free_x, problem));
+        from.push_back(v);
+      }
+      if (previous) {
+        extra.push_back(previous->second);
+        from.push_back(previous->first);
+      }
+      const std::size_t before = row.solution.search.runs.size();
+      if (add_starts(problem, row, extra)) {
+        row.best_from = from[row.solution.search.best_start - before];
+      }
+      previous.emplace(row.label(), best_x(row));
+      record(finished(model, problem, std::move(row)));
     }
   }
   // The paper's solver as it might have been run: one simplex on an exact
@@ -284,14 +337,23 @@ std::vector<ReproductionRow> run_reproduction(
   return rows;
 }
 
+bool is_physical_step(const ReproductionRow& row, const PhysicalStep& physical) {
+  // The lowest hip is read on the fine grid, but a hip-height bound holds
+  // at the nodes only: between them the hip dips by up to h^2/8 max|y''|
+  // (0.3 mm at 2.3 m/s: h = 9 ms, |y''| ~ 30 m/s^2). 1e-3 of the leg
+  // (0.93 mm) admits that dip, and no more: it is no physical difference.
+  constexpr double kNodeDipAllowance = 1e-3;
+  return row.lowest_hip_fraction >= physical.min_hip_fraction - kNodeDipAllowance &&
+         row.shortest_step_fraction >= physical.min_step_fraction;
+}
+
 const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows,
-                                        const std::string& group, bool physical_only,
-                                        double min_hip_fraction) {
+                                        const std::string& group,
+                                        const std::optional<PhysicalStep>& physical) {
   const ReproductionRow* best = nullptr;
   for (const ReproductionRow& r : rows) {
     if (r.group != group || !r.stable) continue;
-    // A hip-height bound holds to the constraint tolerance (1e-6 m).
-    if (physical_only && r.lowest_hip_fraction < min_hip_fraction - 1e-6) continue;
+    if (physical && !is_physical_step(r, *physical)) continue;
     const double gap = std::abs(r.solution.report.duration - kPaperDuration);
     if (!best || gap < std::abs(best->solution.report.duration - kPaperDuration) ||
         (gap == std::abs(best->solution.report.duration - kPaperDuration) &&

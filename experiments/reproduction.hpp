@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,15 @@ PaperClaims paper_claims(const Trajectory& plan, const FirstStepReport& report);
 // the upper bound on each step's duration times scale.
 SearchBounds widened(const SearchBounds& bounds, double scale);
 
+// What counts as a physical step (docs/reproduction.md): the hip stays above
+// min_hip_fraction of the leg (L1 + L2) throughout, and every step puts the
+// swing foot at least min_step_fraction of the leg ahead of the stance foot
+// (a hip bound alone admits "steps" that land the foot beside the other).
+struct PhysicalStep {
+  double min_hip_fraction = 0.85;
+  double min_step_fraction = 0.25;
+};
+
 struct ReproductionSettings {
   double speed = 2.3;                 // m/s
   std::vector<std::string> variants;  // problem presets
@@ -55,7 +65,7 @@ struct ReproductionSettings {
   std::vector<int> paper_era_evaluations;       // Nelder-Mead evaluation limits
   std::vector<double> paper_era_start_tf;       // s, the start's duration
   std::vector<int> paper_era_restarts{0};       // simplex restarts within the budget
-  double min_hip_fraction = 0.85;  // a "physical step": hip >= this * (L1 + L2) throughout
+  PhysicalStep physical;
 };
 
 // Throws std::invalid_argument naming the setting (an unknown preset, an
@@ -79,8 +89,9 @@ struct ReproductionRow {
   // started it ("hip_height_path", "spec, box x2").
   std::string best_from;
   PaperClaims claims;
-  double lowest_hip = 0;           // m, over every step
-  double lowest_hip_fraction = 0;  // the same, of L1 + L2
+  double lowest_hip = 0;              // m, over every step
+  double lowest_hip_fraction = 0;     // the same, of L1 + L2
+  double shortest_step_fraction = 0;  // the shortest step's length, of L1 + L2
   // "spec", "spec, box x4", "spec, tf = 0.61 s", "spec, NM 5000 evals from tf 0.6 s",
   // "spec, NM 5000 evals, 20 restarts, from tf 0.6 s"
   std::string label() const;
@@ -95,7 +106,10 @@ std::vector<ReproductionRow> run_reproduction(
 // The feasible, stable row of `group` whose tf is nearest the paper's,
 // optionally only among physical steps; nullptr when none qualifies.
 const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows,
-                                        const std::string& group, bool physical_only,
-                                        double min_hip_fraction);
+                                        const std::string& group,
+                                        const std::optional<PhysicalStep>& physical);
+
+// Whether the row's optimum is a physical step.
+bool is_physical_step(const ReproductionRow& row, const PhysicalStep& physical);
 
 }  // namespace gaitlab

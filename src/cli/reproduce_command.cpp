@@ -47,8 +47,10 @@ po::options_description options() {
                                           "s, the durations those runs start from")(
       "paper-era-restarts", po::value<std::string>()->default_value("0"),
       "simplex restarts within each budget, one set of runs per value")(
-      "min-hip-fraction", number_with_default(d.min_hip_fraction),
-      "a physical step keeps the hip above this fraction of L1 + L2");
+      "min-hip-fraction", number_with_default(d.physical.min_hip_fraction),
+      "a physical step keeps the hip above this fraction of L1 + L2")(
+      "min-step-fraction", number_with_default(d.physical.min_step_fraction),
+      "and lands the swing foot at least this fraction of L1 + L2 ahead");
   o.add(model_options());
   return o;
 }
@@ -76,14 +78,28 @@ std::vector<T> numbers(const std::string& text, const char* option) {
 
 std::string number(double v) { return format_double(v); }
 
-TextTable rows_table(const std::vector<ReproductionRow>& rows) {
+TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalStep& physical) {
   TextTable t;
-  t.columns = {"group",        "variant",         "label",
-               "bounds_scale", "max_evaluations", "restarts",
-               "start_tf",     "status",          "feasible",
-               "stable",       "violation",       "J",
-               "tf",           "tf_minus_paper",  "step_length",
-               "hip_travel",   "lowest_hip",      "lowest_hip_fraction"};
+  t.columns = {"group",
+               "variant",
+               "label",
+               "bounds_scale",
+               "max_evaluations",
+               "restarts",
+               "start_tf",
+               "status",
+               "feasible",
+               "stable",
+               "violation",
+               "J",
+               "tf",
+               "tf_minus_paper",
+               "step_length",
+               "hip_travel",
+               "lowest_hip",
+               "lowest_hip_fraction",
+               "shortest_step_fraction",
+               "physical"};
   for (int n : kLinkNumber) {
     t.columns.push_back("T" + std::to_string(n) + "_peak");
     t.columns.push_back("T" + std::to_string(n) + "_peak_t");
@@ -120,7 +136,9 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows) {
                                  number(p.step_length),
                                  number(p.hip_travel),
                                  number(r.lowest_hip),
-                                 number(r.lowest_hip_fraction)};
+                                 number(r.lowest_hip_fraction),
+                                 number(r.shortest_step_fraction),
+                                 is_physical_step(r, physical) ? "1" : "0"};
     for (const PeakTorque& peak : p.peak_torque) {
       row.push_back(number(peak.magnitude));
       row.push_back(number(peak.time));
@@ -145,7 +163,8 @@ Json verdict_json(const ReproductionRow* r) {
           {"tf", r->solution.report.duration},
           {"tf_minus_paper", r->solution.report.duration - kPaperDuration},
           {"claims_held", r->claims.held()},
-          {"lowest_hip_fraction", r->lowest_hip_fraction}};
+          {"lowest_hip_fraction", r->lowest_hip_fraction},
+          {"shortest_step_fraction", r->shortest_step_fraction}};
 }
 
 int run(const po::variables_map& vm, const Context& context) {
@@ -169,7 +188,8 @@ int run(const po::variables_map& vm, const Context& context) {
       numbers<double>(vm["paper-era-start-tf"].as<std::string>(), "paper-era-start-tf");
   s.paper_era_restarts =
       numbers<int>(vm["paper-era-restarts"].as<std::string>(), "paper-era-restarts");
-  s.min_hip_fraction = vm["min-hip-fraction"].as<double>();
+  s.physical.min_hip_fraction = vm["min-hip-fraction"].as<double>();
+  s.physical.min_step_fraction = vm["min-step-fraction"].as<double>();
   validate(s);
   const std::filesystem::path out = vm["out"].as<std::string>();
   const FiveLinkModel model = model_from(vm, context);
@@ -207,9 +227,9 @@ int run(const po::variables_map& vm, const Context& context) {
                              starts, 0.0,
                              {{"made_by", "gaitlab reproduce"}, {"problem", r.variant}});
   }
-  write_text_csv(out / "reproduction.csv", rows_table(rows));
-  const ReproductionRow* closest = closest_to_paper(rows, "variant", false, s.min_hip_fraction);
-  const ReproductionRow* physical = closest_to_paper(rows, "variant", true, s.min_hip_fraction);
+  write_text_csv(out / "reproduction.csv", rows_table(rows, s.physical));
+  const ReproductionRow* closest = closest_to_paper(rows, "variant", std::nullopt);
+  const ReproductionRow* physical = closest_to_paper(rows, "variant", s.physical);
   Json config = options_json(vm);
   if (context.config) config["config_file"] = context.config->string();
   Json record = {{"gaitlab_version", kVersion},
@@ -221,9 +241,12 @@ int run(const po::variables_map& vm, const Context& context) {
                  {"closest_physical_reading", verdict_json(physical)},
                  {"default_problem", kDefaultProblem}};
   write_json_file(out / "reproduction.json", record);
-  std::printf("  closest to tf = %.2f s: %s; among physical steps (hip >= %.0f %% of leg): %s\n",
-              kPaperDuration, closest ? closest->variant.c_str() : "none", 100 * s.min_hip_fraction,
-              physical ? physical->variant.c_str() : "none");
+  std::printf(
+      "  closest to tf = %.2f s: %s; among physical steps (hip >= %.0f %%, step >= %.0f %% of "
+      "leg): %s\n",
+      kPaperDuration, closest ? closest->variant.c_str() : "none",
+      100 * s.physical.min_hip_fraction, 100 * s.physical.min_step_fraction,
+      physical ? physical->variant.c_str() : "none");
   std::printf("  wrote %s, %s and %s/ (%.1f s)\n", (out / "reproduction.csv").c_str(),
               (out / "reproduction.json").c_str(), (out / "variants").c_str(), seconds);
   return kExitOk;

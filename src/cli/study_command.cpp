@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "cli/config_file.hpp"
@@ -156,7 +157,9 @@ struct LoadedStudy {
   PlanFile plan;
 };
 
-LoadedStudy load_study(const std::filesystem::path& file, const std::filesystem::path& out) {
+// `plan_override` (the command line's --plan) replaces the file's plan or speed.
+LoadedStudy load_study(const std::filesystem::path& file, const std::filesystem::path& out,
+                       const std::optional<std::string>& plan_override) {
   po::variables_map vm;
   const po::options_description section = study_section();
   store_config_section(file, "study", section, vm);
@@ -190,6 +193,7 @@ LoadedStudy load_study(const std::filesystem::path& file, const std::filesystem:
   }
   validate(s);
 
+  if (plan_override) return {s, {{"plan", *plan_override}}, read_plan_file(*plan_override)};
   if (vm.count("plan") == vm.count("speed")) {
     throw std::invalid_argument(file.string() + ": [study] needs exactly one of plan and speed");
   }
@@ -221,6 +225,8 @@ po::options_description options() {
   o.add_options()("file", po::value<std::string>()->required()->value_name("FILE"),
                   "the study's INI file")(
       "out", po::value<std::string>(), "output directory (default: results/ and the file's stem)")(
+      "plan", po::value<std::string>()->value_name("DIR"),
+      "the plan's directory (overrides the file's plan or speed)")(
       "trials", po::value<int>(), "trials per arm and level (overrides the file)")(
       "threads", po::value<unsigned>()->default_value(0), "threads (0: all cores)")(
       "shard", po::value<std::string>()->default_value("0/1"),
@@ -258,7 +264,8 @@ int run(const po::variables_map& vm, const Context&) {
   const std::filesystem::path out = vm.count("out")
                                         ? std::filesystem::path(vm["out"].as<std::string>())
                                         : std::filesystem::path("results") / file.stem();
-  LoadedStudy loaded = load_study(file, out);
+  LoadedStudy loaded = load_study(
+      file, out, vm.count("plan") ? std::optional(vm["plan"].as<std::string>()) : std::nullopt);
   StudyDefinition& study = loaded.study;
   if (vm.count("trials")) study.trials = vm["trials"].as<int>();
   validate(study);

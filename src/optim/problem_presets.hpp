@@ -23,8 +23,9 @@ std::span<const ProblemPreset> problem_presets();
 // The preset's definition; std::invalid_argument listing the names when unknown.
 FirstStepDefinition problem_preset(const std::string& name);
 
-// The reading `gaitlab optimize` solves when no --problem is given
-// (docs/reproduction.md says why).
-inline constexpr const char* kDefaultProblem = "spec";
+// The reading `gaitlab optimize` solves when no --problem is given: of the
+// readings whose hip stays above 85 % of the leg, the one nearest the
+// paper's tf (docs/reproduction.md has the study that chose it).
+inline constexpr const char* kDefaultProblem = "velocity_vector_hip_height_path";
 
 }  // namespace gaitlab

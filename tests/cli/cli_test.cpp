@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <regex>
 #include <string>
 
 #include "io/json_file.hpp"
@@ -231,7 +232,9 @@ TEST(CliOptimize, BadOptionValuesAreUsageErrors) {
 TEST(CliSweep, WritesOneRowPerSpeed) {
   TempDir dir;
   const CommandResult r = gaitlab(
-      dir, "sweep --speeds 1.5:2.3:0.4 --starts 2 --threads 2 --out " + dir.path().string());
+      // The default reading's nominal start alone is infeasible at some
+      // speeds; 8 starts (the default) solve every speed of the sweep.
+      dir, "sweep --speeds 1.5:2.3:0.4 --starts 8 --threads 2 --out " + dir.path().string());
   ASSERT_EQ(r.status, 0) << r.err;
   const NumericTable t = read_numeric_csv(dir / "sweep.csv");
   ASSERT_EQ(t.rows.size(), 3u);
@@ -330,9 +333,11 @@ TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset
 TEST(CliReproduce, WritesTheStudyAndItsTable) {
   TempDir dir;
   const std::string out = (dir / "repro").string();
-  const CommandResult r = gaitlab(
-      dir, "reproduce --variants 'spec hip_height_touchdown' --starts 2 --max-starts 2 "
-           "--paper-era-variants spec --paper-era-evals 300 --paper-era-start-tf 0.6 --out " + out);
+  const CommandResult r =
+      gaitlab(dir,
+              "reproduce --variants 'spec hip_height_touchdown' --starts 2 --max-starts 2 "
+              "--paper-era-variants spec --paper-era-evals 300 --paper-era-start-tf 0.6 --out " +
+                  out);
   ASSERT_EQ(r.status, 0) << r.err;
   const TextTable rows = read_text_csv(dir / "repro" / "reproduction.csv");
   ASSERT_EQ(rows.rows.size(), 3u);
@@ -342,7 +347,8 @@ TEST(CliReproduce, WritesTheStudyAndItsTable) {
   EXPECT_EQ(record["paper_tf"], 0.61);
   EXPECT_TRUE(record.contains("closest_physical_reading"));
   ASSERT_EQ(gaitlab(dir, "tables " + out + " --out " + (dir / "tables").string()).status, 0);
-  EXPECT_NE(read_text(dir / "tables" / "table_reproduction.md").find("| spec |"), std::string::npos);
+  EXPECT_NE(read_text(dir / "tables" / "table_reproduction.md").find("| spec |"),
+            std::string::npos);
   EXPECT_EQ(gaitlab(dir, "reproduce --variants 'spec nope' --out " + out).status, 2);
   EXPECT_EQ(gaitlab(dir, "reproduce --bounds-scales 'x' --out " + out).status, 2);
 }
@@ -403,7 +409,10 @@ TEST(CliInverse, DifferentiatesAnglesOnlyFiles) {
 
 TEST(CliStudy, RunsShardsAndMergesThemIntoTheWholeStudy) {
   TempDir dir;
-  ASSERT_EQ(gaitlab(dir, "optimize --starts 1 --out " + (dir / "plan").string()).status, 0);
+  // Any plan will do for sharding; the spec's step solves from its nominal start alone.
+  ASSERT_EQ(
+      gaitlab(dir, "optimize --problem spec --starts 1 --out " + (dir / "plan").string()).status,
+      0);
   write_text(dir / "s.ini", "[study]\nplan = " + (dir / "plan").string() +
                                 "\nlevels = 0, 0.01\ntrials = 3\nseed = 2\n"
                                 "[arm.noise]\nside = direct\ntorque-noise = 1\n"
@@ -431,6 +440,19 @@ TEST(CliStudy, RunsShardsAndMergesThemIntoTheWholeStudy) {
               "study " + (dir / "s.ini").string() + " --trials 1 --out " + (dir / "one").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(Json::parse(read_text(dir / "one" / "study.json"))["run"]["trials"], 4);
+  // --plan overrides the file's plan: the same study on the same plan, found elsewhere.
+  write_text(dir / "elsewhere.ini",
+             std::regex_replace(read_text(dir / "s.ini"), std::regex("plan = .*"),
+                                "plan = " + (dir / "missing").string()));
+  r = gaitlab(dir, "study " + (dir / "elsewhere.ini").string() + " --out " +
+                       (dir / "missing_plan").string());
+  EXPECT_EQ(r.status, 1);
+  r = gaitlab(dir, "study " + (dir / "elsewhere.ini").string() + " --plan " +
+                       (dir / "plan").string() + " --out " + (dir / "override").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_text(dir / "override" / "trials.csv"), read_text(dir / "whole" / "trials.csv"));
+  EXPECT_EQ(Json::parse(read_text(dir / "override" / "study.json"))["plan"]["plan"],
+            (dir / "plan").string());
 }
 
 TEST(CliStudy, BadStudyFilesAreNamed) {

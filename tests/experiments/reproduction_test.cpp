@@ -108,12 +108,60 @@ TEST(Reproduction, RunsEachGroupAndPicksTheReadingNearestThePaper) {
     EXPECT_DOUBLE_EQ(r.lowest_hip_fraction, r.lowest_hip / 0.95);  // L1 + L2 rounds to 0.95 + 1 ulp
   }
   // Whichever is nearer 0.61 s among stable rows; only the bounded one is physical.
-  const ReproductionRow* physical = closest_to_paper(rows, "variant", true, 0.85);
+  const ReproductionRow* physical = closest_to_paper(rows, "variant", PhysicalStep{0.85, 0});
   if (rows[1].stable) {
     ASSERT_NE(physical, nullptr);
     EXPECT_EQ(physical->variant, "hip_height_touchdown");
   }
-  EXPECT_EQ(closest_to_paper(rows, "bounds", false, 0.85), nullptr);
+  EXPECT_EQ(closest_to_paper(rows, "bounds", std::nullopt), nullptr);
+}
+
+// A fixed-tf run also starts from the free optimum: held at the free
+// optimum's own tf it cannot do worse (that point is feasible there), so
+// its J is at most the free J (1e-9 relative: SLSQP may polish it further).
+TEST(Reproduction, FixedTfAtTheFreeOptimumIsNoWorseThanIt) {
+  ReproductionSettings s;
+  s.variants = {"spec"};
+  s.starts = 2;
+  s.max_starts = 2;
+  const std::vector<ReproductionRow> free = run_reproduction(FiveLinkModel(), s);
+  ASSERT_EQ(free.size(), 1u);
+  ASSERT_TRUE(is_feasible(free[0].solution.search.best.status));
+  s.fixed_tf_variants = {"spec"};
+  s.fixed_tf_values = {free[0].solution.report.duration};
+  const std::vector<ReproductionRow> rows = run_reproduction(FiveLinkModel(), s);
+  ASSERT_EQ(rows.size(), 2u);
+  const double free_cost = rows[0].solution.search.best.cost;
+  EXPECT_EQ(free_cost, free[0].solution.search.best.cost);  // deterministic
+  EXPECT_LE(rows[1].solution.search.best.cost, free_cost * (1 + 1e-9));
+  EXPECT_TRUE(is_feasible(rows[1].solution.search.best.status));
+}
+
+// The physical filter admits the hip's dip between the nodes (the bound holds
+// at the nodes only), up to 1e-3 of the leg, and nothing lower; and it wants
+// the foot to land ahead by the given fraction of the leg.
+TEST(ClosestToPaper, WantsTheHipUpToTheBetweenNodeDipAndTheFootAhead) {
+  auto row = [](double tf, double hip_fraction, double step_fraction) {
+    ReproductionRow r;
+    r.group = "variant";
+    r.variant = "tf " + std::to_string(tf);
+    r.stable = true;
+    r.solution.report.duration = tf;
+    r.lowest_hip_fraction = hip_fraction;
+    r.shortest_step_fraction = step_fraction;
+    return r;
+  };
+  const std::vector<ReproductionRow> rows = {row(1.1, 0.85, 1), row(0.9, 0.86, -0.01),
+                                             row(0.86, 0.84997, 1), row(0.7, 0.848, 1),
+                                             row(0.62, 0.7, 1)};
+  const PhysicalStep physical{0.85, 0.25};
+  EXPECT_EQ(closest_to_paper(rows, "variant", std::nullopt)->variant, rows[4].variant);
+  EXPECT_EQ(closest_to_paper(rows, "variant", physical)->variant, rows[2].variant);
+  EXPECT_FALSE(is_physical_step(rows[1], physical));  // the foot lands behind
+  EXPECT_FALSE(is_physical_step(rows[3], physical));  // 1.9 mm below: more than a dip
+  std::vector<ReproductionRow> unstable = rows;
+  unstable[2].stable = false;
+  EXPECT_EQ(closest_to_paper(unstable, "variant", physical)->variant, rows[0].variant);
 }
 
 }  // namespace
