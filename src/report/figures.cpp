@@ -420,7 +420,7 @@ std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& ou
   std::ostringstream plot;
   plot << "set title 'Cost against a fixed t_f (" << record.at("config").value("speed", 0.0)
        << " m/s); open circles: free t_f'\nset xlabel 't_f (s)'\nset ylabel 'J (N^2 m s)'\n"
-       << "set logscale y\nset grid\nset key top right\n"
+       << "set logscale y\nset grid\nset key bottom left\n"
        << "set arrow 1 from " << num(paper_tf) << ", graph 0 to " << num(paper_tf)
        << ", graph 1 nohead dt 2 lc rgb 'black'\n"
        << "set label 1 'paper' at " << num(paper_tf) << ", graph 0.95 offset 0.5,0\nplot ";

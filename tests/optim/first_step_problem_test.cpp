@@ -5,6 +5,7 @@
 #include <random>
 
 #include "model/dynamics.hpp"
+#include "optim/first_step_solution.hpp"
 #include "support/temp_dir.hpp"
 #include "trajectory/quadrature.hpp"
 
@@ -166,6 +167,13 @@ TEST(FirstStepProblem, ZeroSteadyStepsIsTheFirstStepProblem) {
   EXPECT_EQ(a.cost_gradient, b.cost_gradient);
   EXPECT_EQ(a.inequality, b.inequality);
   EXPECT_EQ(a.equality_jacobian, b.equality_jacobian);
+  // And so the same optimum, bit for bit, from the same start.
+  MultiStartSettings one;
+  one.starts = 1;
+  const FirstStepSolution from_spec = solve_first_step(spec, SolverOptions{}, one);
+  const FirstStepSolution from_none = solve_first_step(none, SolverOptions{}, one);
+  EXPECT_EQ(from_spec.search.best.x, from_none.search.best.x);
+  EXPECT_EQ(from_spec.search.best.cost, from_none.search.best.cost);
 }
 
 TEST(FirstStepProblem, RefusesAContinuationTheSwapCannotDescribe) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "model/kinematics.hpp"
+#include "optim/problem_presets.hpp"
 
 namespace gaitlab {
 namespace {
@@ -38,6 +39,39 @@ TEST(FirstStepSolution, DefaultOptimumHoldsEveryConstraintOnAFineGrid) {
   // The bound is meaningful: well below a visible violation (1 mm, 0.1 deg).
   EXPECT_LT(r.interpolation_bound_clearance, 1e-3);
   EXPECT_LT(r.interpolation_bound_knee, 0.1 * kRadPerDeg * 10);
+}
+
+// The default reading of `gaitlab optimize` (docs/reproduction.md) at
+// 2.3 m/s: feasible with its 8 starts, its hip above 85 % of the leg and its
+// foot landing ahead, on the fine grid as well as at the nodes.
+TEST(FirstStepSolution, DefaultReadingsOptimumIsAPhysicalStep) {
+  FirstStepDefinition d = problem_preset(kDefaultProblem);
+  d.speed = 2.3;
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  const FirstStepSolution s = solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
+  ASSERT_TRUE(is_feasible(s.search.best.status)) << status_name(s.search.best.status);
+  const ModelParameters& p = problem.model().parameters();
+  const double tol = problem.constraint_tolerance();
+  // The hip bound holds at the nodes; between them the hip height y can dip
+  // by h^2/8 max|y''| (linear interpolation's error), y'' from the plan's
+  // own angles: y = L1 sin th1 + L2 sin th2.
+  const Trajectory plan = planned_trajectory(problem, s.search.best.x, 2001);
+  double max_ydd = 0;
+  for (const TrajectorySample& k : plan) {
+    double ydd = 0;
+    for (int i = 0; i < 2; ++i) {
+      const double L = i == 0 ? p.L1 : p.L2;
+      ydd += L * (std::cos(k.q[i]) * k.qdd[i] - std::sin(k.q[i]) * k.qd[i] * k.qd[i]);
+    }
+    max_ydd = std::max(max_ydd, std::abs(ydd));
+  }
+  const double h = s.report.duration / d.intervals;
+  const double leg = p.L1 + p.L2;
+  EXPECT_GE(s.report.lowest_hip.minimum, d.min_hip_height * leg - (tol + h * h / 8 * max_ydd));
+  EXPECT_GE(s.report.step_length, 0.25 * leg);
+  for (const auto& [name, residual] : s.report.terminal_residuals) {
+    EXPECT_LE(std::abs(residual), tol) << name;
+  }
 }
 
 TEST(FirstStepSolution, ReportDescribesTheTouchdown) {
