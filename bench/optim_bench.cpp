@@ -4,6 +4,7 @@
 
 #include "optim/first_step_problem.hpp"
 #include "optim/first_step_solution.hpp"
+#include "optim/problem_presets.hpp"
 
 namespace gaitlab {
 namespace {
@@ -51,6 +52,51 @@ void BM_OptimizeFirstStep(benchmark::State& state) {
 BENCHMARK(BM_OptimizeFirstStep)
     ->Arg(static_cast<int>(Algorithm::slsqp))
     ->Arg(static_cast<int>(Algorithm::nelder_mead))
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// Named readings (docs/reproduction.md): one evaluation with gradients, and
+// the whole SLSQP search with 8 starts. The continuation's evaluation is two
+// segments' worth of nodes; its search is what the reproduction study pays
+// per periodic variant.
+constexpr const char* kBenchedPresets[] = {"spec", kDefaultProblem, "periodic1",
+                                           "periodic3_least_squares"};
+
+void BM_PresetEvaluation(benchmark::State& state) {
+  const char* name = kBenchedPresets[state.range(0)];
+  const FirstStepProblem problem(FiveLinkModel(), problem_preset(name));
+  std::vector<double> x = problem.nominal_start();
+  NlpEvaluation e;
+  for (auto _ : state) {
+    x[0] += 1e-12;
+    problem.evaluate(x, true, e);
+    benchmark::DoNotOptimize(e.cost);
+  }
+  state.SetLabel(name);
+}
+BENCHMARK(BM_PresetEvaluation)->DenseRange(0, 3);
+
+void BM_OptimizePreset(benchmark::State& state) {
+  const char* name = kBenchedPresets[state.range(0)];
+  const FirstStepProblem problem(FiveLinkModel(), problem_preset(name));
+  double cost = 0, tf = 0;
+  for (auto _ : state) {
+    const FirstStepSolution s = solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
+    cost = s.search.best.cost;
+    tf = s.report.duration;
+  }
+  state.SetLabel(std::string(name) + ", J = " + std::to_string(cost) +
+                 ", tf = " + std::to_string(tf));
+}
+BENCHMARK(BM_OptimizePreset)
+    ->DenseRange(1, 3)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -16,6 +16,7 @@ add_executable(gaitlab_tests
   optim/first_step_problem_test.cpp
   optim/problem_presets_test.cpp
   optim/first_step_solution_test.cpp
+  optim/speed_sweep_test.cpp
   signal/butterworth_test.cpp
   signal/differentiation_test.cpp
   signal/noise_test.cpp

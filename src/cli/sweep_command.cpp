@@ -8,7 +8,7 @@
 #include "cli/first_step_options.hpp"
 #include "io/first_step_summary.hpp"
 #include "io/numeric_csv.hpp"
-#include "parallel/parallel_for.hpp"
+#include "optim/speed_sweep.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {
@@ -21,7 +21,9 @@ po::options_description options() {
   o.add_options()("speeds", po::value<std::string>()->default_value("1.0:2.5:0.1"),
                   "m/s, FIRST:LAST:STEP or one value")(
       "out", po::value<std::string>()->default_value("results/sweep"),
-      "output directory: sweep.csv and sweep.json");
+      "output directory: sweep.csv and sweep.json")(
+      "neighbour-starts", po::value<bool>()->default_value(true),
+      "also start each speed from its neighbours' optima, until none improves");
   o.add(first_step_problem_options()).add(solver_options());
   return o;
 }
@@ -31,9 +33,12 @@ int run(const po::variables_map& vm, const Context& context) {
   const FiveLinkModel model = model_from(vm, context);
   const FirstStepDefinition base = first_step_definition_from(vm);
   const SolverOptions solver = solver_options_from(vm);
-  MultiStartSettings starts = multistart_settings_from(vm);
-  const unsigned threads = starts.threads;
-  starts.threads = 1;  // parallel over speeds instead
+  SpeedSweepSettings sweep;
+  sweep.solver = solver;
+  sweep.starts = multistart_settings_from(vm);
+  sweep.threads = sweep.starts.threads;
+  sweep.seed_from_neighbours = vm["neighbour-starts"].as<bool>();
+  const MultiStartSettings& starts = sweep.starts;
   const std::vector<double> speeds = parse_steps(vm["speeds"].as<std::string>(), "speeds");
   const std::filesystem::path out = vm["out"].as<std::string>();
 
@@ -44,10 +49,8 @@ int run(const po::variables_map& vm, const Context& context) {
     d.speed = v;
     problems.emplace_back(model, d);
   }
-  std::vector<FirstStepSolution> solutions(speeds.size());
-  parallel_for(speeds.size(), threads, [&](std::size_t i) {
-    solutions[i] = solve_first_step(problems[i], solver, starts);
-  });
+  const SpeedSweepResult result = solve_speed_sweep(problems, sweep);
+  const std::vector<FirstStepSolution>& solutions = result.solutions;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
@@ -57,8 +60,12 @@ int run(const po::variables_map& vm, const Context& context) {
                    "lowest_hip", "feasible", "violation",   "evaluations", "seconds"};
   Json rows = Json::array();
   int infeasible = 0;
-  std::printf("sweep: %zu speeds, %s, %d starts each, %.1f s\n", speeds.size(),
-              algorithm_name(solver.algorithm).c_str(), starts.starts, seconds);
+  std::printf("sweep: %zu speeds, %s, %d starts each", speeds.size(),
+              algorithm_name(solver.algorithm).c_str(), starts.starts);
+  if (sweep.seed_from_neighbours) {
+    std::printf(" and neighbours' optima (%d improving passes)", result.neighbour_passes);
+  }
+  std::printf(", %.1f s\n", seconds);
   std::printf("  %6s %7s %7s %10s %8s %8s  %s\n", "v m/s", "tf s", "X2 m", "J", "T1 peak", "hip m",
               "status");
   for (std::size_t i = 0; i < speeds.size(); ++i) {
@@ -87,6 +94,7 @@ int run(const po::variables_map& vm, const Context& context) {
                   {"command", "sweep"},
                   {"config", options_json(vm)},
                   {"wall_time_s", seconds},
+                  {"neighbour_passes", result.neighbour_passes},
                   {"speeds", rows}};
   if (context.config) summary["config_file"] = context.config->string();
   write_json_file(out / "sweep.json", summary);
