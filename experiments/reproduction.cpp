@@ -171,19 +171,9 @@ std::vector<ReproductionRow> run_reproduction(
   const auto add_starts = [&](const FirstStepProblem& problem, ReproductionRow& row,
                               const std::vector<std::vector<double>>& extra) {
     if (extra.empty()) return false;
-    MultiStartResult& search = row.solution.search;
-    const std::size_t n = search.runs.size();
-    const MultiStartResult more = solve_multistart(problem, extra, SolverOptions{}, s.threads);
-    bool improved = false;
-    for (std::size_t i = 0; i < more.runs.size(); ++i) {
-      search.runs.push_back(more.runs[i]);
-      if (better(more.runs[i], search.best)) {
-        search.best = more.runs[i];
-        search.best_start = n + i;
-        improved = true;
-      }
-    }
-    if (improved) row.solution.report = describe(problem, search.best.x);
+    const bool improved = merge_runs(row.solution.search,
+                                     solve_multistart(problem, extra, SolverOptions{}, s.threads));
+    if (improved) row.solution.report = describe(problem, row.solution.search.best.x);
     return improved;
   };
   const auto multistart = [&](const std::string& group, const std::string& variant, double scale,

@@ -346,6 +346,19 @@ bool better(const SolveResult& a, const SolveResult& b) {
   return fa ? a.cost < b.cost : a.violation < b.violation;
 }
 
+bool merge_runs(MultiStartResult& search, const MultiStartResult& more) {
+  bool improved = false;
+  for (const SolveResult& run : more.runs) {
+    search.runs.push_back(run);
+    if (better(run, search.best)) {
+      search.best = run;
+      search.best_start = search.runs.size() - 1;
+      improved = true;
+    }
+  }
+  return improved;
+}
+
 SolveResult solve(const NlpProblem& problem, std::span<const double> start,
                   const SolverOptions& options) {
   if (start.size() != problem.dimension()) {

@@ -95,4 +95,8 @@ MultiStartResult solve_multistart(const NlpProblem& problem,
                                   const std::vector<std::vector<double>>& starts,
                                   const SolverOptions& options, unsigned threads = 0);
 
+// Appends `more`'s runs to `search` (after its own) and takes the better
+// best of the two; true when the best is now one of `more`'s runs.
+bool merge_runs(MultiStartResult& search, const MultiStartResult& more);
+
 }  // namespace gaitlab

@@ -50,17 +50,12 @@ SpeedSweepResult solve_speed_sweep(const std::vector<FirstStepProblem>& problems
         seeds.push_back(previous[j].search.best.x);
       }
       if (seeds.empty()) return;
-      const MultiStartResult more = solve_multistart(problems[i], seeds, settings.solver, 1);
       FirstStepSolution& s = result.solutions[i];
-      for (const SolveResult& run : more.runs) {
-        s.search.runs.push_back(run);
-        if (improves(run, s.search.best)) {
-          s.search.best = run;
-          s.search.best_start = s.search.runs.size() - 1;
-          improved[i] = 1;
-        }
+      const SolveResult before = s.search.best;
+      if (merge_runs(s.search, solve_multistart(problems[i], seeds, settings.solver, 1))) {
+        s.report = describe(problems[i], s.search.best.x);
+        improved[i] = improves(s.search.best, before);
       }
-      if (improved[i]) s.report = describe(problems[i], s.search.best.x);
     });
     bool any = false;
     for (char c : improved) any = any || c;

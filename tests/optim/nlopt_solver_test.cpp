@@ -109,5 +109,30 @@ TEST(NloptSolver, NamesParseAndUnknownOnesAreListed) {
   EXPECT_THROW(parse_constraint_handling("barrier"), std::invalid_argument);
 }
 
+// Merging keeps every run in order and the best by the multi-start order:
+// a feasible run beats a cheaper infeasible one.
+TEST(NloptSolver, MergedRunsKeepTheBetterBest) {
+  auto run = [](double cost, SolveStatus status) {
+    SolveResult r;
+    r.cost = cost;
+    r.status = status;
+    r.violation = is_feasible(status) ? 0 : 1;
+    return r;
+  };
+  MultiStartResult search;
+  search.runs = {run(5, SolveStatus::converged)};
+  search.best = search.runs[0];
+  MultiStartResult more;
+  more.runs = {run(1, SolveStatus::infeasible), run(4, SolveStatus::evaluation_limit)};
+  EXPECT_TRUE(merge_runs(search, more));
+  ASSERT_EQ(search.runs.size(), 3u);
+  EXPECT_EQ(search.best.cost, 4);
+  EXPECT_EQ(search.best_start, 2u);
+  more.runs = {run(4.5, SolveStatus::converged)};
+  EXPECT_FALSE(merge_runs(search, more));
+  EXPECT_EQ(search.best_start, 2u);
+  EXPECT_EQ(search.runs.size(), 4u);
+}
+
 }  // namespace
 }  // namespace gaitlab
