@@ -333,7 +333,8 @@ bool is_physical_step(const ReproductionRow& row, const PhysicalStep& physical) 
   // (0.3 mm at 2.3 m/s: h = 9 ms, |y''| ~ 30 m/s^2). 1e-3 of the leg
   // (0.93 mm) admits that dip, and no more: it is no physical difference.
   constexpr double kNodeDipAllowance = 1e-3;
-  return row.lowest_hip_fraction >= physical.min_hip_fraction - kNodeDipAllowance &&
+  return is_feasible(row.solution.search.best.status) &&
+         row.lowest_hip_fraction >= physical.min_hip_fraction - kNodeDipAllowance &&
          row.shortest_step_fraction >= physical.min_step_fraction;
 }
 

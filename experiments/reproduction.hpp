@@ -109,7 +109,7 @@ const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows
                                         const std::string& group,
                                         const std::optional<PhysicalStep>& physical);
 
-// Whether the row's optimum is a physical step.
+// Whether the row's optimum is feasible and a physical step.
 bool is_physical_step(const ReproductionRow& row, const PhysicalStep& physical);
 
 }  // namespace gaitlab

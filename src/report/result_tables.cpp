@@ -322,6 +322,7 @@ Table reproduction_table(const fs::path& dir) {
       result += (cell(r, "stable") == "1" ? ", stable (" : ", not stable (") + cell(r, "starts") +
                 " starts)";
     }
+    if (cell(r, "physical") == "1") result += ", physical";
     row.push_back(result);
     out.rows.push_back(std::move(row));
   }
@@ -333,7 +334,10 @@ Table reproduction_table(const fs::path& dir) {
       "Stable: the best of the first half of the starts equals the best of all (starts "
       "doubled from " +
       std::to_string(config.value("starts", 0)) + " until so, at most " +
-      std::to_string(config.value("max-starts", 0)) + "). " +
+      std::to_string(config.value("max-starts", 0)) + "). " + "Physical: the hip at or above " +
+      significant(100 * config.value("min-hip-fraction", 0.0), 3) +
+      " % of the leg and every step at least " +
+      significant(100 * config.value("min-step-fraction", 0.0), 3) + " % of it long. " +
       provenance(record, "From gaitlab reproduce");
   return out;
 }

@@ -147,6 +147,7 @@ TEST(ClosestToPaper, WantsTheHipUpToTheBetweenNodeDipAndTheFootAhead) {
     r.variant = "tf " + std::to_string(tf);
     r.stable = true;
     r.solution.report.duration = tf;
+    r.solution.search.best.status = SolveStatus::converged;
     r.lowest_hip_fraction = hip_fraction;
     r.shortest_step_fraction = step_fraction;
     return r;
@@ -159,6 +160,9 @@ TEST(ClosestToPaper, WantsTheHipUpToTheBetweenNodeDipAndTheFootAhead) {
   EXPECT_EQ(closest_to_paper(rows, "variant", physical)->variant, rows[2].variant);
   EXPECT_FALSE(is_physical_step(rows[1], physical));  // the foot lands behind
   EXPECT_FALSE(is_physical_step(rows[3], physical));  // 1.9 mm below: more than a dip
+  std::vector<ReproductionRow> infeasible = rows;
+  infeasible[2].solution.search.best.status = SolveStatus::infeasible;
+  EXPECT_FALSE(is_physical_step(infeasible[2], physical));  // not a solution at all
   std::vector<ReproductionRow> unstable = rows;
   unstable[2].stable = false;
   EXPECT_EQ(closest_to_paper(unstable, "variant", physical)->variant, rows[0].variant);
