@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -109,8 +110,8 @@ SearchBounds widened(const SearchBounds& b, double scale) {
 void validate(const ReproductionSettings& s) {
   require(std::isfinite(s.speed) && s.speed > 0, "speed must be a positive number (m/s)");
   require(!s.variants.empty(), "variants: name at least one problem preset");
-  for (const auto* list :
-       {&s.variants, &s.bounds_variants, &s.fixed_tf_variants, &s.paper_era_variants}) {
+  for (const auto* list : {&s.variants, &s.bounds_variants, &s.fixed_tf_variants,
+                           &s.hip_bound_variants, &s.paper_era_variants}) {
     for (const std::string& v : *list) problem_preset(v);  // throws naming the choices
   }
   require(s.starts >= 2, "starts must be at least 2 (stability compares half of them with all)");
@@ -120,6 +121,9 @@ void validate(const ReproductionSettings& s) {
   }
   for (double tf : s.fixed_tf_values) {
     require(std::isfinite(tf) && tf > 0, "fixed-tf-values must be positive (s)");
+  }
+  for (double h : s.hip_bound_values) {
+    require(std::isfinite(h) && h > 0 && h < 1, "hip-bound-values must be in (0, 1)");
   }
   for (int e : s.paper_era_evaluations) require(e > 0, "paper-era-evals must be positive");
   for (int r : s.paper_era_restarts) require(r >= 0, "paper-era-restarts must not be negative");
@@ -138,6 +142,8 @@ std::string ReproductionRow::label() const {
     std::snprintf(text, sizeof text, "%s, box x%g", variant.c_str(), bounds_scale);
   } else if (group == "fixed_tf") {
     std::snprintf(text, sizeof text, "%s, tf = %g s", variant.c_str(), start_tf);
+  } else if (group == "hip_bound") {
+    std::snprintf(text, sizeof text, "%s, hip >= %g leg", variant.c_str(), hip_bound);
   } else if (group == "paper_era") {
     if (restarts > 0) {
       std::snprintf(text, sizeof text, "%s, NM %d evals, %d restarts, from tf %g s",
@@ -176,8 +182,9 @@ std::vector<ReproductionRow> run_reproduction(
     if (improved) row.solution.report = describe(problem, row.solution.search.best.x);
     return improved;
   };
+  // `adjust` sets the row's group-specific field and its definition's change.
   const auto multistart = [&](const std::string& group, const std::string& variant, double scale,
-                              double fixed_tf) {
+                              const std::function<void(ReproductionRow&)>& adjust) {
     ReproductionRow row;
     row.group = group;
     row.variant = variant;
@@ -185,10 +192,7 @@ std::vector<ReproductionRow> run_reproduction(
     row.definition = problem_preset(variant);
     row.definition.speed = s.speed;
     row.definition.bounds = widened(row.definition.bounds, scale);
-    if (fixed_tf > 0) {
-      row.start_tf = fixed_tf;
-      row.definition.fixed_duration = fixed_tf;
-    }
+    if (adjust) adjust(row);
     const FirstStepProblem problem(model, row.definition);
     // Enough starts that the best is stable: double them until it is (each
     // start is seeded by its index, so the first n are the same in 2n).
@@ -212,7 +216,7 @@ std::vector<ReproductionRow> run_reproduction(
   std::vector<ReproductionRow> variants;
   std::vector<FirstStepProblem> problems;
   for (const std::string& v : s.variants) {
-    variants.push_back(multistart("variant", v, 1.0, 0.0));
+    variants.push_back(multistart("variant", v, 1.0, {}));
     problems.emplace_back(model, variants.back().definition);
   }
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -245,7 +249,7 @@ std::vector<ReproductionRow> run_reproduction(
       }
     }
     for (double scale : s.bounds_scales) {
-      ReproductionRow row = multistart("bounds", v, scale, 0.0);
+      ReproductionRow row = multistart("bounds", v, scale, {});
       const FirstStepProblem problem(model, row.definition);
       if (!previous.empty() && add_starts(problem, row, {previous})) {
         row.best_from = previous_name;
@@ -257,11 +261,13 @@ std::vector<ReproductionRow> run_reproduction(
       record(finished(model, problem, std::move(row)));
     }
   }
-  // What the paper's duration costs: the same problem with tf held there.
-  // Each also starts from the free-tf optimum and from the previous fixed
-  // tf's, carried over by variable name: random starts alone found another
-  // basin than the free solve did.
-  for (const std::string& v : s.fixed_tf_variants) {
+  // A one-parameter scan of a reading: each value also starts from the
+  // free optimum (carried over by variable name) and from the previous
+  // value's, since random starts alone found other basins than the free
+  // solve did.
+  const auto scan = [&](const std::string& group, const std::string& v,
+                        const std::vector<double>& values,
+                        const std::function<void(ReproductionRow&, double)>& apply) {
     // The variants' rows come first, in the settings' order.
     const auto free_row = std::find(s.variants.begin(), s.variants.end(), v);
     std::optional<FirstStepProblem> free_problem;
@@ -272,8 +278,8 @@ std::vector<ReproductionRow> run_reproduction(
       free_x = best_x(r);
     }
     std::optional<std::pair<std::string, std::vector<double>>> previous;
-    for (double tf : s.fixed_tf_values) {
-      ReproductionRow row = multistart("fixed_tf", v, 1.0, tf);
+    for (double value : values) {
+      ReproductionRow row = multistart(group, v, 1.0, [&](ReproductionRow& r) { apply(r, value); });
       const FirstStepProblem problem(model, row.definition);
       std::vector<std::vector<double>> extra;
       std::vector<std::string> from;
@@ -292,6 +298,22 @@ std::vector<ReproductionRow> run_reproduction(
       previous.emplace(row.label(), best_x(row));
       record(finished(model, problem, std::move(row)));
     }
+  };
+  // What the paper's duration costs: the same problem with tf held there.
+  for (const std::string& v : s.fixed_tf_variants) {
+    scan("fixed_tf", v, s.fixed_tf_values, [](ReproductionRow& r, double tf) {
+      r.start_tf = tf;
+      r.definition.fixed_duration = tf;
+    });
+  }
+  // How the hip-height bound (a judgement value) sets the step: the path
+  // bound at each value.
+  for (const std::string& v : s.hip_bound_variants) {
+    scan("hip_bound", v, s.hip_bound_values, [](ReproductionRow& r, double h) {
+      r.hip_bound = h;
+      r.definition.hip_height_bound = HipHeightBound::path;
+      r.definition.min_hip_height = h;
+    });
   }
   // The paper's solver as it might have been run: one simplex on an exact
   // penalty from a rough start, stopped by an evaluation budget.

@@ -61,6 +61,8 @@ struct ReproductionSettings {
   std::vector<double> bounds_scales;
   std::vector<std::string> fixed_tf_variants;   // presets re-solved with tf held fixed
   std::vector<double> fixed_tf_values;          // s
+  std::vector<std::string> hip_bound_variants;  // presets re-solved with the hip bounded
+  std::vector<double> hip_bound_values;         // the path bound, fractions of L1 + L2
   std::vector<std::string> paper_era_variants;  // presets run as the paper might have
   std::vector<int> paper_era_evaluations;       // Nelder-Mead evaluation limits
   std::vector<double> paper_era_start_tf;       // s, the start's duration
@@ -73,12 +75,13 @@ struct ReproductionSettings {
 void validate(const ReproductionSettings& settings);
 
 struct ReproductionRow {
-  std::string group;    // "variant", "bounds", "fixed_tf" or "paper_era"
+  std::string group;    // "variant", "bounds", "fixed_tf", "hip_bound" or "paper_era"
   std::string variant;  // the preset
   double bounds_scale = 1;
   int max_evaluations = 0;  // paper_era: the Nelder-Mead limit
   int restarts = 0;         // paper_era: its restarts
   double start_tf = 0;      // paper_era: the start's tf; fixed_tf: the fixed tf, s
+  double hip_bound = 0;     // hip_bound: the path bound on the hip, of L1 + L2
   FirstStepDefinition definition;
   FirstStepSolution solution;
   // Multi-start solves: the best of the first half of the starts is the best
@@ -98,7 +101,7 @@ struct ReproductionRow {
 };
 
 // Solves every run in order (the variants, the bounds study, the fixed-tf
-// runs, the paper-era runs), calling `progress` after each.
+// runs, the hip-bound scan, the paper-era runs), calling `progress` after each.
 std::vector<ReproductionRow> run_reproduction(
     const FiveLinkModel& model, const ReproductionSettings& settings,
     const std::function<void(const ReproductionRow&)>& progress = {});

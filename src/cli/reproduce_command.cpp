@@ -39,8 +39,13 @@ po::options_description options() {
       "fixed-tf-variants", po::value<std::string>()->default_value(""),
       "presets re-solved with tf held fixed")(
       "fixed-tf-values", po::value<std::string>()->default_value("0.5 0.61 0.7 0.8 1.0 1.2"),
-      "s, the fixed durations")("paper-era-variants", po::value<std::string>()->default_value(""),
-                                "presets run by a single Nelder-Mead simplex on a penalty")(
+      "s, the fixed durations")(
+      "hip-bound-variants", po::value<std::string>()->default_value(""),
+      "presets re-solved with the hip's path bound at each of hip-bound-values")(
+      "hip-bound-values", po::value<std::string>()->default_value("0.8 0.85 0.9 0.95"),
+      "the hip's path bounds, fractions of L1 + L2")(
+      "paper-era-variants", po::value<std::string>()->default_value(""),
+      "presets run by a single Nelder-Mead simplex on a penalty")(
       "paper-era-evals", po::value<std::string>()->default_value("2000 5000 10000 20000 50000"),
       "evaluation budgets of those runs")("paper-era-start-tf",
                                           po::value<std::string>()->default_value("0.5 0.6 0.7"),
@@ -87,6 +92,7 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalSte
                "max_evaluations",
                "restarts",
                "start_tf",
+               "hip_bound",
                "status",
                "feasible",
                "stable",
@@ -126,6 +132,7 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalSte
                                  std::to_string(r.max_evaluations),
                                  std::to_string(r.restarts),
                                  number(r.start_tf),
+                                 number(r.hip_bound),
                                  status_name(best.status),
                                  is_feasible(best.status) ? "1" : "0",
                                  r.stable ? "1" : "0",
@@ -181,6 +188,9 @@ int run(const po::variables_map& vm, const Context& context) {
   s.bounds_scales = numbers<double>(vm["bounds-scales"].as<std::string>(), "bounds-scales");
   s.fixed_tf_variants = words(vm["fixed-tf-variants"].as<std::string>());
   s.fixed_tf_values = numbers<double>(vm["fixed-tf-values"].as<std::string>(), "fixed-tf-values");
+  s.hip_bound_variants = words(vm["hip-bound-variants"].as<std::string>());
+  s.hip_bound_values =
+      numbers<double>(vm["hip-bound-values"].as<std::string>(), "hip-bound-values");
   s.paper_era_variants = words(vm["paper-era-variants"].as<std::string>());
   s.paper_era_evaluations =
       numbers<int>(vm["paper-era-evals"].as<std::string>(), "paper-era-evals");
@@ -196,9 +206,10 @@ int run(const po::variables_map& vm, const Context& context) {
 
   std::printf(
       "reproduce: v = %.3g m/s, paper tf = %.2f s; %zu variants, %zu bounds runs, %zu "
-      "fixed-tf runs, %zu paper-era runs\n",
+      "fixed-tf runs, %zu hip-bound runs, %zu paper-era runs\n",
       s.speed, kPaperDuration, s.variants.size(), s.bounds_variants.size() * s.bounds_scales.size(),
       s.fixed_tf_variants.size() * s.fixed_tf_values.size(),
+      s.hip_bound_variants.size() * s.hip_bound_values.size(),
       s.paper_era_variants.size() * s.paper_era_evaluations.size() * s.paper_era_start_tf.size() *
           s.paper_era_restarts.size());
   std::printf("  %-44s %7s %10s %6s %6s %6s  %s\n", "run", "tf s", "J", "hip/L", "claims", "stable",

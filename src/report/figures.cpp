@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -401,11 +402,10 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
 
 // --- reproduce: what the paper's duration costs ------------------------------
 
-std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& out) {
-  const TextTable t = read_text_csv(dir / "reproduction.csv");
-  const Json record = read_json(dir / "reproduction.json");
+// J at each fixed tf, one series per reading, with the free optimum beside it.
+std::optional<Figure> cost_vs_fixed_tf_figure(const TextTable& t, const Json& record,
+                                              const fs::path& dir, const fs::path& out) {
   const double paper_tf = record.at("paper_tf").get<double>();
-  // J at each fixed tf, one series per reading, with the free optimum beside it.
   std::map<std::string, std::ostringstream> fixed, free;
   for (const std::vector<std::string>& r : t.rows) {
     const std::string& group = r[t.column("group")];
@@ -415,7 +415,7 @@ std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& ou
     if (group == "fixed_tf") fixed[variant] << point;
     if (group == "variant") free[variant] << point;
   }
-  if (fixed.empty()) return {};
+  if (fixed.empty()) return std::nullopt;
   const std::string id = "reproduction_" + dir.filename().string() + "_cost_vs_tf";
   std::ostringstream plot;
   plot << "set title 'Cost against a fixed t_f (" << record.at("config").value("speed", 0.0)
@@ -438,7 +438,62 @@ std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& ou
     ++k;
   }
   plot << "\n";
-  return {make_figure(out, id, "Cost against a fixed tf, the paper's tf marked", plot.str())};
+  return make_figure(out, id, "Cost against a fixed tf, the paper's tf marked", plot.str());
+}
+
+// tf and J against the hip's path bound, one series per reading; the
+// backward-foot optima (step length < 0) are marked apart.
+std::optional<Figure> hip_bound_figure(const TextTable& t, const Json& record, const fs::path& dir,
+                                       const fs::path& out) {
+  const double paper_tf = record.at("paper_tf").get<double>();
+  std::map<std::string, std::ostringstream> hip;
+  std::map<std::string, bool> behind;  // some optimum lands the foot behind
+  for (const std::vector<std::string>& r : t.rows) {
+    if (r[t.column("group")] != "hip_bound" || r[t.column("feasible")] != "1") continue;
+    behind[r[t.column("variant")]] |= std::stod(r[t.column("step_length")]) < 0;
+    hip[r[t.column("variant")]] << num(100 * std::stod(r[t.column("hip_bound")])) << ' '
+                                << r[t.column("tf")] << ' ' << r[t.column("J")] << ' '
+                                << r[t.column("step_length")] << '\n';
+  }
+  if (hip.empty()) return std::nullopt;
+  const std::string hid = "reproduction_" + dir.filename().string() + "_hip_bound";
+  std::ostringstream hp;
+  hp << "set title 't_f and J against the hip-height bound ("
+     << record.at("config").value("speed", 0.0)
+     << " m/s)'\nset xlabel 'hip bound (% of leg length)'\nset ylabel 't_f (s)'\n"
+     << "set y2label 'J (N^2 m s)'\nset logscale y2\nset ytics nomirror\nset y2tics\n"
+     << "set grid\nset key below\nset yrange [" << num(paper_tf - 0.1)
+     << ":*]\nset arrow 1 from graph 0, first " << num(paper_tf) << " to graph 1, first "
+     << num(paper_tf) << " nohead dt 2 lc rgb 'black'\n"
+     << "set label 1 'paper t_f' at graph 0.02, first " << num(paper_tf) << " offset 0,0.7\nplot ";
+  int h = 0;
+  for (auto& [variant, points] : hip) {
+    const std::string data = hid + "_" + variant + ".dat";
+    write_text(out / data, "# hip bound (% leg) tf (s) J step length (m)\n" + points.str());
+    // One reading: plain titles; several: each titled by its reading.
+    const std::string who = hip.size() > 1 ? ", " + label(variant) : "";
+    hp << (h ? ", \\\n     " : "") << "'" << data << "' u 1:2 w lp pt 7 lw 2 lc " << h + 1
+       << " t 't_f" << who << "'";
+    if (behind[variant]) {
+      hp << ", '" << data << "' u 1:($4 < 0 ? $2 : 1/0) w p pt 6 ps 2.5 lc " << h + 1
+         << " t 'foot lands behind'";
+    }
+    hp << ", '" << data << "' u 1:3 axes x1y2 w lp pt 5 dt 3 lc " << h + 1 << " t 'J" << who
+       << " (right axis)'";
+    ++h;
+  }
+  hp << "\n";
+  return make_figure(out, hid, "tf and J against the hip-height bound", hp.str());
+}
+
+std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& out) {
+  const TextTable t = read_text_csv(dir / "reproduction.csv");
+  const Json record = read_json(dir / "reproduction.json");
+  std::vector<Figure> figures;
+  for (auto* make : {&cost_vs_fixed_tf_figure, &hip_bound_figure}) {
+    if (std::optional<Figure> f = (*make)(t, record, dir, out)) figures.push_back(std::move(*f));
+  }
+  return figures;
 }
 
 }  // namespace

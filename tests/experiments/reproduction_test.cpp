@@ -137,6 +137,29 @@ TEST(Reproduction, FixedTfAtTheFreeOptimumIsNoWorseThanIt) {
   EXPECT_TRUE(is_feasible(rows[1].solution.search.best.status));
 }
 
+// The hip-bound scan holds the hip above each value along the path (up to
+// the between-node dip the physical filter allows, 1e-3 of the leg) and
+// labels its rows by the value.
+TEST(Reproduction, HipBoundScanBoundsTheHipThroughout) {
+  ReproductionSettings s;
+  s.variants = {"spec"};
+  s.starts = 2;
+  s.max_starts = 2;
+  s.hip_bound_variants = {"spec"};
+  s.hip_bound_values = {0.8};
+  const std::vector<ReproductionRow> rows = run_reproduction(FiveLinkModel(), s);
+  ASSERT_EQ(rows.size(), 2u);
+  const ReproductionRow& r = rows[1];
+  EXPECT_EQ(r.group, "hip_bound");
+  EXPECT_EQ(r.label(), "spec, hip >= 0.8 leg");
+  EXPECT_EQ(r.definition.hip_height_bound, HipHeightBound::path);
+  ASSERT_TRUE(is_feasible(r.solution.search.best.status));
+  EXPECT_GE(r.lowest_hip_fraction, 0.8 - 1e-3);
+  EXPECT_LT(rows[0].lowest_hip_fraction, 0.8);  // the spec's step goes lower unbounded
+  s.hip_bound_values = {1.2};
+  EXPECT_NE(test::error_of([&] { validate(s); }).find("hip-bound-values"), std::string::npos);
+}
+
 // The physical filter admits the hip's dip between the nodes (the bound holds
 // at the nodes only), up to 1e-3 of the leg, and nothing lower; and it wants
 // the foot to land ahead by the given fraction of the leg.
