@@ -30,7 +30,7 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS)
 
-# The reproduction study (docs/reproduction.md), about 4 minutes on 2 cores,
+# The reproduction study (docs/reproduction.md), about 5 minutes on 2 cores,
 # then its table and figure.
 reproduction: build
 	$(GAITLAB) --config experiments/reproduction.ini reproduce --out $(RESULTS)/reproduction
