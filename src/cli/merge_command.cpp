@@ -1,10 +1,10 @@
 // gaitlab merge: the parts of a sharded study back into one.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "cli/command.hpp"
 #include "experiments/study_files.hpp"
+#include "io/json_file.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {
@@ -16,16 +16,6 @@ po::options_description options() {
                   "output directories of gaitlab study --shard I/N")(
       "out", po::value<std::string>()->required()->value_name("DIR"), "merged output directory");
   return o;
-}
-
-Json read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  try {
-    return Json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
-  }
 }
 
 // The study definition back from study.json (levels, trials and the arms'
@@ -51,7 +41,7 @@ int run(const po::variables_map& vm, const Context&) {
   Json shards = Json::array();
   double seconds = 0;
   for (const std::string& part : parts) {
-    const Json record = read_json(std::filesystem::path(part) / "study.json");
+    const Json record = read_json_file(std::filesystem::path(part) / "study.json");
     if (first.is_null()) {
       first = record;
     } else if (record.at("study") != first.at("study") || record.at("plan") != first.at("plan")) {

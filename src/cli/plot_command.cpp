@@ -10,11 +10,12 @@ namespace {
 
 po::options_description options() {
   po::options_description o(
-      "gaitlab plot DIR...: figures (PNG, SVG; an animated GIF of a step) from optimize, replay and\n"
+      "gaitlab plot DIR...: figures (PNG, SVG; an animated GIF of a step) from optimize, replay "
+      "and\n"
       "study directories; the data and gnuplot scripts stay beside them");
   o.add_options()("dirs", po::value<std::vector<std::string>>()->required()->value_name("DIR"),
-                  "result directories")("out", po::value<std::string>()->default_value("results/figures"),
-                                        "output directory");
+                  "result directories")(
+      "out", po::value<std::string>()->default_value("results/figures"), "output directory");
   return o;
 }
 
@@ -46,8 +47,8 @@ int run(const po::variables_map& vm, const Context&) {
 }  // namespace
 
 Command plot_command() {
-  return {"plot", "figures with gnuplot: the paper's Figures 2-4, replays, study results", options, run,
-          "dirs"};
+  return {"plot", "figures with gnuplot: the paper's Figures 2-4, replays, study results", options,
+          run, "dirs"};
 }
 
 }  // namespace gaitlab::cli

@@ -14,8 +14,8 @@ po::options_description options() {
       "gaitlab tables DIR...: tables from the files of sweep, optimize, replay and study runs\n"
       "(several optimize or replay directories make one comparison table each)");
   o.add_options()("dirs", po::value<std::vector<std::string>>()->required()->value_name("DIR"),
-                  "result directories")(
-      "format", po::value<std::string>()->default_value("md"), "md, csv or tex (booktabs)")(
+                  "result directories")("format", po::value<std::string>()->default_value("md"),
+                                        "md, csv or tex (booktabs)")(
       "out", po::value<std::string>()->value_name("DIR"),
       "write one file per table, table_ID.EXT, here (default: print them)");
   return o;
@@ -43,7 +43,8 @@ int run(const po::variables_map& vm, const Context&) {
 }  // namespace
 
 Command tables_command() {
-  return {"tables", "publication tables (md, csv, tex) from result directories", options, run, "dirs"};
+  return {"tables", "publication tables (md, csv, tex) from result directories", options, run,
+          "dirs"};
 }
 
 }  // namespace gaitlab::cli

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -32,12 +31,6 @@ std::string terminal(bool png, bool tall) {
                    " enhanced font 'DejaVu Sans,24' linewidth 2"
              : "set terminal svg size 525," + std::to_string(height / 2) +
                    " dynamic enhanced font 'DejaVu Sans,12' linewidth 1";
-}
-
-Json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  return Json::parse(in);
 }
 
 void write_text(const fs::path& path, const std::string& text) {
@@ -81,7 +74,7 @@ std::string label(std::string name) {
 
 std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
-  const Json summary = read_json(dir / "summary.json");
+  const Json summary = read_json_file(dir / "summary.json");
   ModelParameters p;
   for (const ParameterField& f : parameter_fields())
     p.*f.member = summary.at("model").at(f.key).get<double>();
@@ -180,7 +173,7 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
 // --- replay: plan against replay --------------------------------------------
 
 std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
-  const Json record = read_json(dir / "replay.json");
+  const Json record = read_json_file(dir / "replay.json");
   // The plan as named when the replay ran (relative to where it ran, or to
   // the replay's parent), else the replay's default place (PLAN/replay), so
   // that moved result trees still plot.
@@ -245,7 +238,7 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
 // --- study: bands, rates, errors ---------------------------------------------
 
 std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
-  const Json record = read_json(dir / "study.json");
+  const Json record = read_json_file(dir / "study.json");
   const Json& study = record.at("study");
   const std::vector<double> levels = study.at("levels").get<std::vector<double>>();
   const double tf = record.at("plan_tf").get<double>();
@@ -488,7 +481,7 @@ std::optional<Figure> hip_bound_figure(const TextTable& t, const Json& record, c
 
 std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& out) {
   const TextTable t = read_text_csv(dir / "reproduction.csv");
-  const Json record = read_json(dir / "reproduction.json");
+  const Json record = read_json_file(dir / "reproduction.json");
   std::vector<Figure> figures;
   for (auto* make : {&cost_vs_fixed_tf_figure, &hip_bound_figure}) {
     if (std::optional<Figure> f = (*make)(t, record, dir, out)) figures.push_back(std::move(*f));

@@ -10,9 +10,9 @@
 namespace gaitlab {
 
 struct Figure {
-  std::string id;                     // file stem
+  std::string id;  // file stem
   std::string title;
-  std::filesystem::path script;       // ID.gp
+  std::filesystem::path script;                // ID.gp
   std::vector<std::filesystem::path> outputs;  // ID.png, ID.svg (or ID.gif)
 };
 

@@ -1,7 +1,6 @@
 #include "report/result_tables.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -15,16 +14,6 @@ namespace gaitlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-Json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  try {
-    return Json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
-  }
-}
 
 std::optional<double> number(const Json& j) {
   if (j.is_number()) return j.get<double>();
@@ -58,7 +47,7 @@ struct StudySummary {
   std::map<std::string, std::size_t> column;
 
   explicit StudySummary(const fs::path& dir) {
-    record = read_json(dir / "study.json");
+    record = read_json_file(dir / "study.json");
     const TextTable t = read_text_csv(dir / "summary.csv");
     for (std::size_t i = 0; i < t.columns.size(); ++i) column[t.columns[i]] = i;
     for (const Json& arm : record.at("study").at("arms")) {
@@ -97,7 +86,7 @@ struct StudySummary {
 
 Table speed_sweep_table(const fs::path& dir) {
   const NumericTable t = read_numeric_csv(dir / "sweep.csv");
-  const Json record = read_json(dir / "sweep.json");
+  const Json record = read_json_file(dir / "sweep.json");
   Table out{"speed_sweep",
             "First step at each speed (the paper's 1.0-2.5 m/s)",
             {"v (m/s)", "tf (s)", "step length X2(tf) (m)", "J (N^2 m s)", "T1 (N m)", "T2 (N m)",
@@ -131,7 +120,7 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
             ""};
   std::set<std::string> versions;
   for (const fs::path& dir : dirs) {
-    const Json s = read_json(dir / "summary.json");
+    const Json s = read_json_file(dir / "summary.json");
     const Json& solver = s.at("solver");
     const std::string name = solver.at("name").get<std::string>();
     const bool simplex = name == "neldermead" || name == "sbplx";
@@ -166,7 +155,7 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
   std::set<std::string> versions;
   std::vector<std::pair<std::pair<std::string, double>, std::vector<std::string>>> keyed;
   for (const fs::path& dir : dirs) {
-    const Json r = read_json(dir / "replay.json");
+    const Json r = read_json_file(dir / "replay.json");
     const Json& integrator = r.at("integrator");
     std::string method = integrator.at("method").get<std::string>() + "/" +
                          integrator.at("iteration").get<std::string>();
@@ -283,7 +272,7 @@ Table paired_table(const fs::path& dir) {
 
 Table reproduction_table(const fs::path& dir) {
   const TextTable t = read_text_csv(dir / "reproduction.csv");
-  const Json record = read_json(dir / "reproduction.json");
+  const Json record = read_json_file(dir / "reproduction.json");
   const double paper_tf = record.at("paper_tf").get<double>();
   Table out{"reproduction",
             "The paper's 2.3 m/s first step under each reading (paper: tf = " +

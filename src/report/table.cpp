@@ -16,9 +16,12 @@ TableFormat parse_table_format(const std::string& name) {
 
 std::string table_extension(TableFormat f) {
   switch (f) {
-    case TableFormat::markdown: return "md";
-    case TableFormat::csv: return "csv";
-    case TableFormat::latex: return "tex";
+    case TableFormat::markdown:
+      return "md";
+    case TableFormat::csv:
+      return "csv";
+    case TableFormat::latex:
+      return "tex";
   }
   return "txt";
 }
@@ -72,16 +75,33 @@ std::string latex_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': case '%': case '$': case '#': case '_': case '{': case '}':
+      case '&':
+      case '%':
+      case '$':
+      case '#':
+      case '_':
+      case '{':
+      case '}':
         out += '\\';
         out += c;
         break;
-      case '^': out += "\\^{}"; break;
-      case '>': out += "$>$"; break;
-      case '<': out += "$<$"; break;
-      case '~': out += "\\~{}"; break;
-      case '\\': out += "\\textbackslash{}"; break;
-      default: out += c;
+      case '^':
+        out += "\\^{}";
+        break;
+      case '>':
+        out += "$>$";
+        break;
+      case '<':
+        out += "$<$";
+        break;
+      case '~':
+        out += "\\~{}";
+        break;
+      case '\\':
+        out += "\\textbackslash{}";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -107,7 +127,8 @@ std::string render(const Table& t, TableFormat format) {
       break;
     }
     case TableFormat::csv: {
-      for (std::size_t i = 0; i < t.header.size(); ++i) out << (i ? "," : "") << csv_cell(t.header[i]);
+      for (std::size_t i = 0; i < t.header.size(); ++i)
+        out << (i ? "," : "") << csv_cell(t.header[i]);
       out << '\n';
       for (const auto& row : t.rows) {
         for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << csv_cell(row[i]);
@@ -120,10 +141,12 @@ std::string render(const Table& t, TableFormat format) {
           << "}\n\\label{tab:" << t.id << "}\n\\begin{tabular}{l";
       for (std::size_t i = 1; i < t.header.size(); ++i) out << 'r';
       out << "}\n\\toprule\n";
-      for (std::size_t i = 0; i < t.header.size(); ++i) out << (i ? " & " : "") << latex_escape(t.header[i]);
+      for (std::size_t i = 0; i < t.header.size(); ++i)
+        out << (i ? " & " : "") << latex_escape(t.header[i]);
       out << " \\\\\n\\midrule\n";
       for (const auto& row : t.rows) {
-        for (std::size_t i = 0; i < row.size(); ++i) out << (i ? " & " : "") << latex_escape(row[i]);
+        for (std::size_t i = 0; i < row.size(); ++i)
+          out << (i ? " & " : "") << latex_escape(row[i]);
         out << " \\\\\n";
       }
       out << "\\bottomrule\n\\end{tabular}\n\\end{table}\n";

@@ -9,16 +9,16 @@
 namespace gaitlab {
 
 struct Table {
-  std::string id;                  // file stem: "speed_sweep"
+  std::string id;  // file stem: "speed_sweep"
   std::string title;
   std::vector<std::string> header;  // each column with its unit: "tf (s)"
   std::vector<std::vector<std::string>> rows;
-  std::string note;                // units and the configs and versions that made it
+  std::string note;  // units and the configs and versions that made it
 };
 
 enum class TableFormat { markdown, csv, latex };
 TableFormat parse_table_format(const std::string& name);  // md, csv, tex
-std::string table_extension(TableFormat f);                // "md", "csv", "tex"
+std::string table_extension(TableFormat f);               // "md", "csv", "tex"
 
 std::string render(const Table& table, TableFormat format);
 

@@ -17,8 +17,8 @@ const fs::path kFixtures = fs::path(GAITLAB_SOURCE_DIR) / "tests/report/fixtures
 const fs::path kGolden = fs::path(GAITLAB_SOURCE_DIR) / "tests/report/golden";
 
 std::vector<fs::path> fixture_dirs() {
-  return {kFixtures / "sweep", kFixtures / "plan",         kFixtures / "cobyla",
-          kFixtures / "plan/replay", kFixtures / "bdf", kFixtures / "paired",
+  return {kFixtures / "sweep",       kFixtures / "plan", kFixtures / "cobyla",
+          kFixtures / "plan/replay", kFixtures / "bdf",  kFixtures / "paired",
           kFixtures / "reproduction"};
 }
 
