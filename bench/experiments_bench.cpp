@@ -3,18 +3,11 @@
 // cores). items_per_second is trials per second at the given thread count.
 #include <benchmark/benchmark.h>
 
+#include "bench/spec_plan.hpp"
 #include "experiments/study_runner.hpp"
-#include "optim/first_step_solution.hpp"
 
 namespace gaitlab {
 namespace {
-
-const PlannedMotion& plan() {
-  static const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  static const PlannedMotion motion = problem.motion(
-      solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
-  return motion;
-}
 
 // Arg 0: 0 modeling error with exact torques, 1 white torque noise on 100 Hz
 // cubic samples, 2 the inverse side (Butterworth); arg 1: threads.
@@ -37,7 +30,7 @@ void BM_StudyTrials(benchmark::State& state) {
       arm.side = StudySide::inverse;
   }
   s.arms = {arm};
-  const StudyContext context(FiveLinkModel(), plan(), s);
+  const StudyContext context(FiveLinkModel(), bench::spec_plan(), s);
   RunSettings run;
   run.threads = static_cast<unsigned>(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(run_trials(context, run).size());

@@ -3,19 +3,11 @@
 // right-hand side itself.
 #include <benchmark/benchmark.h>
 
+#include "bench/spec_plan.hpp"
 #include "integrators/replay.hpp"
-#include "optim/first_step_solution.hpp"
 
 namespace gaitlab {
 namespace {
-
-// The default optimizer's plan, solved once.
-const PlannedMotion& plan() {
-  static const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  static const PlannedMotion motion = problem.motion(
-      solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
-  return motion;
-}
 
 // Args: method (0 BDF with Newton and the analytic Jacobian, 1 Adams with
 // fixed-point iteration, the default), and whether the run stops at the fall
@@ -30,7 +22,7 @@ void BM_ReplayFirstStep(benchmark::State& state) {
   s.cvode.rtol = 1e-8;
   s.cvode.atol = 1e-10;
   if (state.range(1) == 0) s.events.stop_on.clear();
-  const PlannedMotion& p = plan();
+  const PlannedMotion& p = bench::spec_plan();
   long steps = 0;
   double end = 0;
   for (auto _ : state) {
@@ -52,9 +44,9 @@ BENCHMARK(BM_ReplayFirstStep)
 
 void BM_WalkerRhs(benchmark::State& state) {
   const FiveLinkModel model;
-  const PlanTorques input(model, plan());
+  const PlanTorques input(model, bench::spec_plan());
   WalkerOde ode(model, input, EventSettings{});
-  const KinematicSample s = plan().at(0.5);
+  const KinematicSample s = bench::spec_plan().at(0.5);
   double y[10], ydot[10];
   for (int i = 0; i < 5; ++i) {
     y[i] = s.q(i);

@@ -182,6 +182,18 @@ std::vector<ReproductionRow> run_reproduction(
     if (improved) row.solution.report = describe(problem, row.solution.search.best.x);
     return improved;
   };
+  // Named starts (another run's optimum): added to the row's search, and the
+  // row's best_from names the one that gave its best, if any did.
+  using Seed = std::pair<std::string, std::vector<double>>;
+  const auto add_seeds = [&](const FirstStepProblem& problem, ReproductionRow& row,
+                             const std::vector<Seed>& seeds) {
+    std::vector<std::vector<double>> extra;
+    for (const Seed& seed : seeds) extra.push_back(seed.second);
+    const std::size_t before = row.solution.search.runs.size();
+    if (add_starts(problem, row, extra)) {
+      row.best_from = seeds[row.solution.search.best_start - before].first;
+    }
+  };
   // `adjust` sets the row's group-specific field and its definition's change.
   const auto multistart = [&](const std::string& group, const std::string& variant, double scale,
                               const std::function<void(ReproductionRow&)>& adjust) {
@@ -208,6 +220,12 @@ std::vector<ReproductionRow> run_reproduction(
     return row;
   };
   const auto best_x = [](const ReproductionRow& r) { return r.solution.search.best.x; };
+  // The variants' rows come first, in the settings' order; nullptr when `v`
+  // is not among them.
+  const auto free_row = [&](const std::string& v) -> const ReproductionRow* {
+    const auto at = std::find(s.variants.begin(), s.variants.end(), v);
+    return at == s.variants.end() ? nullptr : &rows[at - s.variants.begin()];
+  };
 
   // The variants, then each re-solved from the others' optima where they
   // share a decision vector: a reading that relaxes another (touchdown-only
@@ -220,18 +238,13 @@ std::vector<ReproductionRow> run_reproduction(
     problems.emplace_back(model, variants.back().definition);
   }
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    std::vector<std::vector<double>> extra;
-    std::vector<std::string> from;
+    std::vector<Seed> seeds;
     for (std::size_t j = 0; j < variants.size(); ++j) {
       if (j == i || problems[j].variable_names() != problems[i].variable_names()) continue;
       if (!is_feasible(variants[j].solution.search.best.status)) continue;
-      extra.push_back(best_x(variants[j]));
-      from.push_back(variants[j].variant);
+      seeds.emplace_back(variants[j].variant, best_x(variants[j]));
     }
-    const std::size_t before = variants[i].solution.search.runs.size();
-    if (add_starts(problems[i], variants[i], extra)) {
-      variants[i].best_from = from[variants[i].solution.search.best_start - before];
-    }
+    add_seeds(problems[i], variants[i], seeds);
   }
   for (std::size_t i = 0; i < variants.size(); ++i) {
     record(finished(model, problems[i], std::move(variants[i])));
@@ -240,24 +253,13 @@ std::vector<ReproductionRow> run_reproduction(
   // Wider boxes contain the narrower: each also starts from the previous
   // box's optimum (and the variant's own, for the first box).
   for (const std::string& v : s.bounds_variants) {
-    std::vector<double> previous;
-    std::string previous_name;
-    for (const ReproductionRow& r : rows) {
-      if (r.group == "variant" && r.variant == v && r.bounds_scale == 1) {
-        previous = best_x(r);
-        previous_name = v;
-      }
-    }
+    std::vector<Seed> previous;
+    if (const ReproductionRow* r = free_row(v)) previous.emplace_back(v, best_x(*r));
     for (double scale : s.bounds_scales) {
       ReproductionRow row = multistart("bounds", v, scale, {});
       const FirstStepProblem problem(model, row.definition);
-      if (!previous.empty() && add_starts(problem, row, {previous})) {
-        row.best_from = previous_name;
-      }
-      previous = best_x(row);
-      char name[96];
-      std::snprintf(name, sizeof name, "%s, box x%g", v.c_str(), scale);
-      previous_name = name;
+      add_seeds(problem, row, previous);
+      previous = {{row.label(), best_x(row)}};
       record(finished(model, problem, std::move(row)));
     }
   }
@@ -268,33 +270,21 @@ std::vector<ReproductionRow> run_reproduction(
   const auto scan = [&](const std::string& group, const std::string& v,
                         const std::vector<double>& values,
                         const std::function<void(ReproductionRow&, double)>& apply) {
-    // The variants' rows come first, in the settings' order.
-    const auto free_row = std::find(s.variants.begin(), s.variants.end(), v);
+    // Copied out: recording rows below may move the free row.
     std::optional<FirstStepProblem> free_problem;
     std::vector<double> free_x;
-    if (free_row != s.variants.end()) {
-      const ReproductionRow& r = rows[free_row - s.variants.begin()];
-      free_problem.emplace(model, r.definition);
-      free_x = best_x(r);
+    if (const ReproductionRow* free = free_row(v)) {
+      free_problem.emplace(model, free->definition);
+      free_x = best_x(*free);
     }
-    std::optional<std::pair<std::string, std::vector<double>>> previous;
+    std::optional<Seed> previous;
     for (double value : values) {
       ReproductionRow row = multistart(group, v, 1.0, [&](ReproductionRow& r) { apply(r, value); });
       const FirstStepProblem problem(model, row.definition);
-      std::vector<std::vector<double>> extra;
-      std::vector<std::string> from;
-      if (free_problem) {
-        extra.push_back(carried_over(*free_problem, free_x, problem));
-        from.push_back(v);
-      }
-      if (previous) {
-        extra.push_back(previous->second);
-        from.push_back(previous->first);
-      }
-      const std::size_t before = row.solution.search.runs.size();
-      if (add_starts(problem, row, extra)) {
-        row.best_from = from[row.solution.search.best_start - before];
-      }
+      std::vector<Seed> seeds;
+      if (free_problem) seeds.emplace_back(v, carried_over(*free_problem, free_x, problem));
+      if (previous) seeds.push_back(*previous);
+      add_seeds(problem, row, seeds);
       previous.emplace(row.label(), best_x(row));
       record(finished(model, problem, std::move(row)));
     }

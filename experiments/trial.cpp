@@ -33,6 +33,18 @@ ModelParameters perturbed_parameters(const ModelParameters& nominal, double scal
   return p;
 }
 
+// A trial's identity; the side's run fills in the rest.
+TrialRecord trial_record(const StudyArm& arm, StudySide side, std::size_t level_index, double level,
+                         int trial) {
+  TrialRecord t;
+  t.arm = arm.name;
+  t.side = side;
+  t.level_index = static_cast<int>(level_index);
+  t.level = level;
+  t.trial = trial;
+  return t;
+}
+
 }  // namespace
 
 std::optional<std::size_t> TrialRecord::first_violation_kind() const {
@@ -156,12 +168,7 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
   const ReplayResult r =
       replay(ReplayCase{model_, simulated, input, q0, qd0}, plan_, study_.replay);
 
-  TrialRecord t;
-  t.arm = arm.name;
-  t.side = StudySide::direct;
-  t.level_index = static_cast<int>(level_index);
-  t.level = level;
-  t.trial = trial;
+  TrialRecord t = trial_record(arm, StudySide::direct, level_index, level, trial);
   t.status = simulation_status_name(r.simulation.status);
   t.message = r.simulation.message;
   t.end_time = r.simulation.trajectory.back().t;
@@ -209,12 +216,7 @@ TrialRecord StudyContext::run_inverse(std::size_t arm_index, std::size_t level_i
     square += error.cwiseAbs2();
     peak = peak.cwiseMax(error.cwiseAbs());
   }
-  TrialRecord t;
-  t.arm = arm.name;
-  t.side = StudySide::inverse;
-  t.level_index = static_cast<int>(level_index);
-  t.level = level;
-  t.trial = trial;
+  TrialRecord t = trial_record(arm, StudySide::inverse, level_index, level, trial);
   t.status = "estimated";
   const Vector5 rms = (square / static_cast<double>(n)).cwiseSqrt();
   for (Eigen::Index j = 0; j < 5; ++j) {
