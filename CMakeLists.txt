@@ -18,7 +18,7 @@ option(GAITLAB_BENCHMARKS "Build the Google Benchmark executables" ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG
-  COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+  COMPONENTS cvode arkode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Debian ships two NLoptConfig.cmake files (toolchain notes); take whichever
@@ -74,6 +74,7 @@ gaitlab_library(gaitlab_trajectory
   src/trajectory/sample_motion.cpp
   src/trajectory/quintic_fourier.cpp
   src/trajectory/planned_motion.cpp
+  src/trajectory/measured_record.cpp
   src/trajectory/quadrature.cpp)
 target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 
@@ -83,7 +84,8 @@ target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 gaitlab_library(gaitlab_signal
   src/signal/butterworth.cpp
   src/signal/differentiation.cpp
-  src/signal/noise.cpp)
+  src/signal/noise.cpp
+  src/signal/smoothing_spline.cpp)
 target_link_libraries(gaitlab_signal PUBLIC Eigen3::Eigen)
 
 gaitlab_library(gaitlab_optim
@@ -101,15 +103,18 @@ target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_
 
 
 
-# Direct dynamics: the CVODE owner, torque inputs, events, replay.
+# Direct dynamics: the integrators (ARKODE ERKStep, CVODE), torque inputs, events, replay.
 gaitlab_library(gaitlab_integrators
+  integrators/sundials_handles.cpp
+  integrators/ode_integrator.cpp
   integrators/cvode_integrator.cpp
+  integrators/erk_integrator.cpp
   integrators/torque_input.cpp
   integrators/walker_ode.cpp
   integrators/simulation.cpp
   integrators/replay.cpp)
 target_link_libraries(gaitlab_integrators PUBLIC gaitlab_trajectory
-                      PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+                      PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
                               SUNDIALS::sunmatrixdense SUNDIALS::sunnonlinsolfixedpoint
                               Boost::headers)
 
@@ -154,6 +159,7 @@ add_executable(gaitlab
   src/cli/main.cpp
   src/cli/config_file.cpp
   src/cli/model_options.cpp
+  src/cli/differentiation_options.cpp
   src/cli/inverse_command.cpp
   src/cli/sample_command.cpp
   src/cli/first_step_options.cpp

@@ -1,6 +1,7 @@
-// Monte Carlo throughput on the 2.3 m/s first step at rtol 1e-8 (issue
-// goal: at least 1000 direct trials per second per core, near-linear on 2
-// cores). items_per_second is trials per second at the given thread count.
+// Monte Carlo throughput on the 2.3 m/s first step at the default integrator
+// settings (ERK Fehlberg 7(8), rtol 1e-9). items_per_second is trials per
+// second at the given thread count. Inverse trials run on the padded record
+// (0.3 s before and after the step).
 #include <benchmark/benchmark.h>
 
 #include "bench/spec_plan.hpp"
@@ -10,7 +11,8 @@ namespace gaitlab {
 namespace {
 
 // Arg 0: 0 modeling error with exact torques, 1 white torque noise on 100 Hz
-// cubic samples, 2 the inverse side (Butterworth); arg 1: threads.
+// cubic samples, 2 the inverse side with Butterworth, 3 with the quintic
+// spline (GCV), 4 with the quintic spline (known variance); arg 1: threads.
 void BM_StudyTrials(benchmark::State& state) {
   StudyDefinition s;
   s.levels = {0.01};
@@ -28,6 +30,10 @@ void BM_StudyTrials(benchmark::State& state) {
       break;
     default:
       arm.side = StudySide::inverse;
+      if (state.range(0) >= 3) arm.inverse.method = Differentiation::spline;
+      if (state.range(0) == 4) {
+        arm.inverse.settings.spline.criterion = SplineCriterion::known_variance;
+      }
   }
   s.arms = {arm};
   const StudyContext context(FiveLinkModel(), bench::spec_plan(), s);
@@ -36,12 +42,13 @@ void BM_StudyTrials(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run_trials(context, run).size());
   state.SetItemsProcessed(state.iterations() * s.trials);
   const char* kinds[] = {"direct, model error, exact torques", "direct, torque noise, 100 Hz cubic",
-                         "inverse, butterworth"};
+                         "inverse, butterworth", "inverse, quintic spline (GCV)",
+                         "inverse, quintic spline (known variance)"};
   state.SetLabel(kinds[state.range(0)]);
 }
 BENCHMARK(BM_StudyTrials)
     ->ArgNames({"kind", "threads"})
-    ->ArgsProduct({{0, 1, 2}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -1,5 +1,6 @@
-// One open-loop replay of the 2.3 m/s first step (issue goal: under 1 ms at
-// rtol 1e-8; the right-hand side is one forward-dynamics call), and the
+// One open-loop replay of the 2.3 m/s first step with exact torques, by
+// each method at the tolerance that keeps its integration error small on
+// the default plan (docs/direct.md, "Integrator comparison"), and the
 // right-hand side itself.
 #include <benchmark/benchmark.h>
 
@@ -9,18 +10,23 @@
 namespace gaitlab {
 namespace {
 
-// Args: method (0 BDF with Newton and the analytic Jacobian, 1 Adams with
-// fixed-point iteration, the default), and whether the run stops at the fall
-// (the default events) or goes on to the planned touchdown.
+// Args: method (0 BDF with Newton and the analytic Jacobian at rtol 1e-12,
+// 1 Adams with fixed-point iteration at rtol 1e-13, 2 the default: ERK
+// Fehlberg 7(8) at rtol 1e-9; atol = rtol/100), and whether the run stops
+// at the fall (the default events) or goes on to the planned touchdown.
 void BM_ReplayFirstStep(benchmark::State& state) {
   const FiveLinkModel model;
   ReplaySettings s;
   if (state.range(0) == 0) {
-    s.cvode.method = OdeMethod::bdf;
-    s.cvode.iteration = NonlinearIteration::newton;
+    s.integrator.method = OdeMethod::bdf;
+    s.integrator.iteration = NonlinearIteration::newton;
+    s.integrator.rtol = 1e-12;
+    s.integrator.atol = 1e-14;
+  } else if (state.range(0) == 1) {
+    s.integrator.method = OdeMethod::adams;
+    s.integrator.rtol = 1e-13;
+    s.integrator.atol = 1e-15;
   }
-  s.cvode.rtol = 1e-8;
-  s.cvode.atol = 1e-10;
   if (state.range(1) == 0) s.events.stop_on.clear();
   const PlannedMotion& p = bench::spec_plan();
   long steps = 0;
@@ -31,15 +37,12 @@ void BM_ReplayFirstStep(benchmark::State& state) {
     end = r.simulation.trajectory.back().t;
     benchmark::DoNotOptimize(r.final_angle_deviation);
   }
-  state.SetLabel(ode_method_name(s.cvode.method) + ", " + std::to_string(steps) +
+  state.SetLabel(integrator_label(s.integrator) + ", " + std::to_string(steps) +
                  " steps to t = " + std::to_string(end).substr(0, 5) + " s");
 }
 BENCHMARK(BM_ReplayFirstStep)
-    ->ArgNames({"bdf0_adams1", "stop_at_fall"})
-    ->Args({1, 1})
-    ->Args({1, 0})
-    ->Args({0, 1})
-    ->Args({0, 0})
+    ->ArgNames({"bdf0_adams1_erk2", "stop_at_fall"})
+    ->ArgsProduct({{2, 1, 0}, {1, 0}})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_WalkerRhs(benchmark::State& state) {

@@ -23,6 +23,12 @@ void validate(const StudyDefinition& s) {
   }
   if (s.trials < 1) throw std::invalid_argument("study: trials must be at least 1");
   if (!(s.sample_rate > 0)) throw std::invalid_argument("study: fs must be positive");
+  for (double m : {s.margins.before, s.margins.after}) {
+    if (!(m >= 0) || !std::isfinite(m)) {
+      throw std::invalid_argument(
+          "study: margin-before and margin-after must be finite, not negative");
+    }
+  }
   if (s.arms.empty()) throw std::invalid_argument("study: no [arm.NAME] sections");
   std::set<std::string> names;
   for (const StudyArm& a : s.arms) {

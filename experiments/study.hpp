@@ -10,6 +10,7 @@
 
 #include "integrators/replay.hpp"
 #include "signal/differentiation.hpp"
+#include "trajectory/measured_record.hpp"
 
 namespace gaitlab {
 
@@ -62,6 +63,7 @@ struct StudyDefinition {
   int trials = 100;
   std::uint64_t seed = 1;
   double sample_rate = 100;  // Hz: the torque table (direct) and the kinematics (inverse)
+  RecordMargins margins;     // the inverse side's record before and after the step
   ReplaySettings replay;     // integrator, events, output points, torque interpolation
   std::vector<StudyArm> arms;
 };

@@ -30,10 +30,12 @@ std::vector<std::string> trial_columns() {
   c.insert(c.end(), {"first_violation", "t_first_violation"});
   for (EventKind k : kViolationKinds) c.push_back("t_" + event_name(k));
   c.push_back("steps");
-  for (const char* what : {"rms_error_", "peak_error_"}) {
+  for (const char* what : {"rms_error_", "peak_error_", "interior_rms_error_"}) {
     for (int n : kLinkNumber) c.push_back(what + std::string("T") + std::to_string(n) + "_Nm");
   }
-  c.insert(c.end(), {"relative_rms_error", "relative_peak_error", "message"});
+  for (int n : kLinkNumber) c.push_back("own_relative_rms_error_T" + std::to_string(n));
+  c.insert(c.end(), {"relative_rms_error", "relative_peak_error", "interior_relative_rms_error",
+                     "worst_joint", "worst_joint_relative_rms_error", "message"});
   return c;
 }
 
@@ -59,7 +61,12 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
     row.push_back(cell(r.steps));
     for (const auto& e : r.rms_error) row.push_back(cell(e));
     for (const auto& e : r.peak_error) row.push_back(cell(e));
-    row.insert(row.end(), {cell(r.relative_rms_error), cell(r.relative_peak_error), r.message});
+    for (const auto& e : r.interior_rms_error) row.push_back(cell(e));
+    for (const auto& e : r.own_relative_rms_error) row.push_back(cell(e));
+    row.insert(row.end(), {cell(r.relative_rms_error), cell(r.relative_peak_error),
+                           cell(r.interior_relative_rms_error),
+                           r.worst_joint ? "T" + std::to_string(kLinkNumber[*r.worst_joint]) : "",
+                           cell(r.worst_joint_relative_rms_error), r.message});
     t.rows.push_back(std::move(row));
   }
   write_text_csv(path, t);
@@ -110,8 +117,19 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
     x.steps = number();
     for (auto& e : x.rms_error) e = number();
     for (auto& e : x.peak_error) e = number();
+    for (auto& e : x.interior_rms_error) e = number();
+    for (auto& e : x.own_relative_rms_error) e = number();
     x.relative_rms_error = number();
     x.relative_peak_error = number();
+    x.interior_relative_rms_error = number();
+    if (const std::string& joint = row[c++]; !joint.empty()) {
+      for (std::size_t j = 0; j < 5; ++j) {
+        if (joint == "T" + std::to_string(kLinkNumber[j])) x.worst_joint = static_cast<int>(j);
+      }
+      if (!x.worst_joint)
+        throw std::runtime_error(where(c - 1) + ": '" + joint + "' is not a joint");
+    }
+    x.worst_joint_relative_rms_error = number();
     x.message = row[c++];
     records.push_back(std::move(x));
   }
@@ -166,6 +184,43 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
   write_text_csv(path, t);
 }
 
+Json study_floors_json(const StudyContext& context) {
+  const StudyDefinition& study = context.study();
+  Json floors = Json::object();
+  Json unperturbed = Json::object();
+  bool direct = false;
+  for (std::size_t a = 0; a < study.arms.size(); ++a) {
+    const TrialRecord r = context.unperturbed(a);
+    Json j = {{"side", study_side_name(r.side)}};
+    if (r.side == StudySide::direct) {
+      direct = true;
+      j.update({{"status", r.status},
+                {"end_t", r.end_time.value_or(0)},
+                {"max_deviation_deg", r.max_deviation.value_or(0)},
+                {"final_deviation_deg", r.final_deviation.value_or(0)}});
+    } else {
+      std::vector<double> rms, own;
+      for (std::size_t k = 0; k < 5; ++k) {
+        rms.push_back(r.rms_error[k].value_or(0));
+        own.push_back(r.own_relative_rms_error[k].value_or(0));
+      }
+      j.update({{"rms_error_Nm", rms},
+                {"own_relative_rms_error", own},
+                {"relative_rms_error", r.relative_rms_error.value_or(0)},
+                {"interior_relative_rms_error", r.interior_relative_rms_error.value_or(0)},
+                {"worst_joint_relative_rms_error", r.worst_joint_relative_rms_error.value_or(0)}});
+    }
+    unperturbed[study.arms[a].name] = j;
+  }
+  if (direct) {
+    floors["integration"] =
+        numerical_floor_json(numerical_floor(context.model(), context.plan(), study.replay, 100),
+                             study.replay.integrator);
+  }
+  floors["unperturbed"] = unperturbed;
+  return floors;
+}
+
 Json study_json(const StudyDefinition& s) {
   Json arms = Json::array();
   for (const StudyArm& a : s.arms) {
@@ -191,6 +246,13 @@ Json study_json(const StudyDefinition& s) {
       arm["savgol_order"] = i.settings.savgol_order;
       arm["end_extension"] = i.settings.end_extension;
       arm["end_fit"] = i.settings.end_fit;
+      if (i.method == Differentiation::spline) {
+        arm["spline_order"] = spline_order_name(i.settings.spline.order);
+        arm["spline_criterion"] = spline_criterion_name(i.settings.spline.criterion);
+        if (i.settings.spline.criterion == SplineCriterion::fixed) {
+          arm["spline_lambda"] = i.settings.spline.lambda;
+        }
+      }
     }
     arms.push_back(arm);
   }
@@ -199,10 +261,11 @@ Json study_json(const StudyDefinition& s) {
           {"trials", s.trials},
           {"seed", s.seed},
           {"fs", s.sample_rate},
+          {"record_margins_s", {{"before", s.margins.before}, {"after", s.margins.after}}},
           {"torque_input", replay_input_name(s.replay.input)},
           {"interpolation", interpolation_name(s.replay.interpolation)},
           {"output_points", s.replay.output_points},
-          {"integrator", cvode_settings_json(s.replay.cvode)},
+          {"integrator", integrator_settings_json(s.replay.integrator)},
           {"events", event_settings_json(s.replay.events)},
           {"arms", arms}};
 }

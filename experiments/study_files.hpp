@@ -26,6 +26,13 @@ void read_deviation_curves_csv(const std::filesystem::path& path,
 
 void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows);
 
+// What the instruments alone do in this study, for study.json's "floors":
+// "integration", the exact-input replay of the plan at the study's settings
+// and at 100x tighter tolerances (when the study has a direct arm); and
+// "unperturbed", each arm at level 0 (the direct side's input with no
+// perturbation, the inverse side's estimate from noise-free samples).
+Json study_floors_json(const StudyContext& context);
+
 // The study definition as JSON, and back (for `gaitlab merge`, which checks
 // that every part ran the same study).
 Json study_json(const StudyDefinition& study);

@@ -171,11 +171,21 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
                          collect([&](const TrialRecord& r) { return r.rms_error[j]; }));
         add_distribution(rows, base, "peak_error_" + T + "_Nm",
                          collect([&](const TrialRecord& r) { return r.peak_error[j]; }));
+        add_distribution(rows, base, "interior_rms_error_" + T + "_Nm",
+                         collect([&](const TrialRecord& r) { return r.interior_rms_error[j]; }));
+        add_distribution(
+            rows, base, "own_relative_rms_error_" + T,
+            collect([&](const TrialRecord& r) { return r.own_relative_rms_error[j]; }));
       }
       add_distribution(rows, base, "relative_rms_error",
                        collect([](const TrialRecord& r) { return r.relative_rms_error; }));
       add_distribution(rows, base, "relative_peak_error",
                        collect([](const TrialRecord& r) { return r.relative_peak_error; }));
+      add_distribution(rows, base, "interior_relative_rms_error",
+                       collect([](const TrialRecord& r) { return r.interior_relative_rms_error; }));
+      add_distribution(
+          rows, base, "worst_joint_relative_rms_error",
+          collect([](const TrialRecord& r) { return r.worst_joint_relative_rms_error; }));
     }
     begin = end;
   }

@@ -60,7 +60,8 @@ std::optional<double> TrialRecord::first_violation() const {
   return k ? violation_times[*k] : std::nullopt;
 }
 
-StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyDefinition& study)
+StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyDefinition& study,
+                           std::optional<PlannedMotion> continuation)
     : model_(std::move(model)), plan_(std::move(plan)), study_(study) {
   validate(study_);
   const double fs = study_.sample_rate, tf = plan_.duration();
@@ -74,29 +75,37 @@ StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyD
   for (const Vector5& T : torque_samples_) torque_rms_ += T.cwiseAbs2();
   torque_rms_ = (torque_rms_ / static_cast<double>(torque_samples_.size())).cwiseSqrt();
 
-  // The inverse side's kinematics, like motion capture: uniform, inside [0, tf].
-  const long n = static_cast<long>(std::floor(tf * fs + 1e-9)) + 1;
+  // The inverse side's kinematics, like motion capture: uniform, running on
+  // before and after the step; errors are taken over the step only.
+  record_ = measured_record(plan_, continuation ? &*continuation : nullptr, fs, study_.margins);
+  const std::size_t first = record_.step_begin, n = record_.step_end - first;
   Vector5 mean = Vector5::Zero();
   plan_peak_torque_.setZero();
-  for (long i = 0; i < n; ++i) {
-    const KinematicSample s = plan_.at(i / fs);
-    kinematic_times_.push_back(s.t);
-    angle_samples_.push_back(s.q);
+  for (std::size_t i = first; i < record_.step_end; ++i) {
+    const KinematicSample s = plan_.at(record_.t[i]);
     plan_torques_.push_back(inverse_dynamics(model_, s.q, s.qd, s.qdd));
     plan_peak_torque_ = plan_peak_torque_.cwiseMax(plan_torques_.back().cwiseAbs());
     mean += s.q;
   }
   mean /= static_cast<double>(n);
   double square = 0;
-  for (const Vector5& q : angle_samples_) square += (q - mean).head<4>().squaredNorm();
+  for (std::size_t i = first; i < record_.step_end; ++i) {
+    square += (record_.q[i] - mean).head<4>().squaredNorm();
+  }
   angle_rms_ = std::sqrt(square / (4.0 * n));
+  interior_begin_ = interior_end_ = first;
+  for (std::size_t i = first; i < record_.step_end; ++i) {
+    const double t = record_.t[i];
+    if (t < kInteriorFraction * tf) interior_begin_ = i + 1;
+    if (t <= (1 - kInteriorFraction) * tf) interior_end_ = i + 1;
+  }
 
   for (const StudyArm& arm : study_.arms) {
-    differentiators_.push_back(arm.side == StudySide::inverse
-                                   ? std::make_unique<Differentiator>(static_cast<int>(n), 1 / fs,
-                                                                      arm.inverse.method,
-                                                                      arm.inverse.settings)
-                                   : nullptr);
+    differentiators_.push_back(
+        arm.side == StudySide::inverse
+            ? std::make_unique<Differentiator>(static_cast<int>(record_.t.size()), 1 / fs,
+                                               arm.inverse.method, arm.inverse.settings)
+            : nullptr);
     if (arm.side == StudySide::direct && study_.replay.input == ReplayInput::exact &&
         (arm.direct.torque_noise > 0 || arm.direct.torque_bias > 0 || arm.direct.torque_gain > 0)) {
       throw std::invalid_argument(
@@ -108,15 +117,21 @@ StudyContext::StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyD
 StudyContext::~StudyContext() = default;
 
 TrialRecord StudyContext::run(std::size_t arm, std::size_t level_index, int trial) const {
+  const double level = study_.levels.at(level_index);
   return study_.arms.at(arm).side == StudySide::direct
-             ? run_direct(study_.arms[arm], level_index, trial)
-             : run_inverse(arm, level_index, trial);
+             ? run_direct(study_.arms[arm], level_index, level, trial)
+             : run_inverse(arm, level_index, level, trial);
 }
 
-TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_index,
+TrialRecord StudyContext::unperturbed(std::size_t arm) const {
+  // Level 0 switches every perturbation off; index and trial 0 name it.
+  return study_.arms.at(arm).side == StudySide::direct ? run_direct(study_.arms[arm], 0, 0.0, 0)
+                                                       : run_inverse(arm, 0, 0.0, 0);
+}
+
+TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_index, double level,
                                      int trial) const {
   const DirectPerturbation& p = arm.direct;
-  const double level = study_.levels.at(level_index);
   // The same stream for every arm at (level, trial): common random numbers,
   // so arms differ by their perturbations, not by their luck.
   Rng rng = seeded_rng(study_.seed, {level_index, static_cast<std::uint64_t>(trial)});
@@ -186,48 +201,65 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
   return t;
 }
 
-TrialRecord StudyContext::run_inverse(std::size_t arm_index, std::size_t level_index,
+TrialRecord StudyContext::run_inverse(std::size_t arm_index, std::size_t level_index, double level,
                                       int trial) const {
   const StudyArm& arm = study_.arms[arm_index];
   const InversePerturbation& p = arm.inverse;
-  const double level = study_.levels.at(level_index);
   Rng rng = seeded_rng(study_.seed, {level_index, static_cast<std::uint64_t>(trial)});
   const double sigma = p.angle_noise * level * (p.angle_degrees ? 1 / kDeg : angle_rms_);
-  const std::size_t n = angle_samples_.size();
+  const std::size_t n = record_.t.size();
 
-  // Noisy measured angles, then each joint's rate and acceleration estimates.
+  // Noisy measured angles over the whole record, then each joint's rate and
+  // acceleration estimates.
   std::array<Derivatives, 5> joint;
   const Differentiator& differentiate = *differentiators_[arm_index];
+  std::vector<double> x(n);
   for (Eigen::Index j = 0; j < 5; ++j) {
-    std::vector<double> x(n);
     const std::vector<double> noise = white_noise(rng, n, sigma);
-    for (std::size_t i = 0; i < n; ++i) x[i] = angle_samples_[i](j) + noise[i];
-    joint[j] = differentiate(x);
+    for (std::size_t i = 0; i < n; ++i) x[i] = record_.q[i](j) + noise[i];
+    joint[j] = differentiate(x, sigma * sigma);
   }
-  Vector5 square = Vector5::Zero(), peak = Vector5::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
+  // Errors over the step's samples, and over its interior.
+  Vector5 square = Vector5::Zero(), interior = Vector5::Zero(), peak = Vector5::Zero();
+  for (std::size_t i = record_.step_begin; i < record_.step_end; ++i) {
     Vector5 q, qd, qdd;
     for (Eigen::Index j = 0; j < 5; ++j) {
       q(j) = joint[j].value[i];
       qd(j) = joint[j].rate[i];
       qdd(j) = joint[j].acceleration[i];
     }
-    const Vector5 error = inverse_dynamics(model_, q, qd, qdd) - plan_torques_[i];
+    const Vector5 error =
+        inverse_dynamics(model_, q, qd, qdd) - plan_torques_[i - record_.step_begin];
     square += error.cwiseAbs2();
+    if (i >= interior_begin_ && i < interior_end_) interior += error.cwiseAbs2();
     peak = peak.cwiseMax(error.cwiseAbs());
   }
   TrialRecord t = trial_record(arm, StudySide::inverse, level_index, level, trial);
   t.status = "estimated";
-  const Vector5 rms = (square / static_cast<double>(n)).cwiseSqrt();
+  const double steps = static_cast<double>(record_.step_end - record_.step_begin);
+  const double interior_steps =
+      static_cast<double>(std::max<std::size_t>(interior_end_ - interior_begin_, 1));
+  const Vector5 rms = (square / steps).cwiseSqrt();
+  const Vector5 interior_rms = (interior / interior_steps).cwiseSqrt();
+  // Each joint against its own peak |T|: the ankle's 168 N m peak is not
+  // hidden behind the stance knee's 521 N m (plan peaks are never 0 on a
+  // step that moves; a zero one gives inf, which the files write as such).
+  const Vector5 own = rms.cwiseQuotient(plan_peak_torque_);
+  Eigen::Index worst = 0;
+  own.maxCoeff(&worst);
   for (Eigen::Index j = 0; j < 5; ++j) {
     t.rms_error[j] = rms(j);
     t.peak_error[j] = peak(j);
+    t.interior_rms_error[j] = interior_rms(j);
+    t.own_relative_rms_error[j] = own(j);
   }
-  // One scale for all joints: the plan's largest |T| (per-joint peaks would
-  // let the small swing-knee torque dominate every comparison).
+  // The aggregates against one scale for all joints: the plan's largest |T|.
   const double scale = plan_peak_torque_.maxCoeff();
   t.relative_rms_error = rms.maxCoeff() / scale;
   t.relative_peak_error = peak.maxCoeff() / scale;
+  t.interior_relative_rms_error = interior_rms.maxCoeff() / scale;
+  t.worst_joint = static_cast<int>(worst);
+  t.worst_joint_relative_rms_error = own(worst);
   return t;
 }
 

@@ -11,6 +11,7 @@
 
 #include "experiments/study.hpp"
 #include "model/five_link_model.hpp"
+#include "trajectory/measured_record.hpp"
 #include "trajectory/planned_motion.hpp"
 
 namespace gaitlab {
@@ -41,23 +42,40 @@ struct TrialRecord {
   // The largest joint-angle deviation (deg) at each of the replay's output
   // times, up to where the run ended (for deviation-band figures).
   std::vector<double> deviation_curve;
-  // Inverse side: torque error per joint (T order), N m, and the largest
-  // over joints relative to the plan's largest |T| (any joint, any time).
+  // Inverse side, over the step's samples (0 <= t <= tf) of the padded
+  // record: each joint's torque error (T order), N m, its RMS relative to
+  // that joint's own peak |T| in the plan, and the aggregates: the largest
+  // joint RMS and peak error relative to the plan's largest |T| (any joint),
+  // and the worst joint by its own peak. "Interior" repeats the RMS over
+  // the step without its first and last tenth (kInteriorFraction), where a
+  // filter's ends and the start from rest sit.
   std::array<std::optional<double>, 5> rms_error;
   std::array<std::optional<double>, 5> peak_error;
+  std::array<std::optional<double>, 5> interior_rms_error;
+  std::array<std::optional<double>, 5> own_relative_rms_error;
   std::optional<double> relative_rms_error;
   std::optional<double> relative_peak_error;
+  std::optional<double> interior_relative_rms_error;
+  std::optional<double> worst_joint_relative_rms_error;
+  std::optional<int> worst_joint;  // index in T order (0 .. 4)
 
   std::optional<double> first_violation() const;            // the earliest violation time, if any
   std::optional<std::size_t> first_violation_kind() const;  // its index in kViolationKinds
 };
 
+// The share of the step at each end that "interior" leaves out.
+inline constexpr double kInteriorFraction = 0.1;
+
 // What every trial shares, computed once per study: the plan's torques at
-// the study's sampling clock and their RMS, the plan's angles and torques at
-// the kinematic samples, and one differentiator per inverse arm.
+// the study's sampling clock and their RMS, the measured record (the
+// plan's angles on a clock padded before and after the step) and the
+// plan's torques at its step samples, and one differentiator per inverse arm.
 class StudyContext {
  public:
-  StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyDefinition& study);
+  // `continuation`: the plan's steady step after touchdown, if it has one
+  // (for the measured record's margin after the step).
+  StudyContext(FiveLinkModel model, PlannedMotion plan, const StudyDefinition& study,
+               std::optional<PlannedMotion> continuation = std::nullopt);
   ~StudyContext();
 
   const FiveLinkModel& model() const { return model_; }
@@ -72,10 +90,17 @@ class StudyContext {
   const Vector5& torque_rms() const { return torque_rms_; }
   double angle_rms() const { return angle_rms_; }
   double plan_peak_torque() const { return plan_peak_torque_.maxCoeff(); }
+  const Vector5& plan_joint_peak_torque() const { return plan_peak_torque_; }
+  const MeasuredRecord& record() const { return record_; }
+  // Each arm unperturbed (level 0): the direct replay with the study's
+  // input, or the inverse estimate from noise-free samples. Its numbers are
+  // the arm's floor: what the instruments alone do.
+  TrialRecord unperturbed(std::size_t arm) const;
 
  private:
-  TrialRecord run_direct(const StudyArm& arm, std::size_t level_index, int trial) const;
-  TrialRecord run_inverse(std::size_t arm, std::size_t level_index, int trial) const;
+  TrialRecord run_direct(const StudyArm& arm, std::size_t level_index, double level,
+                         int trial) const;
+  TrialRecord run_inverse(std::size_t arm, std::size_t level_index, double level, int trial) const;
 
   FiveLinkModel model_;
   PlannedMotion plan_;
@@ -83,11 +108,11 @@ class StudyContext {
   std::vector<double> torque_times_;  // the direct side's torque table
   std::vector<Vector5> torque_samples_;
   Vector5 torque_rms_;
-  std::vector<double> kinematic_times_;  // t = i / fs over [0, tf]
-  std::vector<Vector5> angle_samples_;
-  std::vector<Vector5> plan_torques_;  // at kinematic_times_
-  Vector5 plan_peak_torque_;
-  double angle_rms_ = 0;  // pooled over th1..th4, about their means
+  MeasuredRecord record_;              // t = i / fs, padded before and after [0, tf]
+  std::vector<Vector5> plan_torques_;  // at the record's step samples
+  std::size_t interior_begin_ = 0, interior_end_ = 0;  // interior samples, indices of the record
+  Vector5 plan_peak_torque_;                           // per joint, over the step samples
+  double angle_rms_ = 0;  // pooled over th1..th4 on the step, about their means
   std::vector<std::unique_ptr<Differentiator>> differentiators_;  // per arm (null for direct)
 };
 

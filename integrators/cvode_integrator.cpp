@@ -14,6 +14,8 @@
 #include <sundials/sundials_context.hpp>
 #include <utility>
 
+#include "integrators/sundials_handles.hpp"
+
 static_assert(SUNDIALS_VERSION_MAJOR == 6, "integrators/ is written against the SUNDIALS 6 API");
 
 namespace gaitlab {
@@ -25,62 +27,21 @@ std::string flag_name(int flag) {
   return name ? std::string(name.get()) : "flag " + std::to_string(flag);
 }
 
-struct VectorDeleter {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
-};
-struct LinearSolverDeleter {
-  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
-};
-struct NonlinearSolverDeleter {
-  void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
-};
 struct CvodeMemoryDeleter {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
 
-template <typename T, typename D>
-std::unique_ptr<std::remove_pointer_t<T>, D> owned(T handle, const char* what) {
-  if (!handle) throw std::runtime_error(std::string("SUNDIALS could not allocate ") + what);
-  return std::unique_ptr<std::remove_pointer_t<T>, D>(handle);
-}
-
 }  // namespace
-
-OdeMethod parse_ode_method(const std::string& name) {
-  if (name == "bdf") return OdeMethod::bdf;
-  if (name == "adams") return OdeMethod::adams;
-  throw std::invalid_argument("unknown method '" + name + "' (choices: bdf, adams)");
-}
-NonlinearIteration parse_nonlinear_iteration(const std::string& name) {
-  if (name == "newton") return NonlinearIteration::newton;
-  if (name == "fixed-point") return NonlinearIteration::fixed_point;
-  throw std::invalid_argument("unknown iteration '" + name + "' (choices: newton, fixed-point)");
-}
-JacobianSource parse_jacobian_source(const std::string& name) {
-  if (name == "analytic") return JacobianSource::analytic;
-  if (name == "dq") return JacobianSource::difference_quotient;
-  throw std::invalid_argument("unknown jacobian '" + name + "' (choices: analytic, dq)");
-}
-std::string ode_method_name(OdeMethod m) { return m == OdeMethod::bdf ? "bdf" : "adams"; }
-std::string nonlinear_iteration_name(NonlinearIteration n) {
-  return n == NonlinearIteration::newton ? "newton" : "fixed-point";
-}
-std::string jacobian_source_name(JacobianSource j) {
-  return j == JacobianSource::analytic ? "analytic" : "dq";
-}
 
 struct CvodeIntegrator::Handles {
   // Declaration order is destruction order reversed: the CVODE memory goes
   // first, the context last.
   sundials::Context context;
-  std::unique_ptr<_generic_N_Vector, VectorDeleter> y;
-  std::unique_ptr<_generic_N_Vector, VectorDeleter> interpolant;  // interpolate()'s output
-  std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix;
-  std::unique_ptr<_generic_SUNLinearSolver, LinearSolverDeleter> linear_solver;
-  std::unique_ptr<_generic_SUNNonlinearSolver, NonlinearSolverDeleter> nonlinear_solver;
+  sundials_handles::Vector y;
+  sundials_handles::Vector interpolant;  // interpolate()'s output
+  sundials_handles::Matrix matrix;
+  sundials_handles::LinearSolver linear_solver;
+  sundials_handles::NonlinearSolver nonlinear_solver;
   std::unique_ptr<void, CvodeMemoryDeleter> memory;
 
   OdeSystem* system = nullptr;
@@ -136,8 +97,12 @@ struct CvodeIntegrator::Handles {
 };
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, std::span<const double> y0,
-                                 const CvodeSettings& settings)
+                                 const IntegratorSettings& settings)
     : handles_(std::make_unique<Handles>()) {
+  using namespace sundials_handles;
+  if (settings.method == OdeMethod::erk) {
+    throw std::invalid_argument("CVODE integrates adams and bdf, not erk");
+  }
   Handles& h = *handles_;
   h.system = &system;
   h.t = t0;
@@ -146,34 +111,26 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, std::span<const d
     throw std::invalid_argument("initial state has " + std::to_string(y0.size()) +
                                 " entries, the system " + std::to_string(n));
   }
-  h.y = owned<N_Vector, VectorDeleter>(N_VNew_Serial(n, h.context), "a state vector");
-  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h.y.get()));
-  h.interpolant = owned<N_Vector, VectorDeleter>(N_VNew_Serial(n, h.context), "a state vector");
-  // Fused vector kernels (one pass for a linear combination of several
-  // vectors): for a 10-state system CVODE's per-step vector work, not the
-  // right-hand side, is most of the cost.
-  h.check(N_VEnableFusedOps_Serial(h.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
-  h.memory = owned<void*, CvodeMemoryDeleter>(
+  h.y = serial_vector(n, h.context, y0.data());
+  h.interpolant = serial_vector(n, h.context);
+  h.memory = owned<CvodeMemoryDeleter>(
       CVodeCreate(settings.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, h.context),
       "the CVODE memory");
   void* mem = h.memory.get();
   h.check(CVodeSetErrHandlerFn(mem, &Handles::error_text, &h), "CVodeSetErrHandlerFn");
   h.check(CVodeInit(mem, &Handles::rhs, t0, h.y.get()), "CVodeInit");
   h.check(CVodeSetUserData(mem, &h), "CVodeSetUserData");
-  if (!(settings.rtol > 0) || !(settings.atol > 0)) {
-    throw std::invalid_argument("rtol and atol must be positive");
-  }
   h.check(CVodeSStolerances(mem, settings.rtol, settings.atol), "CVodeSStolerances");
   h.check(CVodeSetMaxNumSteps(mem, settings.max_steps), "CVodeSetMaxNumSteps");
   if (settings.max_step > 0) h.check(CVodeSetMaxStep(mem, settings.max_step), "CVodeSetMaxStep");
 
   if (settings.iteration == NonlinearIteration::fixed_point) {
-    h.nonlinear_solver = owned<SUNNonlinearSolver, NonlinearSolverDeleter>(
+    h.nonlinear_solver = owned<NonlinearSolverDeleter>(
         SUNNonlinSol_FixedPoint(h.y.get(), 0, h.context), "a fixed-point solver");
     h.check(CVodeSetNonlinearSolver(mem, h.nonlinear_solver.get()), "CVodeSetNonlinearSolver");
   } else {
-    h.matrix = owned<SUNMatrix, MatrixDeleter>(SUNDenseMatrix(n, n, h.context), "a dense matrix");
-    h.linear_solver = owned<SUNLinearSolver, LinearSolverDeleter>(
+    h.matrix = owned<MatrixDeleter>(SUNDenseMatrix(n, n, h.context), "a dense matrix");
+    h.linear_solver = owned<LinearSolverDeleter>(
         SUNLinSol_Dense(h.y.get(), h.matrix.get(), h.context), "a dense linear solver");
     h.check(CVodeSetLinearSolver(mem, h.linear_solver.get(), h.matrix.get()),
             "CVodeSetLinearSolver");
@@ -205,8 +162,8 @@ void CvodeIntegrator::set_stop_time(double t_stop) {
 
 namespace {
 
-CvodeIntegrator::Step step_result(int flag, double t) {
-  using Kind = CvodeIntegrator::Step::Kind;
+OdeIntegrator::Step step_result(int flag, double t) {
+  using Kind = OdeIntegrator::Step::Kind;
   return {flag == CV_ROOT_RETURN ? Kind::root
           : flag < 0             ? Kind::failure
           : flag == CV_SUCCESS   ? Kind::stepped

@@ -49,7 +49,7 @@ ReplayResult replay(const FiveLinkModel& model, const PlannedMotion& plan,
 ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
                     const ReplaySettings& settings) {
   SimulationSettings sim;
-  sim.cvode = settings.cvode;
+  sim.integrator = settings.integrator;
   sim.events = settings.events;
   sim.output_times = equally_spaced(0.0, plan.duration(), settings.output_points);
   sim.planned_touchdown = true;
@@ -77,6 +77,35 @@ ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
     }
   }
   return r;
+}
+
+NumericalFloor numerical_floor(const FiveLinkModel& model, const PlannedMotion& plan,
+                               const ReplaySettings& settings, double factor) {
+  ReplaySettings exact = settings;
+  exact.input = ReplayInput::exact;
+  exact.events.stop_on.clear();
+  NumericalFloor f;
+  f.factor = factor;
+  const ReplayResult at_settings = replay(model, plan, exact);
+  exact.integrator = tightened(exact.integrator, factor);
+  const ReplayResult tight = replay(model, plan, exact);
+  f.final_deviation = at_settings.final_angle_deviation;
+  f.max_deviation = at_settings.max_angle_deviation;
+  f.tight_final_deviation = tight.final_angle_deviation;
+  f.tight_max_deviation = tight.max_angle_deviation;
+  return f;
+}
+
+double angle_difference(const ReplayResult& run, const ReplayResult& other) {
+  const Trajectory& a = run.simulation.trajectory;
+  const Trajectory& b = other.simulation.trajectory;
+  double worst = 0;
+  // Output samples share their times; a stopping event's extra sample is
+  // compared only where both have it at the same time.
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()) && a[i].t == b[i].t; ++i) {
+    worst = std::max(worst, (a[i].q - b[i].q).cwiseAbs().maxCoeff());
+  }
+  return worst;
 }
 
 }  // namespace gaitlab

@@ -25,7 +25,7 @@ struct ReplaySettings {
   double sample_rate = 100;  // Hz, for sampled input
   Interpolation interpolation = Interpolation::cubic;
   int output_points = 201;  // equally spaced over [0, tf]
-  CvodeSettings cvode;
+  IntegratorSettings integrator;
   EventSettings events;  // stop_on gets touchdown's end regardless
 };
 
@@ -66,6 +66,26 @@ struct ReplayCase {
   Vector5 qd0;
 };
 ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan, const ReplaySettings& settings);
+
+// What integration alone contributes to a replay's deviation: the exact-input
+// replay of the plan (whose true deviation is zero: the torques are the
+// plan's own inverse dynamics) at the settings, and at rtol and atol divided
+// by `factor`. Both run to tf whatever stops the settings name (a floor is
+// measured over the whole step).
+struct NumericalFloor {
+  double factor = 100;
+  double final_deviation = 0;  // rad, at the settings
+  double max_deviation = 0;
+  double tight_final_deviation = 0;  // rad, at the tightened settings
+  double tight_max_deviation = 0;
+};
+NumericalFloor numerical_floor(const FiveLinkModel& model, const PlannedMotion& plan,
+                               const ReplaySettings& settings, double factor = 100);
+
+// The largest joint-angle difference (rad) between two runs of one case at
+// the output samples both reached: against a run at tightened tolerances,
+// an estimate of `run`'s integration error.
+double angle_difference(const ReplayResult& run, const ReplayResult& other);
 
 // The deviation of a trajectory simulated on `simulated` from the plan on
 // `planned`: angles, and the hip and swing ankle each in its own model.

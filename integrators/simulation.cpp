@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
@@ -54,8 +55,9 @@ SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, 
   WalkerOde ode(model, input, settings.events);
   Eigen::Matrix<double, 10, 1> y0;
   y0 << q0, qd0;
-  CvodeIntegrator integrator(ode, times.front(), std::span<const double>(y0.data(), 10),
-                             settings.cvode);
+  const std::unique_ptr<OdeIntegrator> owner = make_integrator(
+      ode, times.front(), std::span<const double>(y0.data(), 10), settings.integrator);
+  OdeIntegrator& integrator = *owner;
   integrator.set_stop_time(times.back());
 
   SimulationResult result;
@@ -82,13 +84,13 @@ SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, 
   std::size_t next = 1;
   long steps_toward_next = 0;  // CV_NORMAL's mxstep, kept by hand in one-step mode
   while (next < times.size()) {
-    CvodeIntegrator::Step step = integrator.step(times.back());
-    using Kind = CvodeIntegrator::Step::Kind;
-    if (step.kind != Kind::failure && ++steps_toward_next > settings.cvode.max_steps &&
+    OdeIntegrator::Step step = integrator.step(times.back());
+    using Kind = OdeIntegrator::Step::Kind;
+    if (step.kind != Kind::failure && ++steps_toward_next > settings.integrator.max_steps &&
         times[next] > step.t) {
       step.kind = Kind::failure;
       step.failure =
-          "CV_TOO_MUCH_WORK: " + std::to_string(settings.cvode.max_steps) +
+          "CV_TOO_MUCH_WORK: " + std::to_string(settings.integrator.max_steps) +
           " steps (max-steps) without reaching the output at t = " + std::to_string(times[next]) +
           " s";
     }
@@ -106,7 +108,8 @@ SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, 
     }
     if (step.kind == Kind::failure) {
       result.status = SimulationStatus::integrator_failure;
-      result.message = "CVODE stopped at t = " + std::to_string(step.t) + " s: " + step.failure;
+      result.message = ode_method_name(settings.integrator.method) +
+                       " stopped at t = " + std::to_string(step.t) + " s: " + step.failure;
       current();
       record(step.t);
       break;

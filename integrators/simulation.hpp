@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "integrators/cvode_integrator.hpp"
+#include "integrators/ode_integrator.hpp"
 #include "integrators/walker_ode.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace gaitlab {
 
 struct SimulationSettings {
-  CvodeSettings cvode;
+  IntegratorSettings integrator;
   EventSettings events;
   // Increasing; the first is the start time. The last is where the run
   // ends unless an event stops it first.

@@ -11,6 +11,7 @@ add_executable(gaitlab_tests
   trajectory/sample_motion_test.cpp
   trajectory/quintic_fourier_test.cpp
   trajectory/quadrature_test.cpp
+  trajectory/measured_record_test.cpp
   optim/nlopt_solver_test.cpp
   optim/kirk_problem_test.cpp
   optim/first_step_problem_test.cpp
@@ -20,7 +21,8 @@ add_executable(gaitlab_tests
   signal/butterworth_test.cpp
   signal/differentiation_test.cpp
   signal/noise_test.cpp
-  integrators/cvode_integrator_test.cpp
+  signal/smoothing_spline_test.cpp
+  integrators/ode_integrator_test.cpp
   integrators/walker_ode_test.cpp
   integrators/torque_input_test.cpp
   integrators/simulation_test.cpp

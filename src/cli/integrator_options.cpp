@@ -13,19 +13,21 @@ constexpr double kRadPerDegree = std::numbers::pi / 180;
 }  // namespace
 
 po::options_description integrator_options() {
-  const CvodeSettings s;
-  po::options_description o("Integrator (SUNDIALS CVODE; docs/direct.md)");
+  const IntegratorSettings s;
+  po::options_description o("Integrator (SUNDIALS ARKODE and CVODE; docs/direct.md)");
   o.add_options()("method", po::value<std::string>()->default_value(ode_method_name(s.method)),
-                  "adams or bdf")(
+                  "erk (ARKODE explicit Runge-Kutta), adams or bdf (CVODE)")(
+      "table", po::value<std::string>()->default_value(erk_table_name(s.table)),
+      "with erk: fehlberg78, dormand-prince45 or verner65")(
       "iteration", po::value<std::string>()->default_value(nonlinear_iteration_name(s.iteration)),
       "nonlinear solver: fixed-point or newton (dense, direct)")(
       "jacobian", po::value<std::string>()->default_value(jacobian_source_name(s.jacobian)),
       "with newton: analytic, or dq (CVODE's difference quotients)")(
       "rtol", number_with_default(s.rtol), "relative tolerance")(
-      "atol", number_with_default(s.atol), "absolute tolerance (rad, rad/s)")(
+      "atol", number_with_default(s.atol), "absolute tolerance (rad, rad/s); tighten it with rtol")(
       "max-steps", po::value<long>()->default_value(s.max_steps),
-      "CVODE steps per output interval")("max-step", number_with_default(s.max_step),
-                                         "s, largest step (0: none)");
+      "integrator steps per output interval")("max-step", number_with_default(s.max_step),
+                                              "s, largest step (0: none)");
   return o;
 }
 
@@ -46,17 +48,18 @@ po::options_description event_options() {
   return o;
 }
 
-CvodeSettings cvode_settings_from(const po::variables_map& vm) {
-  CvodeSettings s;
+IntegratorSettings integrator_settings_from(const po::variables_map& vm) {
+  IntegratorSettings s;
   s.method = parse_ode_method(vm["method"].as<std::string>());
+  s.table = parse_erk_table(vm["table"].as<std::string>());
   s.iteration = parse_nonlinear_iteration(vm["iteration"].as<std::string>());
   s.jacobian = parse_jacobian_source(vm["jacobian"].as<std::string>());
   s.rtol = vm["rtol"].as<double>();
   s.atol = vm["atol"].as<double>();
   s.max_steps = vm["max-steps"].as<long>();
   s.max_step = vm["max-step"].as<double>();
-  if (!(s.rtol > 0) || !(s.atol > 0))
-    throw std::invalid_argument("--rtol and --atol must be positive");
+  if (!(s.rtol > 0) || !(s.atol > 0) || !std::isfinite(s.rtol) || !std::isfinite(s.atol))
+    throw std::invalid_argument("--rtol and --atol must be positive and finite");
   if (s.max_steps < 1) throw std::invalid_argument("--max-steps must be at least 1");
   if (!(s.max_step >= 0)) throw std::invalid_argument("--max-step must not be negative");
   return s;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "cli/command.hpp"
-#include "integrators/cvode_integrator.hpp"
+#include "integrators/ode_integrator.hpp"
 #include "integrators/walker_ode.hpp"
 
 namespace gaitlab::cli {
@@ -12,7 +12,7 @@ po::options_description integrator_options();
 po::options_description event_options();
 
 // Throw std::invalid_argument naming the option for a bad value.
-CvodeSettings cvode_settings_from(const po::variables_map& vm);
+IntegratorSettings integrator_settings_from(const po::variables_map& vm);
 EventSettings event_settings_from(const po::variables_map& vm);
 
 }  // namespace gaitlab::cli

@@ -1,9 +1,11 @@
 // gaitlab inverse: joint torques of a kinematics file by inverse dynamics.
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/differentiation_options.hpp"
 #include "io/trajectory_csv.hpp"
 #include "signal/differentiation.hpp"
 #include "trajectory/trajectory.hpp"
@@ -12,22 +14,16 @@ namespace gaitlab::cli {
 namespace {
 
 po::options_description options() {
-  const DifferentiationSettings d;
   po::options_description o("gaitlab inverse: joint torques from kinematics");
   o.add_options()("in", po::value<std::string>()->required()->value_name("KIN.csv"),
                   "kinematics file: columns t, th*, thd*, thdd* of the trajectory schema, "
                   "read by header name (only t, th* with --differentiate)")(
       "out", po::value<std::string>()->required()->value_name("OUT.csv"),
-      "output: the full trajectory schema with T1..T6, then X1, X2, Y1")(
-      "differentiate", po::value<std::string>()->default_value("none"),
-      "none (use the file's thd*, thdd*), or estimate them from uniformly sampled th*: central, "
-      "butterworth, savgol, spline (th* are then the smoothed angles)")(
-      "cutoff", number_with_default(d.cutoff), "Hz, Butterworth cutoff")(
-      "savgol-window", po::value<int>()->default_value(d.savgol_window), "samples, odd")(
-      "savgol-order", po::value<int>()->default_value(d.savgol_order), "polynomial degree")(
-      "end-extension", po::value<int>()->default_value(d.end_extension),
-      "butterworth, spline: samples added at each end (0: none)");
-  o.add(model_options());
+      "output: the full trajectory schema with T1..T6, then X1, X2, Y1, Ytoe (th* are the "
+      "smoothed angles when differentiating)")(
+      "noise-deg", number_with_default(0),
+      "spline-criterion variance: the angles' noise standard deviation, deg");
+  o.add(differentiation_options("none", true)).add(model_options());
   return o;
 }
 
@@ -44,20 +40,18 @@ Kinematics differentiated(const AngleTable& angles, const po::variables_map& vm,
                                ": times are not uniformly spaced, which differentiation needs");
     }
   }
-  DifferentiationSettings settings;
-  settings.cutoff = vm["cutoff"].as<double>();
-  settings.savgol_window = vm["savgol-window"].as<int>();
-  settings.savgol_order = vm["savgol-order"].as<int>();
-  settings.end_extension = vm["end-extension"].as<int>();
-  const Differentiator differentiate(static_cast<int>(n), h,
-                                     parse_differentiation(vm["differentiate"].as<std::string>()),
-                                     settings);
+  const DifferentiationChoice choice = differentiation_from(vm);
+  const double noise = vm["noise-deg"].as<double>() * std::numbers::pi / 180;
+  if (!(noise >= 0) || !std::isfinite(noise)) {
+    throw std::invalid_argument("--noise-deg must be finite and not negative");
+  }
+  const Differentiator differentiate(static_cast<int>(n), h, *choice.method, choice.settings);
   Kinematics k(n);
   for (std::size_t i = 0; i < n; ++i) k[i].t = angles.t[i];
   for (Eigen::Index j = 0; j < 5; ++j) {
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = angles.q[i](j);
-    const Derivatives d = differentiate(x);
+    const Derivatives d = differentiate(x, noise * noise);
     for (std::size_t i = 0; i < n; ++i) {
       k[i].q(j) = d.value[i];
       k[i].qd(j) = d.rate[i];
@@ -76,9 +70,11 @@ int run(const po::variables_map& vm, const Context& context) {
   const Trajectory trajectory = with_inverse_dynamics_torques(
       model, estimate ? differentiated(read_angles_csv(in), vm, in) : read_kinematics_csv(in));
   GaitColumns gait = gait_columns(model, trajectory);
-  write_trajectory_csv(
-      out, trajectory,
-      {{"X1", std::move(gait.X1)}, {"X2", std::move(gait.X2)}, {"Y1", std::move(gait.Y1)}});
+  write_trajectory_csv(out, trajectory,
+                       {{"X1", std::move(gait.X1)},
+                        {"X2", std::move(gait.X2)},
+                        {"Y1", std::move(gait.Y1)},
+                        {"Ytoe", std::move(gait.toe_height)}});
 
   std::printf("inverse: %zu samples, t = %g .. %g s\n", trajectory.size(), trajectory.front().t,
               trajectory.back().t);

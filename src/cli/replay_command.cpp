@@ -43,10 +43,16 @@ int run(const po::variables_map& vm, const Context&) {
   s.interpolation = parse_interpolation(vm["interp"].as<std::string>());
   s.output_points = vm["points"].as<int>();
   if (s.output_points < 2) throw std::invalid_argument("--points must be at least 2");
-  s.cvode = cvode_settings_from(vm);
+  s.integrator = integrator_settings_from(vm);
   s.events = event_settings_from(vm);
 
   const ReplayResult r = replay(model, plan.plan, s);
+  // The numbers beside the result: the same run at 100x tighter tolerances
+  // (its integration error), and the exact-input floor.
+  ReplaySettings tight = s;
+  tight.integrator = tightened(s.integrator, 100);
+  const double integration_error = angle_difference(r, replay(model, plan.plan, tight));
+  const NumericalFloor floor = numerical_floor(model, plan.plan, s, 100);
   GaitColumns gait = gait_columns(model, r.simulation.trajectory);
   write_trajectory_csv(out / "replay.csv", r.simulation.trajectory,
                        {{"X1", std::move(gait.X1)},
@@ -61,15 +67,17 @@ int run(const po::variables_map& vm, const Context&) {
                   {"plan", (plan_dir / "summary.json").string()},
                   {"plan_tf", plan.plan.duration()}};
   summary.update(replay_json(r, s));
+  summary["numerical_floor"] = numerical_floor_json(floor, s.integrator);
+  summary["numerical_floor"]["this_run_vs_tightened_deg"] =
+      integration_error * 180 / std::numbers::pi;
   write_json_file(out / "replay.json", summary);
 
   constexpr double deg = 180 / std::numbers::pi;
   const IntegratorStats& st = r.simulation.stats;
-  std::printf("replay: %s input, %s/%s rtol %g: %s at t = %.4g of %.4g s\n",
-              replay_input_name(s.input).c_str(), ode_method_name(s.cvode.method).c_str(),
-              nonlinear_iteration_name(s.cvode.iteration).c_str(), s.cvode.rtol,
-              simulation_status_name(r.simulation.status).c_str(), r.simulation.trajectory.back().t,
-              plan.plan.duration());
+  std::printf("replay: %s input, %s rtol %g: %s at t = %.4g of %.4g s\n",
+              replay_input_name(s.input).c_str(), integrator_label(s.integrator).c_str(),
+              s.integrator.rtol, simulation_status_name(r.simulation.status).c_str(),
+              r.simulation.trajectory.back().t, plan.plan.duration());
   if (!r.simulation.message.empty()) std::printf("  %s\n", r.simulation.message.c_str());
   std::printf("  %ld steps, %ld RHS, %ld Jacobians, %.3g ms\n", st.steps, st.rhs_evaluations,
               st.jacobian_evaluations, r.simulation.seconds * 1e3);
@@ -83,6 +91,10 @@ int run(const po::variables_map& vm, const Context&) {
     }
   }
   std::printf("\n");
+  std::printf(
+      "  numerical floor: exact-input replay ends %.2g deg off at these settings, %.2g deg at "
+      "rtol/100; this run against rtol/100: %.2g deg\n",
+      floor.final_deviation * deg, floor.tight_final_deviation * deg, integration_error * deg);
   for (const Event& e : r.simulation.events) {
     std::printf("  event %s at t = %.4f s\n", event_name(e.kind).c_str(), e.t);
   }

@@ -63,7 +63,7 @@ int run(const po::variables_map& vm, const Context& context) {
   const double rate = vm["rate"].as<double>();
   if (!(rate >= 0)) throw std::invalid_argument("--rate must not be negative");
   SimulationSettings settings;
-  settings.cvode = cvode_settings_from(vm);
+  settings.integrator = integrator_settings_from(vm);
   settings.events = event_settings_from(vm);
   settings.output_times = table.t;
   if (rate > 0) {

@@ -11,9 +11,11 @@
 #include <sstream>
 
 #include "cli/config_file.hpp"
+#include "cli/differentiation_options.hpp"
 #include "cli/first_step_options.hpp"
 #include "cli/integrator_options.hpp"
 #include "experiments/study_files.hpp"
+#include "io/numeric_csv.hpp"
 #include "io/plan_file.hpp"
 #include "optim/problem_presets.hpp"
 #include "version.hpp"
@@ -33,6 +35,10 @@ po::options_description study_section() {
       "trials", po::value<int>()->default_value(d.trials), "trials per arm and level")(
       "seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of every trial's stream")(
       "fs", number_with_default(d.sample_rate), "Hz, sampling of torques and kinematics")(
+      "margin-before", number_with_default(d.margins.before),
+      "s, the inverse side's record before the step (the model at rest)")(
+      "margin-after", number_with_default(d.margins.after),
+      "s, the record after touchdown (the periodic continuation, or the plan continued)")(
       "input", po::value<std::string>()->default_value("sampled"),
       "direct torques: sampled or exact")("interp",
                                           po::value<std::string>()->default_value("cubic"),
@@ -65,17 +71,8 @@ po::options_description arm_section() {
       "initial-rate", number_with_default(d.initial_rate), "direct: rad/s per unit level")(
       "angle-noise", number_with_default(i.angle_noise), "inverse: sigma = x level scale")(
       "angle-units", po::value<std::string>()->default_value("relative"),
-      "inverse: scale = RMS angle excursion (relative) or 1 deg (degrees)")(
-      "differentiate", po::value<std::string>()->default_value(differentiation_name(i.method)),
-      "inverse: central, butterworth, savgol, spline")(
-      "cutoff", number_with_default(i.settings.cutoff), "inverse: Hz, Butterworth cutoff")(
-      "savgol-window", po::value<int>()->default_value(i.settings.savgol_window),
-      "inverse: samples, odd")(
-      "savgol-order", po::value<int>()->default_value(i.settings.savgol_order), "inverse: degree")(
-      "end-extension", po::value<int>()->default_value(i.settings.end_extension),
-      "inverse, butterworth and spline: samples added at each end (0: none)")(
-      "end-fit", po::value<int>()->default_value(i.settings.end_fit),
-      "inverse: samples the end extension's quadratic is fitted to");
+      "inverse: scale = RMS angle excursion (relative) or 1 deg (degrees)");
+  o.add(differentiation_options(differentiation_name(i.method), false));
   return o;
 }
 
@@ -128,12 +125,12 @@ StudyArm arm_from(const std::string& name, const po::variables_map& vm) {
     throw std::invalid_argument("arm." + name + ": angle-units must be relative or degrees");
   }
   i.angle_degrees = angle_units == "degrees";
-  i.method = parse_differentiation(vm["differentiate"].as<std::string>());
-  i.settings.cutoff = vm["cutoff"].as<double>();
-  i.settings.savgol_window = vm["savgol-window"].as<int>();
-  i.settings.savgol_order = vm["savgol-order"].as<int>();
-  i.settings.end_extension = vm["end-extension"].as<int>();
-  i.settings.end_fit = vm["end-fit"].as<int>();
+  const DifferentiationChoice choice = differentiation_from(vm);
+  if (!choice.method) {
+    throw std::invalid_argument("arm." + name + ": differentiate must name a method, not none");
+  }
+  i.method = *choice.method;
+  i.settings = choice.settings;
   return a;
 }
 
@@ -175,11 +172,13 @@ LoadedStudy load_study(const std::filesystem::path& file, const std::filesystem:
   s.trials = vm["trials"].as<int>();
   s.seed = vm["seed"].as<std::uint64_t>();
   s.sample_rate = vm["fs"].as<double>();
+  s.margins.before = vm["margin-before"].as<double>();
+  s.margins.after = vm["margin-after"].as<double>();
   s.replay.input = parse_replay_input(vm["input"].as<std::string>());
   s.replay.interpolation = parse_interpolation(vm["interp"].as<std::string>());
   s.replay.sample_rate = s.sample_rate;
   s.replay.output_points = vm["points"].as<int>();
-  s.replay.cvode = cvode_settings_from(vm);
+  s.replay.integrator = integrator_settings_from(vm);
   s.replay.events = event_settings_from(vm);
   for (const std::string& name : arm_names(file)) {
     po::variables_map arm_vm;
@@ -276,7 +275,8 @@ int run(const po::variables_map& vm, const Context&) {
   run.progress = [&](std::size_t done, std::size_t total) { progress(done, total); };
 
   const auto began = std::chrono::steady_clock::now();
-  const StudyContext context(FiveLinkModel(loaded.plan.model), loaded.plan.plan, study);
+  const StudyContext context(FiveLinkModel(loaded.plan.model), loaded.plan.plan, study,
+                             loaded.plan.continuation);
   const std::vector<TrialRecord> records = run_trials(context, run);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -295,7 +295,18 @@ int run(const po::variables_map& vm, const Context&) {
        {{"torque_rms_Nm",
          std::vector<double>(context.torque_rms().begin(), context.torque_rms().end())},
         {"angle_rms_rad", context.angle_rms()},
-        {"plan_peak_torque_Nm", context.plan_peak_torque()}}},
+        {"plan_peak_torque_Nm", context.plan_peak_torque()},
+        {"plan_joint_peak_torque_Nm",
+         std::vector<double>(context.plan_joint_peak_torque().begin(),
+                             context.plan_joint_peak_torque().end())}}},
+      {"record",
+       {{"samples", context.record().t.size()},
+        {"step_samples", context.record().step_end - context.record().step_begin},
+        {"before", context.record().before_source},
+        {"after", context.record().after_source},
+        {"interior", "the step's samples with " + format_double(kInteriorFraction) +
+                         " tf <= t <= " + format_double(1 - kInteriorFraction) + " tf"}}},
+      {"floors", study_floors_json(context)},
       {"run",
        {{"threads", run.threads},
         {"shard", std::to_string(run.shard.index) + "/" + std::to_string(run.shard.count)},

@@ -16,6 +16,23 @@ BoundaryState state_from(const Json& j) {
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
+PlannedMotion plan_from(const Json& plan, const char* key) {
+  try {
+    const double duration = plan.at("duration").get<double>();
+    const Json& c = plan.at("coordinates");
+    if (!c.is_array() || c.size() != 5) throw std::runtime_error("coordinates: expected 5 entries");
+    const auto coordinate = [&](std::size_t j) {
+      return QuinticFourier(state_from(c[j].at("start")), state_from(c[j].at("end")),
+                            c[j].at("cosine").get<std::vector<double>>(),
+                            c[j].at("sine").get<std::vector<double>>(), duration);
+    };
+    return PlannedMotion(
+        {coordinate(0), coordinate(1), coordinate(2), coordinate(3), coordinate(4)});
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(key) + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 Json plan_json(const PlannedMotion& plan) {
@@ -40,18 +57,10 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
                              ": cannot open plan (summary.json of gaitlab optimize)");
   try {
     const Json summary = Json::parse(in);
-    const Json& plan = summary.at("plan");
-    const double duration = plan.at("duration").get<double>();
-    const Json& c = plan.at("coordinates");
-    if (!c.is_array() || c.size() != 5)
-      throw std::runtime_error("plan.coordinates: expected 5 entries");
-    const auto coordinate = [&](std::size_t j) {
-      return QuinticFourier(state_from(c[j].at("start")), state_from(c[j].at("end")),
-                            c[j].at("cosine").get<std::vector<double>>(),
-                            c[j].at("sine").get<std::vector<double>>(), duration);
-    };
-    PlanFile out{ModelParameters{}, PlannedMotion({coordinate(0), coordinate(1), coordinate(2),
-                                                   coordinate(3), coordinate(4)})};
+    PlanFile out{ModelParameters{}, plan_from(summary.at("plan"), "plan"), std::nullopt};
+    if (summary.contains("steady_plan")) {
+      out.continuation = plan_from(summary.at("steady_plan"), "steady_plan");
+    }
     const Json& model = summary.at("model");
     for (const ParameterField& f : parameter_fields())
       out.model.*f.member = model.at(f.key).get<double>();

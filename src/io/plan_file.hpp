@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "io/json_file.hpp"
@@ -17,6 +18,9 @@ Json plan_json(const PlannedMotion& plan);
 struct PlanFile {
   ModelParameters model;
   PlannedMotion plan;
+  // The steady step of a periodic continuation (summary.json's
+  // "steady_plan"), in its own leg-swapped coordinates, when the plan has one.
+  std::optional<PlannedMotion> continuation;
 };
 
 // Reads DIR/summary.json (or the file itself if `path` is a file) as written

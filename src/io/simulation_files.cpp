@@ -51,14 +51,17 @@ void write_deviation_csv(const std::filesystem::path& path, const ReplayDeviatio
   write_numeric_csv(path, table);
 }
 
-Json cvode_settings_json(const CvodeSettings& s) {
-  return {{"method", ode_method_name(s.method)},
-          {"iteration", nonlinear_iteration_name(s.iteration)},
-          {"jacobian", jacobian_source_name(s.jacobian)},
-          {"rtol", s.rtol},
-          {"atol", s.atol},
-          {"max_steps", s.max_steps},
-          {"max_step", s.max_step}};
+Json integrator_settings_json(const IntegratorSettings& s) {
+  Json j = {{"method", ode_method_name(s.method)}};
+  if (s.method == OdeMethod::erk) {
+    j["table"] = erk_table_name(s.table);
+  } else {
+    j["iteration"] = nonlinear_iteration_name(s.iteration);
+    j["jacobian"] = jacobian_source_name(s.jacobian);
+  }
+  j.update(
+      {{"rtol", s.rtol}, {"atol", s.atol}, {"max_steps", s.max_steps}, {"max_step", s.max_step}});
+  return j;
 }
 
 Json event_settings_json(const EventSettings& s) {
@@ -89,6 +92,21 @@ Json simulation_json(const SimulationResult& r) {
           {"events", events}};
 }
 
+Json numerical_floor_json(const NumericalFloor& f, const IntegratorSettings& s) {
+  const IntegratorSettings tight = tightened(s, f.factor);
+  return {{"factor", f.factor},
+          {"at_settings",
+           {{"rtol", s.rtol},
+            {"atol", s.atol},
+            {"final_deg", f.final_deviation * kDeg},
+            {"max_deg", f.max_deviation * kDeg}}},
+          {"tightened",
+           {{"rtol", tight.rtol},
+            {"atol", tight.atol},
+            {"final_deg", f.tight_final_deviation * kDeg},
+            {"max_deg", f.tight_max_deviation * kDeg}}}};
+}
+
 Json replay_json(const ReplayResult& r, const ReplaySettings& s) {
   Json exceeds = Json::object();
   for (std::size_t k = 0; k < kDeviationThresholdsDeg.size(); ++k) {
@@ -109,7 +127,7 @@ Json replay_json(const ReplayResult& r, const ReplaySettings& s) {
             {"sample_rate", s.sample_rate},
             {"interpolation", interpolation_name(s.interpolation)}}},
           {"output_points", s.output_points},
-          {"integrator", cvode_settings_json(s.cvode)},
+          {"integrator", integrator_settings_json(s.integrator)},
           {"events_settings", event_settings_json(s.events)},
           {"simulation", simulation_json(r.simulation)},
           {"deviation",

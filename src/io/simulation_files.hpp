@@ -15,9 +15,12 @@ void write_events_csv(const std::filesystem::path& path, const std::vector<Event
 // t, dth1..dth6 (deg), hip_dx, hip_dy, ankle_dx, ankle_dy (m), max_dth (deg).
 void write_deviation_csv(const std::filesystem::path& path, const ReplayDeviation& deviation);
 
-Json cvode_settings_json(const CvodeSettings& s);
+Json integrator_settings_json(const IntegratorSettings& s);
 Json event_settings_json(const EventSettings& s);
 Json simulation_json(const SimulationResult& r);  // status, message, stats, events
+// The floor's two exact-input replays: {"factor", "at_settings": {rtol, atol,
+// final_deg, max_deg}, "tightened": {...}}.
+Json numerical_floor_json(const NumericalFloor& floor, const IntegratorSettings& settings);
 Json replay_json(const ReplayResult& r, const ReplaySettings& s);
 
 }  // namespace gaitlab

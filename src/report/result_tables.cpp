@@ -82,6 +82,45 @@ struct StudySummary {
   }
 };
 
+// The floors study.json records, in deg: the exact-input replay at the
+// study's settings and at rtol/100, as a table's note says them.
+std::string integration_floor_note(const Json& record) {
+  if (!record.contains("floors") || !record["floors"].contains("integration")) return "";
+  const Json& f = record["floors"]["integration"];
+  return "Numerical floor: the exact-input replay of the plan ends " +
+         significant(number(f["at_settings"]["final_deg"]), 2) +
+         " deg off it at the study's rtol " + significant(number(f["at_settings"]["rtol"]), 1) +
+         " and " + significant(number(f["tightened"]["final_deg"]), 2) + " deg at rtol " +
+         significant(number(f["tightened"]["rtol"]), 1) + ". ";
+}
+
+// An inverse arm's unperturbed (noise-free) error, from study.json's floors.
+std::optional<double> unperturbed(const Json& record, const std::string& arm,
+                                  const std::string& metric) {
+  if (!record.contains("floors")) return std::nullopt;
+  const Json& u = record["floors"]["unperturbed"];
+  if (!u.contains(arm) || !u[arm].contains(metric)) return std::nullopt;
+  return number(u[arm][metric]);
+}
+
+const char* const kJoints[] = {"T1", "T2", "T3", "T4", "T6"};
+
+// The joint with the largest median RMS error relative to its own peak, as
+// "T1 0.79".
+std::string worst_joint(const StudySummary& s, const std::string& arm, double level) {
+  std::optional<double> worst;
+  std::string name;
+  for (const char* j : kJoints) {
+    const std::optional<double> v =
+        s.get(arm, level, "own_relative_rms_error_" + std::string(j), "median");
+    if (v && (!worst || *v > *worst)) {
+      worst = v;
+      name = j;
+    }
+  }
+  return worst ? name + " " + significant(worst, 3) : "-";
+}
+
 }  // namespace
 
 Table speed_sweep_table(const fs::path& dir) {
@@ -147,7 +186,7 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
 
 Table integrator_table(const std::vector<fs::path>& dirs) {
   Table out{"integrators",
-            "CVODE replays of the plan",
+            "Exact-torque replays of the plan by integrator",
             {"method", "rtol", "steps", "RHS evaluations", "Jacobians", "wall time (ms)",
              "deviation at end (deg)", "end (s)", "first > 1 deg (s)"},
             {},
@@ -157,9 +196,10 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
   for (const fs::path& dir : dirs) {
     const Json r = read_json_file(dir / "replay.json");
     const Json& integrator = r.at("integrator");
+    // erk/TABLE, or a CVODE method/iteration (with Newton's Jacobian source).
     std::string method = integrator.at("method").get<std::string>() + "/" +
-                         integrator.at("iteration").get<std::string>();
-    if (integrator.at("iteration") == "newton")
+                         integrator.value("table", integrator.value("iteration", "?"));
+    if (integrator.value("iteration", "") == "newton")
       method += " (" + integrator.at("jacobian").get<std::string>() + ")";
     const Json& sim = r.at("simulation");
     const Json& stats = sim.at("stats");
@@ -195,8 +235,18 @@ Table direct_sensitivity_table(const fs::path& dir) {
              "median t to violation (s)", "median t > 1 deg (s)", "max deviation median (deg)",
              "max deviation p95 (deg)"},
             {},
-            s.note("times in s from the start of the step, deviations in deg; rates are fractions "
-                   "of trials")};
+            integration_floor_note(s.record) +
+                s.note("times in s from the start of the step, deviations in deg; rates are "
+                       "fractions of trials")};
+  if (s.record.contains("floors") && s.record["floors"].contains("integration")) {
+    const Json& f = s.record["floors"]["integration"];
+    for (const char* which : {"at_settings", "tightened"}) {
+      const std::string label = std::string("numerical floor (exact input, rtol ") +
+                                significant(number(f[which]["rtol"]), 1) + ")";
+      const std::string deviation = significant(number(f[which]["max_deg"]), 2);
+      out.rows.push_back({label, "-", "-", "-", "-", "-", deviation, deviation});
+    }
+  }
   for (const std::string& arm : s.arms_on("direct")) {
     for (double level : s.levels) {
       out.rows.push_back({arm, format_double(level),
@@ -215,23 +265,52 @@ Table direct_sensitivity_table(const fs::path& dir) {
 
 Table inverse_sensitivity_table(const fs::path& dir) {
   const StudySummary s(dir);
-  Table out{
-      "inverse_sensitivity",
-      "Inverse dynamics from noisy kinematics",
-      {"level", "method", "T1 RMS (N m)", "T2 RMS (N m)", "T3 RMS (N m)", "T4 RMS (N m)",
-       "T6 RMS (N m)", "relative RMS median", "relative RMS p95"},
-      {},
-      s.note("torque errors in N m (medians over trials); relative = largest joint RMS error / the "
-             "plan's largest |T|")};
+  Table out{"inverse_sensitivity",
+            "Inverse dynamics from noisy kinematics",
+            {"level", "method"},
+            {},
+            s.note("Tj: the joint's RMS torque error in N m over the step, and in parentheses "
+                   "relative to that joint's own peak |T| in the plan (medians over trials); "
+                   "relative RMS: the largest joint RMS error / the plan's largest |T|, over the "
+                   "step and over its interior (" +
+                   s.record.value("record", Json::object()).value("interior", std::string("?")) +
+                   "); worst joint by its own peak; level 'noise-free': the estimate from exact "
+                   "samples, the method's own floor")};
+  for (const char* j : kJoints) out.header.push_back(std::string(j) + " RMS (N m, / peak)");
+  out.header.insert(out.header.end(), {"relative RMS median", "relative RMS p95",
+                                       "interior relative RMS median", "worst joint (/ peak)"});
+  const auto joint_cells = [&](std::vector<std::string>& row, const std::string& arm,
+                               double level) {
+    for (const char* j : kJoints) {
+      row.push_back(
+          significant(s.get(arm, level, "rms_error_" + std::string(j) + "_Nm", "median"), 3) +
+          " (" +
+          significant(s.get(arm, level, "own_relative_rms_error_" + std::string(j), "median"), 2) +
+          ")");
+    }
+  };
+  for (const std::string& arm : s.arms_on("inverse")) {
+    if (!unperturbed(s.record, arm, "relative_rms_error")) continue;
+    std::vector<std::string> row{"noise-free", arm};
+    const Json& u = s.record["floors"]["unperturbed"][arm];
+    for (std::size_t k = 0; k < 5; ++k) {
+      row.push_back(significant(number(u["rms_error_Nm"][k]), 3) + " (" +
+                    significant(number(u["own_relative_rms_error"][k]), 2) + ")");
+    }
+    row.insert(row.end(),
+               {significant(unperturbed(s.record, arm, "relative_rms_error"), 3), "-",
+                significant(unperturbed(s.record, arm, "interior_relative_rms_error"), 3),
+                significant(unperturbed(s.record, arm, "worst_joint_relative_rms_error"), 3)});
+    out.rows.push_back(std::move(row));
+  }
   for (double level : s.levels) {
     for (const std::string& arm : s.arms_on("inverse")) {
       std::vector<std::string> row{format_double(level), arm};
-      for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
-        row.push_back(
-            significant(s.get(arm, level, "rms_error_" + std::string(j) + "_Nm", "median"), 3));
-      }
+      joint_cells(row, arm, level);
       row.push_back(significant(s.get(arm, level, "relative_rms_error", "median"), 3));
       row.push_back(significant(s.get(arm, level, "relative_rms_error", "p95"), 3));
+      row.push_back(significant(s.get(arm, level, "interior_relative_rms_error", "median"), 3));
+      row.push_back(worst_joint(s, arm, level));
       out.rows.push_back(std::move(row));
     }
   }
@@ -244,15 +323,19 @@ Table paired_table(const fs::path& dir) {
             "Direct and inverse dynamics at matched noise",
             {"level"},
             {},
-            s.note("level = noise sigma / the signal's RMS (torques for the direct side, angle "
-                   "excursions for the inverse side); times in s; relative torque error as in the "
-                   "inverse table")};
+            integration_floor_note(s.record) +
+                s.note("level = noise sigma / the signal's RMS (torques for the direct side, "
+                       "angle excursions for the inverse side); times in s; relative torque "
+                       "error as in the inverse table; worst joint: the largest median RMS error "
+                       "relative to that joint's own peak |T|")};
   const std::vector<std::string> direct = s.arms_on("direct"), inverse = s.arms_on("inverse");
   for (const std::string& a : direct) {
     out.header.insert(out.header.end(), {a + ": violation rate", a + ": median t > 1 deg (s)",
                                          a + ": median t to violation (s)"});
   }
-  for (const std::string& a : inverse) out.header.push_back(a + ": relative RMS error");
+  for (const std::string& a : inverse) {
+    out.header.insert(out.header.end(), {a + ": relative RMS error", a + ": worst joint"});
+  }
   for (double level : s.levels) {
     std::vector<std::string> row{format_double(level)};
     for (const std::string& a : direct) {
@@ -264,6 +347,7 @@ Table paired_table(const fs::path& dir) {
     }
     for (const std::string& a : inverse) {
       row.push_back(significant(s.get(a, level, "relative_rms_error", "median"), 3));
+      row.push_back(worst_joint(s, a, level));
     }
     out.rows.push_back(std::move(row));
   }

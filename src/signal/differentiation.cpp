@@ -53,22 +53,27 @@ std::vector<double> extend_quadratically(std::span<const double> x, int fit, int
   const int n = static_cast<int>(x.size());
   fit = std::min(fit, n);
   if (fit < 3) throw std::invalid_argument("quadratic extension needs at least 3 samples");
-  // Least-squares quadratic in the sample index s, fitted at s = 0 .. fit-1.
-  Eigen::MatrixXd V(fit, 3);
-  for (int s = 0; s < fit; ++s) V.row(s) << 1.0, s, double(s) * s;
+  // The quadratic x_end + b s + c s^2 in the sample index s (0 at the end
+  // sample, counting inwards), least squares over s = 1 .. fit-1: it passes
+  // through the end sample itself, so the extension joins the data with no
+  // step, and leaves it with the data's fitted slope and curvature.
+  Eigen::MatrixXd V(fit - 1, 2);
+  for (int s = 1; s < fit; ++s) V.row(s - 1) << s, double(s) * s;
   const auto qr = V.colPivHouseholderQr();
-  const auto fit_ends = [&](auto sample) {
-    Eigen::VectorXd y(fit);
-    for (int s = 0; s < fit; ++s) y(s) = sample(s);
-    return Eigen::Vector3d(qr.solve(y));
+  const auto fit_end = [&](auto sample) {
+    Eigen::VectorXd y(fit - 1);
+    for (int s = 1; s < fit; ++s) y(s - 1) = sample(s) - sample(0);
+    return Eigen::Vector2d(qr.solve(y));
   };
-  const Eigen::Vector3d head = fit_ends([&](int s) { return x[s]; });
-  const Eigen::Vector3d tail = fit_ends([&](int s) { return x[n - 1 - s]; });  // s counts inwards
+  const Eigen::Vector2d head = fit_end([&](int s) { return x[s]; });
+  const Eigen::Vector2d tail = fit_end([&](int s) { return x[n - 1 - s]; });
   std::vector<double> out;
   out.reserve(n + 2 * count);
-  for (int k = count; k >= 1; --k) out.push_back(head(0) - k * head(1) + double(k) * k * head(2));
+  for (int k = count; k >= 1; --k) out.push_back(x[0] - k * head(0) + double(k) * k * head(1));
   out.insert(out.end(), x.begin(), x.end());
-  for (int k = 1; k <= count; ++k) out.push_back(tail(0) - k * tail(1) + double(k) * k * tail(2));
+  for (int k = 1; k <= count; ++k) {
+    out.push_back(x[n - 1] - k * tail(0) + double(k) * k * tail(1));
+  }
   return out;
 }
 
@@ -77,11 +82,7 @@ struct Differentiator::Cache {
   // (centred inside, shifted at the ends), the rows mapping the window's
   // samples to the fitted polynomial's value, slope and curvature at the sample.
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> savgol;
-  // Smoothing spline: K = Q R^-1 Q^T = U diag(k) U^T, and R^-1 Q^T for the
-  // second derivatives of a fit.
-  Eigen::MatrixXd U;
-  Eigen::VectorXd k;
-  Eigen::MatrixXd curvature_map;
+  std::unique_ptr<SmoothingSpline> spline;
 };
 
 namespace {
@@ -131,24 +132,11 @@ Differentiator::Differentiator(int n, double h, Differentiation method,
     throw std::invalid_argument("end extension must not be negative and fit at least 3 samples");
   }
   if (method == Differentiation::spline) {
-    // Green & Silverman, natural cubic smoothing spline on knots i h, over
-    // the signal with its end extensions.
-    n = n + 2 * settings.end_extension;
-    const int m = n - 2;
-    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, m), R = Eigen::MatrixXd::Zero(m, m);
-    for (int j = 0; j < m; ++j) {
-      Q(j, j) = 1 / h;
-      Q(j + 1, j) = -2 / h;
-      Q(j + 2, j) = 1 / h;
-      R(j, j) = 2 * h / 3;
-      if (j + 1 < m) R(j, j + 1) = R(j + 1, j) = h / 6;
-    }
-    const Eigen::LDLT<Eigen::MatrixXd> R_ldlt(R);
-    cache_->curvature_map = R_ldlt.solve(Q.transpose());  // gamma = R^-1 Q^T f
-    const Eigen::MatrixXd K = Q * cache_->curvature_map;
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (K + K.transpose()));
-    cache_->U = eig.eigenvectors();
-    cache_->k = eig.eigenvalues().cwiseMax(0.0);  // PSD; two zeros for lines
+    SmoothingSplineSettings spline = settings.spline;
+    // The known-variance criterion's variance comes with each signal; a
+    // placeholder lets the spline check the rest now.
+    if (spline.criterion == SplineCriterion::known_variance) spline.noise_variance = 1;
+    cache_->spline = std::make_unique<SmoothingSpline>(n, h, spline);
   }
 }
 
@@ -167,7 +155,7 @@ Derivatives trimmed(const Derivatives& d, int count, int n) {
 
 }  // namespace
 
-Derivatives Differentiator::operator()(std::span<const double> x) const {
+Derivatives Differentiator::operator()(std::span<const double> x, double noise_variance) const {
   if (static_cast<int>(x.size()) != n_) {
     throw std::invalid_argument("signal has " + std::to_string(x.size()) +
                                 " samples, the differentiator " + std::to_string(n_));
@@ -195,65 +183,11 @@ Derivatives Differentiator::operator()(std::span<const double> x) const {
       return d;
     }
     case Differentiation::spline: {
-      const std::vector<double> longer = extend_quadratically(x, settings_.end_fit, extension);
-      const int n = static_cast<int>(longer.size());
-      const Eigen::Map<const Eigen::VectorXd> y(longer.data(), n);
-      const Eigen::VectorXd z = cache_->U.transpose() * y;
-      const Eigen::VectorXd& k = cache_->k;
-      // GCV(lambda) = n |(I - A) y|^2 / (n - tr A)^2, A = (I + lambda K)^-1.
-      const auto gcv = [&](double log_lambda) {
-        const double lambda = std::pow(10.0, log_lambda);
-        double residual = 0, trace = 0;
-        for (int i = 0; i < n; ++i) {
-          const double shrink = 1 / (1 + lambda * k(i));
-          residual += std::pow((1 - shrink) * z(i), 2);
-          trace += shrink;
-        }
-        return n * residual / std::pow(n - trace, 2);
-      };
-      // lambda k spans 1e-6 .. 1e6 of the largest and smallest nonzero k.
-      const double k_max = k.maxCoeff();
-      double k_min = k_max;
-      for (int i = 0; i < n; ++i) {
-        if (k(i) > 1e-12 * k_max) k_min = std::min(k_min, k(i));
-      }
-      double lo = std::log10(1e-6 / k_max), hi = std::log10(1e6 / k_min);
-      // A coarse grid, then golden-section search around its best point.
-      const int grid = 60;
-      int best = 0;
-      double best_value = std::numeric_limits<double>::infinity();
-      for (int g = 0; g <= grid; ++g) {
-        const double v = gcv(lo + (hi - lo) * g / grid);
-        if (v < best_value) {
-          best_value = v;
-          best = g;
-        }
-      }
-      const double step = (hi - lo) / grid;
-      double a = lo + (best - 1) * step, b = lo + (best + 1) * step;
-      const double golden = (std::sqrt(5.0) - 1) / 2;
-      double c = b - golden * (b - a), e = a + golden * (b - a);
-      for (int it = 0; it < 60; ++it) {
-        if (gcv(c) < gcv(e)) {
-          b = e;
-        } else {
-          a = c;
-        }
-        c = b - golden * (b - a);
-        e = a + golden * (b - a);
-      }
-      const double lambda = std::pow(10.0, 0.5 * (a + b));
-      const Eigen::VectorXd fit = cache_->U * (z.array() / (1 + lambda * k.array())).matrix();
-      Eigen::VectorXd gamma = Eigen::VectorXd::Zero(n);  // natural ends: f'' = 0
-      gamma.segment(1, n - 2) = cache_->curvature_map * fit;
-      Derivatives d{std::vector<double>(fit.data(), fit.data() + n), std::vector<double>(n),
-                    std::vector<double>(gamma.data(), gamma.data() + n)};
-      const double h = h_;
-      for (int i = 0; i + 1 < n; ++i) {
-        d.rate[i] = (fit(i + 1) - fit(i)) / h - h * (2 * gamma(i) + gamma(i + 1)) / 6;
-      }
-      d.rate[n - 1] = (fit(n - 1) - fit(n - 2)) / h + h * (gamma(n - 2) + 2 * gamma(n - 1)) / 6;
-      return trimmed(d, extension, n_);
+      // On the samples as they are, as GCVSPL does: extrapolated samples
+      // carry no noise, so GCV would read them as evidence of less noise
+      // and under-smooth (docs/studies.md, "Differentiators").
+      SmoothingSplineFit fit = cache_->spline->fit(x, noise_variance);
+      return {std::move(fit.value), std::move(fit.rate), std::move(fit.acceleration)};
     }
   }
   throw std::logic_error("unknown differentiation");

@@ -1,9 +1,9 @@
 // Velocities and accelerations from sampled angles, as the inverse-dynamics
 // approach must estimate them from measured kinematics: raw central
 // differences, a zero-lag Butterworth low-pass then differences,
-// Savitzky-Golay polynomial fits, or a cubic smoothing spline whose
-// smoothing is chosen by generalized cross-validation (Woltring's GCVSPL
-// idea). All for uniformly sampled signals.
+// Savitzky-Golay polynomial fits, or the field's smoothing spline (quintic by
+// default, Woltring's GCVSPL; smoothing_spline.hpp). All for uniformly
+// sampled signals.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +11,8 @@
 #include <span>
 #include <string>
 #include <vector>
+
+#include "signal/smoothing_spline.hpp"
 
 namespace gaitlab {
 
@@ -23,11 +25,14 @@ struct DifferentiationSettings {
   double cutoff = 6.0;     // Hz, Butterworth (Winter's default for gait)
   int savgol_window = 11;  // samples, odd
   int savgol_order = 3;    // polynomial degree
-  // Butterworth and spline: samples added at each end by continuing the
-  // quadratic through the last end_fit samples (extend_quadratically), and
-  // dropped after smoothing. 0 smooths the signal as it is.
+  // Butterworth: samples added at each end by continuing the quadratic
+  // through the last end_fit samples (extend_quadratically), and dropped
+  // after smoothing. 0 filters the signal as it is. The spline never
+  // extends (its natural end conditions are its own; see the .cpp).
   int end_extension = 10;
   int end_fit = 10;
+  // Spline: order and criterion (its noise_variance comes with each signal).
+  SmoothingSplineSettings spline;
 };
 
 // The signal as estimated (smoothed where the method smooths) and its first
@@ -39,19 +44,21 @@ struct Derivatives {
 };
 
 // Built once for a length n and a spacing h (s), then applied to many
-// signals: the Savitzky-Golay filters and the spline's eigendecomposition
-// depend on the grid only. Throws std::invalid_argument for settings the
-// grid cannot support (too few samples, an even window, a cutoff at or above
-// the Nyquist frequency).
+// signals: the Savitzky-Golay filters and the spline's grid work depend on
+// the grid only. Throws std::invalid_argument for settings the grid cannot
+// support (too few samples, an even window, a cutoff at or above the
+// Nyquist frequency).
 class Differentiator {
  public:
   Differentiator(int n, double h, Differentiation method, const DifferentiationSettings& settings);
   ~Differentiator();
   Differentiator(Differentiator&&) noexcept;
 
-  Derivatives operator()(std::span<const double> x) const;
+  // `noise_variance` (signal units^2): the samples' known noise variance,
+  // which the spline's known-variance criterion needs (0: noise-free, the
+  // fit interpolates); the other methods do not use it.
+  Derivatives operator()(std::span<const double> x, double noise_variance = 0) const;
 
-  // The smoothing parameter GCV chose for the last spline fit (for reports).
   Differentiation method() const { return method_; }
 
  private:
@@ -67,11 +74,13 @@ class Differentiator {
 // differences at the ends (exact for quadratics everywhere).
 Derivatives central_differences(std::span<const double> x, double h);
 
-// x extended by `count` samples at each end, continuing the least-squares
-// quadratic through its first and last `fit` samples. Smoothing near an end
-// otherwise biases the acceleration there towards zero (a natural spline's
-// end condition, a reflected filter pad); continuing the trend moves that
-// bias outside the data (cf. Vint & Hinrichs 1996 on endpoint error).
+// x extended by `count` samples at each end, continuing a quadratic that
+// passes through the end sample and fits the `fit` samples nearest it in
+// least squares: continuous in value at the junction, with the data's
+// fitted slope and curvature. Smoothing near an end otherwise biases the
+// acceleration there towards zero (a natural spline's end condition, a
+// reflected filter pad); continuing the trend moves that bias outside the
+// data (cf. Vint & Hinrichs 1996 on endpoint error).
 std::vector<double> extend_quadratically(std::span<const double> x, int fit, int count);
 
 }  // namespace gaitlab

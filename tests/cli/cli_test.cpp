@@ -98,7 +98,7 @@ TEST(Cli, SampleThenInverseGivesTheModelsTorquesAtFullPrecision) {
   const std::string text = read_text(out);
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
-            "T1,T2,T3,T4,T6,X1,X2,Y1");
+            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe");
   // Bit-identical to the library on the same motion: nothing lost in the files.
   const Trajectory written = read_trajectory_csv(out);
   const Kinematics motion = sample_motion({});
@@ -363,8 +363,15 @@ TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {
   }
   const Json j = Json::parse(read_text(dir / "plan" / "replay" / "replay.json"));
   EXPECT_EQ(j["command"], "replay");
-  EXPECT_EQ(j["integrator"]["method"], "adams");
+  EXPECT_EQ(j["integrator"]["method"], "erk");
+  EXPECT_EQ(j["integrator"]["table"], "fehlberg78");
   EXPECT_TRUE(j["deviation"]["first_exceeds_s"].contains("1_deg"));
+  // Beside the deviation, its numerical floor: the exact-input replay at
+  // 100x tighter tolerances lies below the one at the settings.
+  const Json& floor = j["numerical_floor"];
+  EXPECT_EQ(floor["factor"], 100);
+  EXPECT_EQ(floor["tightened"]["rtol"], floor["at_settings"]["rtol"].get<double>() / 100);
+  EXPECT_TRUE(floor.contains("this_run_vs_tightened_deg"));
   // The replay starts exactly on the plan.
   const Trajectory replayed = read_trajectory_csv(dir / "plan" / "replay" / "replay.csv");
   const Trajectory planned = read_trajectory_csv(dir / "plan" / "trajectory.csv");

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "experiments/study_files.hpp"
 #include "experiments/study_runner.hpp"
 #include "optim/first_step_problem.hpp"
+#include "support/default_plan.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gaitlab {
@@ -130,6 +133,61 @@ TEST(Study, InverseArmsShareTheirNoiseAcrossMethods) {
   EXPECT_LT(*context.run(3, 0, 0).relative_rms_error, 0.01 * *a.relative_rms_error);
 }
 
+TEST(Study, AZeroLevelReportsTheNumericalFloorOnBothSides) {
+  // Level 0 perturbs nothing, so what is left is the instruments alone.
+  // Direct, exact input: the replay is the numerical floor's own run at the
+  // study's settings (the same computation, so the same bits), and on the
+  // default plan within 0.01 deg (tests/integrators/replay_test.cpp).
+  // Inverse, a quintic spline told the noise is 0: it interpolates, and in
+  // the interior interpolation errs in acceleration by O(h^4 max|th^(6)|):
+  // with h = 0.01 s and |th^(6)| ~ (4 pi / tf)^6 0.5 rad ~ 5e6 rad/s^6 (the
+  // second Fourier term at its bound), about 1e-3 rad/s^2 before the
+  // spline's small constant, so torques err by inertias of at most ~10 kg
+  // m^2 times that: 1e-2 N m, 2e-5 of the 521 N m peak. The bound below is
+  // that (1e-4 relative, a factor 5 for the constant). Over the whole step
+  // the start from rest adds its acceleration jump (the plan leaves rest
+  // with |qdd| up to ~140 rad/s^2), which no differentiator resolves: that
+  // is the record's own floor, and why "interior" is reported.
+  StudyDefinition s;
+  s.levels = {0.0};
+  s.trials = 2;
+  s.replay.input = ReplayInput::exact;
+  DirectPerturbation model;
+  model.model_error = 1;
+  StudyArm spline = inverse_arm("spline", Differentiation::spline);
+  spline.inverse.settings.spline.criterion = SplineCriterion::known_variance;
+  s.arms = {direct_arm("model", model), spline};
+  const PlannedMotion& plan = test::default_plan();
+  const StudyContext context(FiveLinkModel(), plan, s);
+  const NumericalFloor floor = numerical_floor(FiveLinkModel(), plan, s.replay);
+  const TrialRecord direct = context.run(0, 0, 1);
+  EXPECT_EQ(*direct.max_deviation, floor.max_deviation * 180 / std::numbers::pi);
+  EXPECT_LT(*direct.max_deviation, 0.01);
+  const TrialRecord inverse = context.run(1, 0, 1);
+  EXPECT_LT(*inverse.interior_relative_rms_error, 1e-4);
+  EXPECT_EQ(context.record().before_source, "rest");
+  // The unperturbed runs that study.json records are these trials.
+  EXPECT_EQ(context.unperturbed(0).max_deviation, direct.max_deviation);
+  EXPECT_EQ(context.unperturbed(1).rms_error, inverse.rms_error);
+}
+
+TEST(Study, PerJointErrorsAreRelativeToEachJointsOwnPeak) {
+  const StudyContext context(FiveLinkModel(), rough_plan(), small_study());
+  const TrialRecord r = context.run(4, 1, 0);  // butterworth, level 0.01
+  const Vector5& peaks = context.plan_joint_peak_torque();
+  double worst = 0;
+  for (std::size_t j = 0; j < 5; ++j) {
+    EXPECT_EQ(*r.own_relative_rms_error[j], *r.rms_error[j] / peaks(j));
+    worst = std::max(worst, *r.own_relative_rms_error[j]);
+  }
+  EXPECT_EQ(*r.worst_joint_relative_rms_error, worst);
+  EXPECT_EQ(*r.own_relative_rms_error[*r.worst_joint], worst);
+  // The aggregate keeps one scale, the plan's largest |T|.
+  double largest = 0;
+  for (const auto& e : r.rms_error) largest = std::max(largest, *e);
+  EXPECT_EQ(*r.relative_rms_error, largest / context.plan_peak_torque());
+}
+
 TEST(Study, LargeModelErrorsStillGiveValidModels) {
   StudyDefinition s = small_study();
   s.levels = {0.8};  // multipliers clipped at 5 %, COMs kept on their links
@@ -160,6 +218,10 @@ TEST(Study, TrialFilesRoundTripExactly) {
     EXPECT_EQ(back[i].max_deviation, records[i].max_deviation);
     EXPECT_EQ(back[i].violation_times, records[i].violation_times);
     EXPECT_EQ(back[i].rms_error, records[i].rms_error);
+    EXPECT_EQ(back[i].interior_rms_error, records[i].interior_rms_error);
+    EXPECT_EQ(back[i].own_relative_rms_error, records[i].own_relative_rms_error);
+    EXPECT_EQ(back[i].worst_joint, records[i].worst_joint);
+    EXPECT_EQ(back[i].worst_joint_relative_rms_error, records[i].worst_joint_relative_rms_error);
     EXPECT_EQ(back[i].message, records[i].message);
   }
 }

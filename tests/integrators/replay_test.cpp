@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "optim/first_step_problem.hpp"
+#include "support/default_plan.hpp"
 
 namespace gaitlab {
 namespace {
@@ -20,8 +21,8 @@ TEST(Replay, ExactTorquesFollowThePlanAtFirst) {
   // At rtol 1e-10 the state error starts near 1e-10 and grows ~e^(25 t):
   // after 0.1 s still below 1e-7 rad.
   ReplaySettings s;
-  s.cvode.rtol = 1e-10;
-  s.cvode.atol = 1e-12;
+  s.integrator.rtol = 1e-10;
+  s.integrator.atol = 1e-12;
   s.events.stop_on.clear();
   const ReplayResult r = replay(FiveLinkModel(), rough_plan(), s);
   ASSERT_FALSE(r.deviation.t.empty());
@@ -31,6 +32,49 @@ TEST(Replay, ExactTorquesFollowThePlanAtFirst) {
   }
   EXPECT_EQ(r.simulation.events.back().kind, EventKind::touchdown);
   EXPECT_EQ(r.deviation.t.size(), 201u);
+}
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+TEST(Replay, TheDefaultPlansExactReplayEndsWithinAHundredthOfADegree) {
+  // The exact torques reproduce the plan in exact arithmetic, so what is
+  // left is integration error, amplified ~1e7 times over the step by the
+  // walker's instability (docs/direct.md, "Numerical floor"). The default
+  // settings must keep it negligible beside the deviations studies measure
+  // (their thresholds start at 1 deg): within 0.01 deg to touchdown.
+  const ReplayResult r = replay(FiveLinkModel(), test::default_plan(), ReplaySettings{});
+  ASSERT_EQ(r.simulation.status, SimulationStatus::completed) << r.simulation.message;
+  EXPECT_LT(r.max_angle_deviation * kDeg, 0.01);
+  EXPECT_LT(r.final_angle_deviation * kDeg, 0.01);
+}
+
+TEST(Replay, ErkAndAdamsAgreeOnTheDefaultPlanToAHundredthOfADegree) {
+  // Adams, with atol tightened together with rtol (an atol held at 1e-10
+  // decides the angles' error alone once rtol * 1.6 rad falls below it),
+  // against the default ERK: an independent method family, within 0.01 deg
+  // of it at every output sample, and each within 0.01 deg of the plan.
+  ReplaySettings adams;
+  adams.integrator.method = OdeMethod::adams;
+  adams.integrator.rtol = 1e-13;
+  adams.integrator.atol = 1e-15;
+  const PlannedMotion& plan = test::default_plan();
+  const ReplayResult a = replay(FiveLinkModel(), plan, adams);
+  const ReplayResult e = replay(FiveLinkModel(), plan, ReplaySettings{});
+  ASSERT_EQ(a.simulation.trajectory.size(), e.simulation.trajectory.size());
+  EXPECT_LT(angle_difference(a, e) * kDeg, 0.01);
+  EXPECT_LT(a.max_angle_deviation * kDeg, 0.01);
+}
+
+TEST(Replay, TheNumericalFloorFallsWithTheTolerance) {
+  // Fehlberg's eighth-order pair: its error follows the tolerance, so the
+  // floor at rtol/100 lies well below the floor at the settings (by at
+  // least ten: two decades of tolerance, less what the changed step
+  // sequence and roundoff, ~1e-5 deg here, take).
+  const NumericalFloor f = numerical_floor(FiveLinkModel(), test::default_plan(), ReplaySettings{});
+  EXPECT_EQ(f.factor, 100);
+  EXPECT_GT(f.final_deviation, 0);
+  EXPECT_LT(f.tight_final_deviation, 0.1 * f.final_deviation);
+  EXPECT_LE(f.tight_final_deviation, f.tight_max_deviation);
 }
 
 TEST(Replay, SampledTorquesDriftSoonerThanExactOnes) {

@@ -29,8 +29,8 @@ class ConstantTorques final : public TorqueInput {
 
 SimulationSettings settings(double end, double rtol, int points = 51) {
   SimulationSettings s;
-  s.cvode.rtol = rtol;
-  s.cvode.atol = rtol * 1e-2;
+  s.integrator.rtol = rtol;
+  s.integrator.atol = rtol * 1e-2;
   s.events.stop_on.clear();
   s.output_times = equally_spaced(0.0, end, points);
   return s;
@@ -42,30 +42,41 @@ double energy(const FiveLinkModel& m, const TrajectorySample& s) {
 
 TEST(Simulation, EnergyIsConservedWithoutTorquesAndTheDriftShrinksWithRtol) {
   // Zero torque: a conservative system, released from a slightly perturbed
-  // upright pose (it falls). The integrator's energy error accumulates from
-  // local errors of relative size rtol on states of size ~1-10 and energies
-  // of ~700 J: bounded by 1e4 J * rtol here over 0.5 s (a few hundred steps),
-  // and falling in proportion to rtol (within two orders, as the step
-  // sequence changes with rtol too).
+  // upright pose (it falls). Energy is constant along every exact
+  // trajectory, so the instability does not amplify an energy error: the
+  // drift is at most the sum of the steps' own. A step's local error is
+  // within rtol |y| + atol in the weighted RMS norm, so at most sqrt(10)
+  // times that in any component: ~5 rtol rad on angles of ~1.6 rad. The
+  // potential energy moves by about M g L ~ 80 * 9.81 * 0.95 ~ 750 J per
+  // rad, the kinetic energy far less at these rates (a few rad/s, inertias
+  // of a few kg m^2), so each step adds at most ~4e3 J * rtol. The bound is
+  // that times the run's steps; and the drift falls with rtol (by more than
+  // two of the four orders, as the step sequence changes with rtol too).
   const FiveLinkModel model;
   const ConstantTorques zero(Vector5::Zero(), 0.5);
   const Vector5 q0 = Vector5::Constant(std::numbers::pi / 2) +
                      (Vector5() << 0.02, -0.01, 0.03, -0.02, 0.01).finished();
-  double drift[2];
-  int k = 0;
-  for (double rtol : {1e-6, 1e-10}) {
-    const SimulationResult r = simulate(model, zero, q0, Vector5::Zero(), settings(0.5, rtol));
-    ASSERT_EQ(r.status, SimulationStatus::completed) << r.message;
-    const double e0 = energy(model, r.trajectory.front());
-    drift[k] = 0;
-    for (const TrajectorySample& s : r.trajectory)
-      drift[k] = std::max(drift[k], std::abs(energy(model, s) - e0));
-    EXPECT_LT(drift[k], 1e4 * rtol) << "rtol " << rtol;
-    // The motion is not trivial: the model has fallen a good way.
-    EXPECT_GT(std::abs(r.trajectory.back().q(kLink1) - q0(kLink1)), 0.1);
-    ++k;
+  for (OdeMethod method : {OdeMethod::erk, OdeMethod::adams, OdeMethod::bdf}) {
+    double drift[2];
+    int k = 0;
+    for (double rtol : {1e-6, 1e-10}) {
+      SimulationSettings s = settings(0.5, rtol);
+      s.integrator.method = method;
+      if (method == OdeMethod::bdf) s.integrator.iteration = NonlinearIteration::newton;
+      const SimulationResult r = simulate(model, zero, q0, Vector5::Zero(), s);
+      ASSERT_EQ(r.status, SimulationStatus::completed) << r.message;
+      const double e0 = energy(model, r.trajectory.front());
+      drift[k] = 0;
+      for (const TrajectorySample& x : r.trajectory)
+        drift[k] = std::max(drift[k], std::abs(energy(model, x) - e0));
+      EXPECT_LT(drift[k], 4e3 * rtol * static_cast<double>(r.stats.steps))
+          << ode_method_name(method) << ", rtol " << rtol;
+      // The motion is not trivial: the model has fallen a good way.
+      EXPECT_GT(std::abs(r.trajectory.back().q(kLink1) - q0(kLink1)), 0.1);
+      ++k;
+    }
+    EXPECT_LT(drift[1], drift[0] * 1e-2) << ode_method_name(method);
   }
-  EXPECT_LT(drift[1], drift[0] * 1e-2);
 }
 
 TEST(Simulation, ConstantTorquesDoTheWorkThatChangesTheEnergy) {
@@ -114,9 +125,9 @@ TEST(Simulation, BdfAndAdamsAgree) {
   const test::MotionTorques input(model, SampleMotion{}, 0.25);
   const KinematicSample start = sample_motion_at(SampleMotion{}, 0.0);
   SimulationSettings bdf = settings(0.25, 1e-10), adams = bdf;
-  bdf.cvode.method = OdeMethod::bdf;
-  bdf.cvode.iteration = NonlinearIteration::newton;
-  adams.cvode.method = OdeMethod::adams;
+  bdf.integrator.method = OdeMethod::bdf;
+  bdf.integrator.iteration = NonlinearIteration::newton;
+  adams.integrator.method = OdeMethod::adams;
   const SimulationResult a = simulate(model, input, start.q, start.qd, bdf);
   const SimulationResult b = simulate(model, input, start.q, start.qd, adams);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
@@ -233,7 +244,7 @@ TEST(Simulation, ACvodeFailureEndsTheRunWithItsReason) {
   const FiveLinkModel model;
   const ConstantTorques zero(Vector5::Zero(), 1.0);
   SimulationSettings s = settings(1.0, 1e-8);
-  s.cvode.max_steps = 2;
+  s.integrator.max_steps = 2;
   s.output_times = {0.0, 1.0};
   const SimulationResult r = simulate(model, zero, Vector5::Constant(1.5), Vector5::Zero(), s);
   EXPECT_EQ(r.status, SimulationStatus::integrator_failure);

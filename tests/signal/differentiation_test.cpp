@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <numbers>
 
@@ -88,6 +90,35 @@ TEST(Differentiation, SmoothingMethodsBeatRawDifferencesOnNoisyData) {
        {Differentiation::butterworth, Differentiation::savitzky_golay, Differentiation::spline}) {
     EXPECT_LT(rms_acceleration_error(m), raw / 5) << differentiation_name(m);
   }
+}
+
+TEST(Differentiation, TheEndExtensionJoinsTheDataWithoutAStep) {
+  // The extension's quadratic passes through each end sample, so the
+  // extended signal meets the data there exactly; on a quadratic it is the
+  // quadratic itself (exact to roundoff), so slope and curvature carry on.
+  std::vector<double> x;
+  for (int i = 0; i < 40; ++i) x.push_back(0.3 + 0.02 * i - 0.001 * i * i);
+  const std::vector<double> e = extend_quadratically(x, 10, 5);
+  ASSERT_EQ(e.size(), x.size() + 10);
+  EXPECT_EQ(e[5], x.front());
+  EXPECT_EQ(e[5 + 39], x.back());
+  for (int k = -5; k < 45; ++k) {
+    const double exact = 0.3 + 0.02 * k - 0.001 * k * k;
+    EXPECT_NEAR(e[k + 5], exact, 1e-12) << "k = " << k;
+  }
+  // On noisy data too the extension starts from the end sample itself (a
+  // free least-squares quadratic would miss it by ~sigma, the step the
+  // filter then saw at the junction).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> noisy = x;
+  for (double& v : noisy) v += noise(rng);
+  const std::vector<double> n = extend_quadratically(noisy, 10, 3);
+  EXPECT_EQ(n[3], noisy.front());
+  EXPECT_EQ(n[n.size() - 4], noisy.back());
+  // The extension leaves along the fitted slope: one step out it is within
+  // a few sigma of the end sample, not the noise-free trend's offset.
+  EXPECT_NEAR(n[2], noisy.front() - 0.02, 5 * 0.01);
 }
 
 TEST(Differentiation, RefusesSettingsTheGridCannotSupport) {

@@ -1,0 +1,55 @@
+#include "cli/differentiation_options.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gaitlab::cli {
+
+po::options_description differentiation_options(const std::string& default_method,
+                                                bool allow_none) {
+  const DifferentiationSettings d;
+  po::options_description o("Differentiation (docs/studies.md, \"Differentiators\")");
+  o.add_options()("differentiate", po::value<std::string>()->default_value(default_method),
+                  allow_none ? "none (the file's thd*, thdd*), or estimate them from uniformly "
+                               "sampled th*: central, butterworth, savgol, spline"
+                             : "central, butterworth, savgol, spline")(
+      "cutoff", number_with_default(d.cutoff), "Hz, Butterworth cutoff")(
+      "savgol-window", po::value<int>()->default_value(d.savgol_window), "samples, odd")(
+      "savgol-order", po::value<int>()->default_value(d.savgol_order), "polynomial degree")(
+      "end-extension", po::value<int>()->default_value(d.end_extension),
+      "butterworth: samples added at each end (0: none)")(
+      "end-fit", po::value<int>()->default_value(d.end_fit),
+      "samples the end extension's quadratic is fitted to")(
+      "spline-order", po::value<std::string>()->default_value(spline_order_name(d.spline.order)),
+      "spline: quintic (GCVSPL's reference) or cubic")(
+      "spline-criterion",
+      po::value<std::string>()->default_value(spline_criterion_name(d.spline.criterion)),
+      "spline: gcv, variance (the known noise variance) or fixed (spline-lambda)")(
+      "spline-lambda", number_with_default(d.spline.lambda),
+      "spline, fixed: s^(2m-1), the penalty's weight");
+  return o;
+}
+
+DifferentiationChoice differentiation_from(const po::variables_map& vm) {
+  DifferentiationChoice c;
+  const std::string method = vm["differentiate"].as<std::string>();
+  if (method != "none") c.method = parse_differentiation(method);
+  DifferentiationSettings& s = c.settings;
+  s.cutoff = vm["cutoff"].as<double>();
+  s.savgol_window = vm["savgol-window"].as<int>();
+  s.savgol_order = vm["savgol-order"].as<int>();
+  s.end_extension = vm["end-extension"].as<int>();
+  s.end_fit = vm["end-fit"].as<int>();
+  s.spline.order = parse_spline_order(vm["spline-order"].as<std::string>());
+  s.spline.criterion = parse_spline_criterion(vm["spline-criterion"].as<std::string>());
+  s.spline.lambda = vm["spline-lambda"].as<double>();
+  if (!std::isfinite(s.cutoff)) throw std::invalid_argument("cutoff must be a finite number");
+  if (s.spline.criterion == SplineCriterion::fixed &&
+      (!(s.spline.lambda > 0) || !std::isfinite(s.spline.lambda))) {
+    throw std::invalid_argument(
+        "spline-lambda must be positive and finite with spline-criterion fixed");
+  }
+  return c;
+}
+
+}  // namespace gaitlab::cli

@@ -1,0 +1,617 @@
+#include "signal/smoothing_spline.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+namespace gaitlab {
+
+SplineOrder parse_spline_order(const std::string& name) {
+  if (name == "cubic") return SplineOrder::cubic;
+  if (name == "quintic") return SplineOrder::quintic;
+  throw std::invalid_argument("unknown spline order '" + name + "' (choices: cubic, quintic)");
+}
+
+std::string spline_order_name(SplineOrder order) {
+  switch (order) {
+    case SplineOrder::cubic:
+      return "cubic";
+    case SplineOrder::quintic:
+      return "quintic";
+  }
+  return "?";
+}
+
+SplineCriterion parse_spline_criterion(const std::string& name) {
+  if (name == "gcv") return SplineCriterion::gcv;
+  if (name == "variance") return SplineCriterion::known_variance;
+  if (name == "fixed") return SplineCriterion::fixed;
+  throw std::invalid_argument("unknown spline criterion '" + name +
+                              "' (choices: gcv, variance, fixed)");
+}
+
+std::string spline_criterion_name(SplineCriterion criterion) {
+  switch (criterion) {
+    case SplineCriterion::gcv:
+      return "gcv";
+    case SplineCriterion::known_variance:
+      return "variance";
+    case SplineCriterion::fixed:
+      return "fixed";
+  }
+  return "?";
+}
+
+// The method, in index units (samples at u = 0 .. n-1, spacing 1; see the
+// header for time units). With N = n - m:
+//   D (N x n): m-th forward differences, row i the stencil from sample i;
+//   G (N x N): Gram matrix of the cardinal B-splines N_m(u - i) (degree
+//     m - 1, partition of unity), G_ij = N_2m(m + i - j);
+//   K = D^T G^-1 D: integral (f^(m))^2 du = f^T K f for the natural spline
+//     of degree 2m - 1 through f (Curry-Schoenberg: D f = G w, w the
+//     B-spline coefficients of f^(m); for m = 2 Green & Silverman's Q R^-1 Q^T).
+// The smoothing spline minimises |y - f|^2 + lambda f^T K f:
+//   B w = D y, B = G + lambda D D^T (banded, half-bandwidth m, SPD),
+//   (I - A) y = y - f = lambda D^T w,
+//   tr(I - A) = lambda sum_{|i-j|<=m} (B^-1)_ij (D D^T)_ji
+// (Reinsch 1967; Hutchinson & de Hoog 1985 for the band of B^-1). B is
+// Toeplitz, so it is m + 1 numbers.
+namespace {
+
+// The difference stencil, G scaled by s to integers (s G: 6 G for cubic,
+// 120 G for quintic), and constants for the lambda range, for order M.
+template <int M>
+struct Bands;
+
+template <>
+struct Bands<2> {
+  static constexpr std::array<double, 3> stencil{1, -2, 1};
+  static constexpr double scale = 6;
+  static constexpr std::array<double, 3> scaled_gram{4, 1, 0};  // 6 (2/3, 1/6)
+  // sup over frequency of K's symbol, (2 sin(w/2))^4 / G(w) at w = pi.
+  static constexpr double max_eigenvalue = 48;
+  // K's smallest nonzero eigenvalue ~ (c / (n - 1))^4, c = 4.730 the
+  // free-free beam's first mode (cosh c cos c = 1).
+  static constexpr double first_mode = 4.730;
+  // The largest lambda searched, log10 in index units. The factorisation's
+  // rounding grows with lambda; against a long-double run of the same
+  // algorithm (n = 4800) the fit's values and accelerations and the
+  // criterion stay within about 1e-6 relative up to 1e12 for cubic and 1e10
+  // for quintic, 10 to 100 times worse a decade further. The cutoff
+  // lambda^(-1/2m) rad per sample (where the spline's gain is about 1/2) is
+  // then at least 1.6e-4 (cubic) or 3.4e-3 (quintic) times the sampling
+  // rate: a floor that only long, heavily oversampled records meet.
+  static constexpr double max_log_lambda = 12;
+};
+
+template <>
+struct Bands<3> {
+  static constexpr std::array<double, 4> stencil{-1, 3, -3, 1};
+  static constexpr double scale = 120;
+  static constexpr std::array<double, 4> scaled_gram{66, 26, 1, 0};  // 120 (66, 26, 1) / 120
+  static constexpr double max_eigenvalue = 480;                      // 2^6 / (16 / 120)
+  // (n - 1) min nonzero eig(K)^(1/6), measured: 6.16 (n = 50), 6.25 (n = 200).
+  static constexpr double first_mode = 6.25;
+  static constexpr double max_log_lambda = 10;  // see Bands<2>
+};
+
+template <int M>
+constexpr std::array<double, M + 1> difference_gram() {  // (D D^T)_{i, i+d}
+  std::array<double, M + 1> c{};
+  for (int d = 0; d <= M; ++d) {
+    for (int a = 0; a + d <= M; ++a) c[d] += Bands<M>::stencil[a] * Bands<M>::stencil[a + d];
+  }
+  return c;
+}
+
+// The LDL^T factors of s B for one lambda; they depend on n and lambda only.
+struct Factor {
+  double lambda = 0;         // index units, as used
+  double scaled_lambda = 0;  // s lambda
+  // Row i: L_{i, i-M} .. L_{i, i-1} (0 for columns before 0); M rows of
+  // zeros after the last, so the backward passes read L_{i+r, i} past the
+  // end as 0.
+  std::vector<double> lower;
+  std::vector<double> inverse_pivot;  // 1 / D_i
+};
+
+// One fit at one lambda.
+struct Solution {
+  double lambda = 0;  // index units
+  // w / s with M zeros either side (w_i / s at M + i).
+  std::vector<double> coefficients;
+  std::vector<double> residual;  // (I - A) y, n values
+  double residual_square = 0;    // |(I - A) y|^2
+  double trace = 0;              // tr(I - A)
+  double criterion = 0;
+};
+
+// The LDL^T factorisation of s B = s G + (s lambda) D D^T, B of size rows,
+// s G integer (Bands::scale); with a difference vector D y also the forward
+// substitution L z = D y into x, in the same pass so that its dependency
+// chain runs beside the factorisation's. s lambda is rounded to 32
+// significant bits (1e-10 relative; factor.lambda is the value used) so that
+// every entry is exact in double: for 1e-3 <= s lambda and s lambda 4^m <
+// 2^53 a sum needs at most 32 + 16 bits (below, B is G to 1e-3 and rounding
+// is harmless). Rounded entries would perturb B by eps s lambda 4^m, which
+// at large lambda costs ten times the factorisation's own rounding
+// (measured against long double). The last M rows are carried in
+// registers; for i < M, the rows before 0 act as rows with L = 0 and 1/D =
+// 0, which makes their L_ij zero.
+template <int M>
+void factorize(double lambda, int rows, Factor& factor, const double* difference = nullptr,
+               double* x = nullptr) {
+  int exponent = 0;
+  const double fraction = std::frexp(Bands<M>::scale * lambda, &exponent);
+  const double scaled = std::ldexp(std::round(std::ldexp(fraction, 32)), exponent - 32);
+  factor.scaled_lambda = scaled;
+  factor.lambda = scaled / Bands<M>::scale;
+  constexpr std::array<double, M + 1> c = difference_gram<M>();
+  std::array<double, M + 1> b;
+  for (int d = 0; d <= M; ++d) b[d] = Bands<M>::scaled_gram[d] + scaled * c[d];
+  factor.lower.assign(static_cast<std::size_t>(rows + M) * M, 0.0);
+  factor.inverse_pivot.resize(rows);
+  std::array<std::array<double, M>, M> previous{};  // rows i-M .. i-1 of L
+  std::array<double, M> previous_inverse{};         // their 1 / D
+  std::array<double, M> recent{};                   // z_{i-M} .. z_{i-1}
+  double* lower = factor.lower.data();
+  for (int i = 0; i < rows; ++i) {
+    // u_a = L_ij D_j for j = i - M + a, from B_ij - sum_k L_ik D_k L_jk;
+    // D_i = B_ii - sum_a u_a^2 / D_j. Row i-1's 1/D enters last, so the
+    // dependency chain from row to row is one multiply, one subtraction and
+    // the division.
+    std::array<double, M> u, l;
+    double pivot = b[0];
+    for (int a = 0; a < M; ++a) {
+      double v = b[M - a];
+      for (int k = 0; k < a; ++k) v -= u[k] * previous[a][k - a + M];
+      u[a] = v;
+      l[a] = v * previous_inverse[a];
+      if (a + 1 < M) pivot -= v * l[a];
+    }
+    pivot -= (u[M - 1] * u[M - 1]) * previous_inverse[M - 1];
+    for (int a = 0; a < M; ++a) lower[static_cast<std::size_t>(i) * M + a] = l[a];
+    factor.inverse_pivot[i] = 1 / pivot;
+    for (int r = 0; r + 1 < M; ++r) {
+      previous[r] = previous[r + 1];
+      previous_inverse[r] = previous_inverse[r + 1];
+    }
+    previous[M - 1] = l;
+    previous_inverse[M - 1] = factor.inverse_pivot[i];
+    if (difference) {
+      double z = difference[i];
+      for (int a = 0; a < M; ++a) z -= l[a] * recent[a];
+      for (int a = 0; a + 1 < M; ++a) recent[a] = recent[a + 1];
+      recent[M - 1] = x[i] = z;
+    }
+  }
+}
+
+// L z = D y into x with a factor already made.
+template <int M>
+void forward_substitute(const Factor& factor, const double* difference, double* x) {
+  const int rows = static_cast<int>(factor.inverse_pivot.size());
+  const double* lower = factor.lower.data();
+  std::array<double, M> recent{};  // z_{i-M} .. z_{i-1}
+  for (int i = 0; i < rows; ++i) {
+    double z = difference[i];
+    for (int a = 0; a < M; ++a) z -= lower[static_cast<std::size_t>(i) * M + a] * recent[a];
+    for (int a = 0; a + 1 < M; ++a) recent[a] = recent[a + 1];
+    recent[M - 1] = x[i] = z;
+  }
+}
+
+// Back substitution w / s = L^-T D^-1 z in place in x and, with
+// kTrace, tr(I - A) = lambda sum_{|i-j|<=m} (B^-1)_ij (D D^T)_ji = (s lambda)
+// sum (s B)^-1 C in the same pass, the band of (s B)^-1 by the Hutchinson-
+// de Hoog recursion (Takahashi's), for i = N-1 .. 0:
+//   S_ij = -sum_{r=1..M} L_{i+r,i} S_{i+r,j}, j = i+1 .. i+M,
+//   S_ii = 1/D_i - sum_{r=1..M} L_{i+r,i} S_{i,i+r},
+// with S zero past the last row; window[r-1][d] = S_{i+r, i+r+d}. The
+// terms from row i+1, computed last in the step before, are taken last,
+// and each diagonal of the band has its own sum, so that the chains from
+// row to row stay short. Returns the trace, or 0 without kTrace.
+template <int M, bool kTrace>
+double back_substitute(const Factor& factor, double* x) {
+  constexpr std::array<double, M + 1> c = difference_gram<M>();
+  const int rows = static_cast<int>(factor.inverse_pivot.size());
+  const double* lower = factor.lower.data();
+  std::array<double, M> later{};  // w_{i+1} .. w_{i+M}
+  std::array<std::array<double, M>, M> window{};
+  std::array<double, M + 1> sums{};  // sum_i S_{i, i+d}
+  for (int i = rows - 1; i >= 0; --i) {
+    std::array<double, M> l;  // L_{i+r, i}, r = 1 .. M: column i below the diagonal
+    for (int r = 1; r <= M; ++r) l[r - 1] = lower[static_cast<std::size_t>(i + r) * M + M - r];
+    double w = x[i] * factor.inverse_pivot[i];
+    for (int r = M - 1; r >= 0; --r) w -= l[r] * later[r];
+    for (int r = M - 1; r > 0; --r) later[r] = later[r - 1];
+    later[0] = x[i] = w;
+    if constexpr (kTrace) {
+      std::array<double, M + 1> row;  // S_{i, i+d}
+      for (int d = 1; d <= M; ++d) {
+        double v = 0;
+        for (int r = M; r >= 1; --r) {
+          v -= l[r - 1] * (r <= d ? window[r - 1][d - r] : window[d - 1][r - d]);
+        }
+        row[d] = v;
+      }
+      double diagonal = factor.inverse_pivot[i];
+      for (int r = M; r >= 1; --r) diagonal -= l[r - 1] * row[r];
+      row[0] = diagonal;
+      for (int d = 0; d <= M; ++d) sums[d] += row[d];
+      for (int r = M - 1; r > 0; --r) window[r] = window[r - 1];
+      for (int d = 0; d < M; ++d) window[0][d] = row[d];
+    }
+  }
+  double sum = c[0] * sums[0];
+  for (int d = 1; d <= M; ++d) sum += 2 * c[d] * sums[d];
+  return factor.scaled_lambda * sum;
+}
+
+// (I - A) y = lambda D^T w = (s lambda) D^T (w / s), w zero outside
+// 0 .. N-1, from x = w / s (M zeros either side).
+template <int M>
+void residual(const Factor& factor, const double* x, Solution& s) {
+  const int n = static_cast<int>(s.residual.size());
+  for (int k = 0; k < n; ++k) {
+    double r = 0;
+    for (int a = 0; a <= M; ++a) r += Bands<M>::stencil[a] * x[k - a];
+    s.residual[k] = factor.scaled_lambda * r;
+  }
+  std::array<double, 4> squares{};  // four sums, four independent chains
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    for (int j = 0; j < 4; ++j) squares[j] += s.residual[k + j] * s.residual[k + j];
+  }
+  for (; k < n; ++k) squares[0] += s.residual[k] * s.residual[k];
+  s.lambda = factor.lambda;
+  s.residual_square = (squares[0] + squares[1]) + (squares[2] + squares[3]);
+}
+
+// Brent's minimisation without derivatives (Brent 1973, ch. 5; the
+// Forsythe-Malcolm-Moler fmin), seeded with the coarse grid's best point x
+// and its two neighbours w, v, and with the bracket's width as the two
+// previous steps, so the first steps can be parabolas through points
+// already evaluated (Boost's brent_find_minima would start afresh from the
+// bracket's end). Stops when the bracket [a, b] around x is within about
+// 2 tol.
+struct Point {
+  double x, f;
+};
+
+template <typename F>
+Point brent_minimum(F&& f, double a, double b, Point x, Point w, Point v, double tol) {
+  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
+  double d = b - a, e = b - a;                    // the last step and the one before
+  for (;;) {
+    const double mid = 0.5 * (a + b);
+    if (std::abs(x.x - mid) <= 2 * tol - 0.5 * (b - a)) return x;
+    bool parabolic = false;
+    if (std::abs(e) > tol) {
+      double r = (x.x - w.x) * (x.f - v.f), q = (x.x - v.x) * (x.f - w.f);
+      double p = (x.x - v.x) * q - (x.x - w.x) * r;
+      q = 2 * (q - r);
+      if (q > 0) p = -p;
+      q = std::abs(q);
+      const double before = e;
+      e = d;
+      if (std::abs(p) < std::abs(0.5 * q * before) && p > q * (a - x.x) && p < q * (b - x.x)) {
+        d = p / q;
+        const double u = x.x + d;
+        if (u - a < 2 * tol || b - u < 2 * tol) d = std::copysign(tol, mid - x.x);
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = (x.x >= mid ? a : b) - x.x;
+      d = kGolden * e;
+    }
+    const double u = x.x + (std::abs(d) >= tol ? d : std::copysign(tol, d));
+    const Point pu{u, f(u)};
+    if (pu.f <= x.f) {
+      (u >= x.x ? a : b) = x.x;
+      v = w;
+      w = x;
+      x = pu;
+    } else {
+      (u < x.x ? a : b) = u;
+      if (pu.f <= w.f || w.x == x.x) {
+        v = w;
+        w = pu;
+      } else if (pu.f <= v.f || v.x == x.x || v.x == w.x) {
+        v = pu;
+      }
+    }
+  }
+}
+
+// Search tolerance in log10 lambda: 0.02 decade moves the cutoff
+// lambda^(-1/2m) by 0.8 % (quintic) or 1.2 % (cubic). Measured on
+// gait-like signals (n = 60 .. 4800, noise 1e-4 .. 5e-2 of the range), the
+// accelerations then differ from those at the criterion's exact minimum by
+// at most 4 % of their own error against the truth (0.05 decade: 7 %).
+constexpr double kLogLambdaTolerance = 0.02;
+
+// The searched range in log10 lambda (index units): from where every mode
+// shrinks by under 0.1 % (lambda max eig(K) = 1e-3) to where the slowest
+// non-polynomial mode is shrunk 1000-fold (lambda min eig(K) = 1e3), capped.
+template <int M>
+std::pair<double, double> log_lambda_range(int n) {
+  const double lo = std::log10(1e-3 / Bands<M>::max_eigenvalue);
+  const double polynomial = 3 + 2 * M * std::log10((n - 1) / Bands<M>::first_mode);
+  return {lo, std::max(lo + 1, std::min(polynomial, Bands<M>::max_log_lambda))};
+}
+
+// Grid steps of 3m/4 decades change the cutoff lambda^(-1/2m) by 10^(3/8) =
+// 2.4 per step for both orders: the criterion's basin (several decades
+// wide) still lands between two grid neighbours, and Brent's method then
+// needs 5 to 8 evaluations to the tolerance. (m/2 decades: two to four
+// more grid points per fit for the same result on the signals above.)
+template <int M>
+std::vector<double> log_lambda_grid(int n) {
+  const auto [lo, hi] = log_lambda_range<M>(n);
+  const int intervals = std::max(2, static_cast<int>(std::ceil((hi - lo) / (0.75 * M))));
+  std::vector<double> grid(intervals + 1);
+  for (int g = 0; g <= intervals; ++g) grid[g] = lo + (hi - lo) * g / intervals;
+  return grid;
+}
+
+// Value, rate and acceleration at the samples from a solution, in index
+// units. f = y - (I - A) y; w are the B-spline coefficients of f^(m).
+template <int M>
+void derivatives(std::span<const double> y, const Solution& s, SmoothingSplineFit& fit);
+
+// Cubic: f'' at sample k is w_{k-1} (0 at both ends, natural), and f' from
+// the cubic piece on [k, k+1] (Green & Silverman 1994, eq. 2.4 form).
+template <>
+void derivatives<2>(std::span<const double> y, const Solution& s, SmoothingSplineFit& fit) {
+  const int n = static_cast<int>(y.size());
+  const double* w = s.coefficients.data() + 2;  // w / 6
+  std::vector<double>&f = fit.value, &g = fit.acceleration;
+  for (int k = 0; k < n; ++k) {
+    f[k] = y[k] - s.residual[k];
+    g[k] = Bands<2>::scale * w[k - 1];
+  }
+  for (int k = 0; k + 1 < n; ++k) fit.rate[k] = f[k + 1] - f[k] - (2 * g[k] + g[k + 1]) / 6;
+  fit.rate[n - 1] = f[n - 1] - f[n - 2] + (g[n - 2] + 2 * g[n - 1]) / 6;
+}
+
+// Quintic: g = f'' is a cubic spline with g''(k) = f''''(k) = M_k = w_{k-1}
+// - w_{k-2} (0 at both ends). Its knot values solve a tridiagonal system:
+// integrating f'' = g twice over [k-1, k+1],
+//   (g_{k-1} + 4 g_k + g_{k+1}) / 6 = f_{k-1} - 2 f_k + f_{k+1}
+//                                     + (7 M_{k-1} + 16 M_k + 7 M_{k+1}) / 360,
+// closed by the natural f''' = g' = 0 at both ends:
+//   g_1 - g_0 = (2 M_0 + M_1) / 6,  g_{n-1} - g_{n-2} = -(M_{n-2} + 2 M_{n-1}) / 6.
+// Then f'_k = f_{k+1} - f_k - integral_0^1 (1 - u) g(k + u) du.
+template <>
+void derivatives<3>(std::span<const double> y, const Solution& s, SmoothingSplineFit& fit) {
+  const int n = static_cast<int>(y.size());
+  const double* w = s.coefficients.data() + 3;  // w / 120
+  std::vector<double>&f = fit.value, &g = fit.acceleration;
+  std::vector<double> curvature(n);  // M_k
+  for (int k = 0; k < n; ++k) {
+    f[k] = y[k] - s.residual[k];
+    curvature[k] = Bands<3>::scale * (w[k - 1] - w[k - 2]);
+  }
+  const std::vector<double>& c = curvature;
+  // Thomas algorithm; interior rows scaled by 6 (1, 4, 1), end rows -1, 1.
+  // Pivots: -1, then 5, then towards 2 + sqrt 3; the last 1 + 1/pivot > 0.
+  std::vector<double> super(n);  // the eliminated super-diagonal over the pivot
+  std::vector<double>& rhs = g;
+  double pivot = -1;
+  super[0] = 1 / pivot;
+  rhs[0] = (2 * c[0] + c[1]) / 6 / pivot;
+  for (int k = 1; k + 1 < n; ++k) {
+    const double r =
+        6 * (f[k - 1] - 2 * f[k] + f[k + 1]) + (7 * c[k - 1] + 16 * c[k] + 7 * c[k + 1]) / 60;
+    pivot = 4 - super[k - 1];
+    super[k] = 1 / pivot;
+    rhs[k] = (r - rhs[k - 1]) / pivot;
+  }
+  pivot = 1 + super[n - 2];
+  rhs[n - 1] = (-(c[n - 2] + 2 * c[n - 1]) / 6 + rhs[n - 2]) / pivot;
+  for (int k = n - 2; k >= 0; --k) g[k] = rhs[k] - super[k] * g[k + 1];
+  for (int k = 0; k + 1 < n; ++k) {
+    fit.rate[k] = f[k + 1] - f[k] - g[k] / 3 - g[k + 1] / 6 + (8 * c[k] + 7 * c[k + 1]) / 360;
+  }
+  fit.rate[n - 1] =
+      f[n - 1] - f[n - 2] + g[n - 2] / 6 + g[n - 1] / 3 - (7 * c[n - 2] + 8 * c[n - 1]) / 360;
+}
+
+// The grid's factors are kept up to this size (about 32,000 samples quintic,
+// 27,000 cubic): the factorisation is over half of a grid point's cost.
+constexpr std::size_t kKeptFactorBytes = std::size_t{8} << 20;
+
+}  // namespace
+
+// The coarse stage of the search, fixed by n and the order: the grid of
+// log10 lambda (index units), tr(I - A) at each point (it does not depend
+// on the signal) and, for short records, the factors themselves.
+struct SmoothingSplineSearch {
+  std::vector<double> log_lambda;
+  std::vector<double> trace;
+  std::vector<Factor> factors;  // empty for long records
+};
+
+namespace {
+
+template <int M>
+SmoothingSplineSearch make_search(int n) {
+  SmoothingSplineSearch search;
+  search.log_lambda = log_lambda_grid<M>(n);
+  const std::size_t grid = search.log_lambda.size();
+  const bool keep =
+      grid * (M + 1) * static_cast<std::size_t>(n) * sizeof(double) <= kKeptFactorBytes;
+  Factor factor;
+  std::vector<double> x(n + M, 0.0);  // the trace's pass also back-substitutes
+  for (double log_lambda : search.log_lambda) {
+    factorize<M>(std::pow(10.0, log_lambda), n - M, factor);
+    search.trace.push_back(back_substitute<M, true>(factor, x.data() + M));
+    if (keep) search.factors.push_back(factor);
+  }
+  return search;
+}
+
+template <int M>
+SmoothingSplineFit fit_spline(int n, double h, const SmoothingSplineSettings& settings,
+                              double variance, const SmoothingSplineSearch* search,
+                              std::span<const double> y) {
+  const int rows = n - M;
+  std::vector<double> difference(rows);  // D y
+  for (int i = 0; i < rows; ++i) {
+    double v = 0;
+    for (int a = 0; a <= M; ++a) v += Bands<M>::stencil[a] * y[i + a];
+    difference[i] = v;
+  }
+  Solution best, trial;
+  for (Solution* s : {&best, &trial}) {
+    s->coefficients.assign(rows + 2 * M, 0.0);
+    s->residual.resize(n);
+  }
+  const auto criterion = [&](const Solution& s) {
+    if (settings.criterion == SplineCriterion::known_variance) {
+      return s.residual_square / n - 2 * variance * s.trace / n + variance;
+    }
+    return n * s.residual_square / (s.trace * s.trace);
+  };
+  Factor factor;  // for lambdas off the grid
+  int evaluations = 0;
+  // The criterion at grid point g, or at lambda when g < 0; the solution is
+  // kept as best when it improves on it.
+  const auto evaluate = [&](int g, double lambda) {
+    ++evaluations;
+    double* x = trial.coefficients.data() + M;
+    const Factor* f = &factor;
+    if (g >= 0 && !search->factors.empty()) {
+      f = &search->factors[g];
+      forward_substitute<M>(*f, difference.data(), x);
+    } else {
+      factorize<M>(lambda, rows, factor, difference.data(), x);
+    }
+    if (g >= 0) {
+      back_substitute<M, false>(*f, x);
+      trial.trace = search->trace[g];
+    } else {
+      trial.trace = back_substitute<M, true>(*f, x);
+    }
+    residual<M>(*f, x, trial);
+    trial.criterion = criterion(trial);
+    const double value = trial.criterion;
+    if (evaluations == 1 || value < best.criterion) std::swap(best, trial);
+    return value;
+  };
+  const double time_scale = std::pow(h, 2 * M - 1);  // lambda_time = lambda_index h^(2m-1)
+  if (settings.criterion == SplineCriterion::fixed) {
+    evaluate(-1, settings.lambda / time_scale);
+  } else if (settings.criterion == SplineCriterion::known_variance && variance == 0) {
+    // Noise-free: the estimated error |y - f|^2 / n is least, 0, at lambda
+    // = 0, the natural interpolating spline (B = G, f = y).
+    evaluate(-1, 0);
+  } else {
+    const std::vector<double>& grid = search->log_lambda;
+    const int last = static_cast<int>(grid.size()) - 1;
+    std::vector<double> values(grid.size());
+    for (int g = 0; g <= last; ++g) values[g] = evaluate(g, std::pow(10.0, grid[g]));
+    const int at =
+        static_cast<int>(std::min_element(values.begin(), values.end()) - values.begin());
+    // The bracket around the grid's best point; at an end of the range,
+    // the interval to its neighbour (the end itself may be the answer).
+    const int left = std::max(at - 1, 0), right = std::min(at + 1, last);
+    const int second = at == 0 ? 1 : at - 1;
+    const int third = at == 0 ? 2 : at == last ? last - 2 : at + 1;
+    brent_minimum([&](double x) { return evaluate(-1, std::pow(10.0, x)); }, grid[left],
+                  grid[right], {grid[at], values[at]}, {grid[second], values[second]},
+                  {grid[third], values[third]}, kLogLambdaTolerance);
+  }
+  SmoothingSplineFit fit;
+  fit.value.resize(n);
+  fit.rate.resize(n);
+  fit.acceleration.resize(n);
+  derivatives<M>(y, best, fit);
+  for (int k = 0; k < n; ++k) {
+    fit.rate[k] /= h;
+    fit.acceleration[k] /= h * h;
+  }
+  fit.lambda = best.lambda * time_scale;
+  fit.effective_dof = n - best.trace;
+  fit.residual_variance = best.trace > 0 ? best.residual_square / best.trace : 0;
+  fit.criterion = best.criterion;
+  fit.evaluations = evaluations;
+  return fit;
+}
+
+}  // namespace
+
+SmoothingSpline::SmoothingSpline(int n, double h, const SmoothingSplineSettings& settings)
+    : n_(n), h_(h), settings_(settings) {
+  const int m = static_cast<int>(settings.order);
+  if (m != 2 && m != 3) throw std::invalid_argument("spline order must be cubic or quintic");
+  if (n <= m) {
+    throw std::invalid_argument("a " + spline_order_name(settings.order) +
+                                " smoothing spline needs more than " + std::to_string(m) +
+                                " samples, got " + std::to_string(n));
+  }
+  if (!(h > 0) || !std::isfinite(h)) {
+    throw std::invalid_argument("sample spacing must be positive and finite");
+  }
+  switch (settings.criterion) {
+    case SplineCriterion::known_variance:
+      if (!(settings.noise_variance > 0) || !std::isfinite(settings.noise_variance)) {
+        throw std::invalid_argument("noise_variance must be positive and finite");
+      }
+      break;
+    case SplineCriterion::fixed:
+      if (!(settings.lambda > 0) || !std::isfinite(settings.lambda)) {
+        throw std::invalid_argument("lambda must be positive and finite");
+      }
+      break;
+    case SplineCriterion::gcv:
+      break;
+  }
+  if (settings.criterion != SplineCriterion::fixed) {
+    search_ = std::make_shared<const SmoothingSplineSearch>(m == 2 ? make_search<2>(n)
+                                                                   : make_search<3>(n));
+  }
+}
+
+SmoothingSplineFit SmoothingSpline::operator()(std::span<const double> y) const {
+  return fit(y, settings_.noise_variance);
+}
+
+SmoothingSplineFit SmoothingSpline::fit(std::span<const double> y, double noise_variance) const {
+  if (static_cast<int>(y.size()) != n_) {
+    throw std::invalid_argument("signal has " + std::to_string(y.size()) + " samples, the spline " +
+                                std::to_string(n_));
+  }
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    if (!std::isfinite(y[k])) {
+      throw std::invalid_argument("signal sample " + std::to_string(k) + " is not finite");
+    }
+  }
+  if (settings_.criterion == SplineCriterion::known_variance &&
+      (!(noise_variance >= 0) || !std::isfinite(noise_variance))) {
+    throw std::invalid_argument("noise variance must be finite and not negative");
+  }
+  return settings_.order == SplineOrder::cubic
+             ? fit_spline<2>(n_, h_, settings_, noise_variance, search_.get(), y)
+             : fit_spline<3>(n_, h_, settings_, noise_variance, search_.get(), y);
+}
+
+double SmoothingSpline::min_lambda() const {
+  const int m = static_cast<int>(settings_.order);
+  const double lo = m == 2 ? log_lambda_range<2>(n_).first : log_lambda_range<3>(n_).first;
+  return std::pow(10.0, lo) * std::pow(h_, 2 * m - 1);
+}
+
+double SmoothingSpline::max_lambda() const {
+  const int m = static_cast<int>(settings_.order);
+  const double hi = m == 2 ? log_lambda_range<2>(n_).second : log_lambda_range<3>(n_).second;
+  return std::pow(10.0, hi) * std::pow(h_, 2 * m - 1);
+}
+
+}  // namespace gaitlab
