@@ -45,7 +45,8 @@ struct SmoothingSplineFit {
   // The criterion at lambda, signal units^2: GCV n |y - f|^2 / (n - tr A)^2
   // (also for fixed), or the estimated mean squared error for known_variance.
   double criterion = 0;
-  int evaluations = 0;  // criterion evaluations the search made (1 for fixed)
+  int evaluations = 0;     // criterion evaluations the search made (1 for fixed)
+  int factorizations = 0;  // of those, the ones that factorised anew (not on the cached grid)
 };
 
 // The spline for n samples spaced h apart (s), built once and applied to
@@ -53,10 +54,16 @@ struct SmoothingSplineFit {
 // runs over [min_lambda(), max_lambda()]: from near-interpolation to the
 // polynomial fit of degree m - 1, or, for long records, to the heaviest
 // smoothing the factorisation keeps accurate (a cutoff of 1.6e-4 (cubic) or
-// 3.4e-3 (quintic) of the sampling rate; smoothing_spline.cpp). A minimum
-// at an end of the range returns that end. Throws std::invalid_argument for
-// n <= m, h <= 0, or a missing or non-finite noise variance or lambda for
-// the criterion that needs it.
+// 3.4e-3 (quintic) of the sampling rate; smoothing_spline.cpp). It finds
+// the criterion's minimum (a local one, in the basin a coarse grid picks)
+// to within its tolerance, 0.02 decade in lambda; a minimum at an end of
+// the range returns that end. Building factorises the search's grid once
+// and keeps the factors for all but long records: under 1 MB up to a few
+// thousand samples (0.55 MB for 150 quintic ones, whose fits then
+// factorise once), the coarse grid's alone, up to 8 MB, to about 30,000,
+// none beyond. Throws std::invalid_argument for n <= m, h <= 0, or a
+// missing or non-finite noise variance or lambda for the criterion that
+// needs it.
 class SmoothingSpline {
  public:
   SmoothingSpline(int n, double h, const SmoothingSplineSettings& settings);

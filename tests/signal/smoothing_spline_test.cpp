@@ -143,20 +143,14 @@ struct Scan {
   double curvature = 0;  // the largest relative d^2/d(log10 lambda)^2 near the best
 };
 
+// The fine part: criterion(x) at log10 lambda = x (time units) within half
+// a decade of centre, inside [lo, hi].
 template <typename Criterion>
-Scan scan_criterion(const SmoothingSpline& spline, const std::vector<double>& y,
-                    Criterion&& criterion) {
-  const test::DenseSmoothingSpline dense(spline.size(), order_m(spline.settings().order));
-  const auto at = [&](double x) { return criterion(dense(as_vector(y), std::pow(10.0, x))); };
-  const double lo = std::log10(spline.min_lambda()), hi = std::log10(spline.max_lambda());
-  double coarse = lo, coarse_value = at(lo);
-  for (double x = lo + 0.25; x <= hi; x += 0.25) {
-    if (const double v = at(x); v < coarse_value) std::tie(coarse, coarse_value) = std::pair(x, v);
-  }
+Scan scan_near(double centre, double lo, double hi, Criterion&& criterion) {
   const double step = 0.01;
   std::vector<double> values;
-  for (double x = std::max(lo, coarse - 0.5); x <= std::min(hi, coarse + 0.5); x += step) {
-    values.push_back(at(x));
+  for (double x = std::max(lo, centre - 0.5); x <= std::min(hi, centre + 0.5); x += step) {
+    values.push_back(criterion(x));
   }
   Scan scan;
   const auto best = std::min_element(values.begin(), values.end());
@@ -170,9 +164,24 @@ Scan scan_criterion(const SmoothingSpline& spline, const std::vector<double>& y,
   return scan;
 }
 
-// Brent's method stops with the minimiser bracketed to within 2 x 0.02
-// decade (the search tolerance), so the chosen criterion exceeds the minimum
-// by at most curvature / 2 x 0.04^2, relative; on top, roundoff (1e-9).
+template <typename Criterion>
+Scan scan_criterion(const SmoothingSpline& spline, const std::vector<double>& y,
+                    Criterion&& criterion) {
+  const test::DenseSmoothingSpline dense(spline.size(), order_m(spline.settings().order));
+  const auto at = [&](double x) { return criterion(dense(as_vector(y), std::pow(10.0, x))); };
+  const double lo = std::log10(spline.min_lambda()), hi = std::log10(spline.max_lambda());
+  double coarse = lo, coarse_value = at(lo);
+  for (double x = lo + 0.25; x <= hi; x += 0.25) {
+    if (const double v = at(x); v < coarse_value) std::tie(coarse, coarse_value) = std::pair(x, v);
+  }
+  return scan_near(coarse, lo, hi, at);
+}
+
+// The search puts lambda within 2 x 0.02 decade of the minimiser (the search
+// tolerance: Brent's method stops with it bracketed that closely; the
+// interpolation on a short record's fine grid lands within 0.015 decade),
+// so the chosen criterion exceeds the minimum by at most curvature / 2 x
+// 0.04^2, relative; on top, roundoff (1e-9).
 double search_excess(const Scan& scan) { return 0.5 * scan.curvature * 0.04 * 0.04 + 1e-9; }
 
 TEST(SmoothingSpline, GcvChoiceMatchesTheDenseOracle) {
@@ -188,6 +197,7 @@ TEST(SmoothingSpline, GcvChoiceMatchesTheDenseOracle) {
       const Scan scan =
           scan_criterion(spline, y, [](const test::DenseSplineFit& d) { return d.gcv; });
       EXPECT_LE(fit.criterion, scan.best * (1 + search_excess(scan))) << what;
+      EXPECT_LE(fit.factorizations, 1) << what;  // the cached fine grid, interpolated
       EXPECT_GT(fit.lambda, 10 * spline.min_lambda()) << what;
       EXPECT_LT(fit.lambda, spline.max_lambda() / 10) << what;
     }
@@ -208,6 +218,48 @@ TEST(SmoothingSpline, KnownVarianceChoiceMatchesTheDenseOracle) {
       const Scan scan = scan_criterion(
           spline, y, [&](const test::DenseSplineFit& d) { return d.mse_estimate(sigma * sigma); });
       EXPECT_LE(fit.criterion, scan.best * (1 + search_excess(scan))) << what;
+      EXPECT_LE(fit.factorizations, 1) << what;
+    }
+  }
+}
+
+TEST(SmoothingSpline, TheSearchFindsTheMinimumOnEveryKindOfGrid) {
+  // Against a fine scan of the criterion made of fixed-lambda fits (banded,
+  // checked against the dense oracle above), within half a decade of the
+  // chosen lambda. The lengths reach each kind of grid (smoothing_spline.cpp,
+  // make_search): 150 samples, the fine grid cached and interpolated, one
+  // factorisation at most; 600, part of it cached, then Brent's method;
+  // 6000, the coarse grid cached; 40,000, nothing cached (quintic, GCV only,
+  // to keep the test short).
+  const double h = 0.01, sigma = 0.01;
+  for (SplineOrder order : {SplineOrder::cubic, SplineOrder::quintic}) {
+    for (SplineCriterion criterion : {SplineCriterion::gcv, SplineCriterion::known_variance}) {
+      for (int n : {150, 600, 6000, 40000}) {
+        if (n == 40000 && (order == SplineOrder::cubic || criterion != SplineCriterion::gcv)) {
+          continue;
+        }
+        std::mt19937_64 rng(static_cast<std::uint64_t>(n) + 10 * order_m(order));
+        const std::vector<double> y = noisy_harmonics(n, h, sigma, rng);
+        const double variance = sigma * sigma;
+        const SmoothingSpline spline(n, h, with(order, criterion, 0, variance));
+        const SmoothingSplineFit fit = spline(y);
+        const auto at = [&](double x) {
+          const SmoothingSplineFit f =
+              SmoothingSpline(n, h, with(order, SplineCriterion::fixed, std::pow(10.0, x)))(y);
+          if (criterion == SplineCriterion::gcv) return f.criterion;
+          const double residual_square = f.residual_variance * (n - f.effective_dof);
+          return residual_square / n - 2 * variance * (n - f.effective_dof) / n + variance;
+        };
+        const Scan scan = scan_near(std::log10(fit.lambda), std::log10(spline.min_lambda()),
+                                    std::log10(spline.max_lambda()), at);
+        const std::string what = spline_order_name(order) + ", " +
+                                 spline_criterion_name(criterion) + ", n = " + std::to_string(n);
+        EXPECT_LE(fit.criterion, scan.best * (1 + search_excess(scan))) << what;
+        EXPECT_LE(fit.evaluations, 24) << what;
+        if (n == 150) {
+          EXPECT_LE(fit.factorizations, 1) << what;
+        }
+      }
     }
   }
 }
