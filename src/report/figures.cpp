@@ -172,6 +172,14 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
 
 // --- replay: plan against replay --------------------------------------------
 
+// "sampled torques, erk/fehlberg78 rtol 1e-09": how a replay was made.
+std::string integrator_text(const Json& integrator, const Json& input) {
+  return input.at("kind").get<std::string>() + " torques, " +
+         integrator.at("method").get<std::string>() + "/" +
+         integrator.value("table", integrator.value("iteration", std::string("?"))) + " rtol " +
+         significant(integrator.at("rtol").get<double>(), 1);
+}
+
 std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
   const Json record = read_json_file(dir / "replay.json");
   // The plan as named when the replay ran (relative to where it ran, or to
@@ -203,9 +211,7 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
   write_text(out / (id + "_plan.dat"), "# t th1..th4 (deg)\n" + p.str());
   write_text(out / (id + "_replay.dat"), "# t th1..th4 (deg)\n" + r.str());
   const Json& integrator = record.at("integrator");
-  const std::string how = record.at("input").at("kind").get<std::string>() + " torques, " +
-                          integrator.at("method").get<std::string>() + " rtol " +
-                          significant(integrator.at("rtol").get<double>(), 1);
+  const std::string how = integrator_text(integrator, record.at("input"));
   std::ostringstream a;
   a << "set title 'Plan (solid), open-loop replay (dashed)'\n"
     << "set label 1 '" << how << "' at graph 0.02, graph 0.06 font ',18'\n"
@@ -228,9 +234,16 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
     << "set ylabel 'deviation (deg)'\nset logscale y\nset format y '10^{%L}'\n"
     << "set yrange [1e-10:1e3]\nset xrange [0:" << num(plan.back().t) << "]\nset grid\n"
     << "set key bottom right font ',18'\n"
-    << "set label 1 '" << how << "' at graph 0.03, graph 0.92 font ',18'\n"
+    << "set label 1 '" << integrator_text(integrator, record.at("input")) << "' at graph 0.03, graph 0.92 font ',18'\n"
     << "plot '" << id << "_deviation.dat' u 1:2 w l lw 2 t 'largest over joints', \\\n"
-    << "     1 w l dt 2 lc rgb 'gray' t '1 deg', 10 w l dt 2 lc rgb 'black' t '10 deg'\n";
+    << "     1 w l dt 2 lc rgb 'gray' t '1 deg', 10 w l dt 2 lc rgb 'black' t '10 deg'";
+  // Beside the deviation, what the integrator alone gives (docs/direct.md).
+  if (record.contains("numerical_floor")) {
+    d << ", \\\n     "
+      << num(std::max(record["numerical_floor"]["at_settings"]["final_deg"].get<double>(), 1e-12))
+      << " w l dt 3 lw 2 lc rgb 'dark-red' t 'numerical floor (exact input)'";
+  }
+  d << "\n";
   return {make_figure(out, id + "_vs_plan", "Plan against the open-loop replay", a.str()),
           make_figure(out, id + "_deviation", "Replay deviation over time", d.str())};
 }
@@ -320,6 +333,12 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
           << " w filledcurves lc " << l + 1 << " notitle, '" << id << ".dat' u 1:" << c
           << " w l lw 2 lc " << l + 1 << " t '" << format_double(levels[l]) << "'";
       }
+      if (record.contains("floors") && record["floors"].contains("integration")) {
+        s << ", \\\n     "
+          << num(std::max(
+                 record["floors"]["integration"]["at_settings"]["final_deg"].get<double>(), 1e-12))
+          << " w l dt 3 lw 2 lc rgb 'dark-red' t 'floor'";
+      }
       s << "\n";
       figures.push_back(make_figure(out, id, "Deviation bands over time", s.str()));
     }
@@ -365,30 +384,59 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
   }
   if (!inverse.empty()) {
     std::ostringstream data;
-    data << "# level index, then per method: median and p95 of the relative RMS torque error\n";
+    data << "# level index, then per method: median and p95 of the relative RMS torque error "
+            "over the step, median over its interior\n";
     for (std::size_t l = 0; l < levels.size(); ++l) {
       data << l;
       for (const std::string& arm : inverse) {
         data << ' ' << value(arm, levels[l], "relative_rms_error", "median") << ' '
-             << value(arm, levels[l], "relative_rms_error", "p95");
+             << value(arm, levels[l], "relative_rms_error", "p95") << ' '
+             << value(arm, levels[l], "interior_relative_rms_error", "median");
       }
       data << '\n';
     }
     const std::string id = tag + "_inverse_errors";
     write_text(out / (id + ".dat"), data.str());
     std::ostringstream s;
-    s << "set title 'Torque error from noisy kinematics'\n"
+    s << "set title \"Torque error from noisy kinematics\\n{/*0.7 median solid, p95 dashed, "
+         "interior (0.1-0.9 tf) dotted}\"\n"
       << level_tics
-      << "set ylabel 'RMS error / peak |T|'\nset logscale y\nset format y '10^{%L}'\nset grid\n"
-      << "set key outside right top title 'median; p95 dashed' box\nplot ";
+      << "set ylabel 'largest joint RMS / plan peak |T|'\nset logscale y\n"
+      << "set format y '10^{%L}'\nset grid\n"
+      << "set key outside bottom center horizontal maxrows 2 font ',15'\nplot ";
     for (std::size_t a = 0; a < inverse.size(); ++a) {
-      const int c = 2 + 2 * static_cast<int>(a);
+      const int c = 2 + 3 * static_cast<int>(a);
       s << (a ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c << " w lp lw 2 pt 7 lc "
         << a + 1 << " t '" << label(inverse[a]) << "', '' u 1:" << c + 1 << " w l lw 1 dt 2 lc "
-        << a + 1 << " notitle";
+        << a + 1 << " notitle, '' u 1:" << c + 2 << " w l lw 2 dt 3 lc " << a + 1 << " notitle";
     }
     s << "\n";
     figures.push_back(make_figure(out, id, "Inverse torque error against noise level", s.str()));
+    // Each joint against its own peak |T|, one figure per method.
+    for (const std::string& arm : inverse) {
+      std::ostringstream joints;
+      joints << "# level index, then per joint (T1 T2 T3 T4 T6): median RMS error / that "
+                "joint's peak |T|\n";
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        joints << l;
+        for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
+          joints << ' ' << value(arm, levels[l], std::string("own_relative_rms_error_") + j, "median");
+        }
+        joints << '\n';
+      }
+      const std::string joint_id = tag + "_" + arm + "_joint_errors";
+      write_text(out / (joint_id + ".dat"), joints.str());
+      std::ostringstream g;
+      g << "set title 'Torque error per joint: " << label(arm) << "'\n"
+        << level_tics
+        << "set ylabel 'RMS error / the joint''s own peak |T|'\nset logscale y\n"
+        << "set format y '10^{%L}'\nset grid\nset key outside right top box\n"
+        << "array J[5] = ['T1 ankle', 'T2 stance knee', 'T3 swing hip', 'T4 swing knee', "
+           "'T6 stance hip']\n"
+        << "plot for [j=1:5] '" << joint_id << ".dat' u 1:(column(j+1)) w lp lw 2 pt 7 t J[j]\n";
+      figures.push_back(
+          make_figure(out, joint_id, "Inverse torque error per joint against noise level", g.str()));
+    }
   }
   return figures;
 }
