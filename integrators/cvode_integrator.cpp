@@ -33,7 +33,7 @@ struct CvodeMemoryDeleter {
 
 }  // namespace
 
-struct CvodeIntegrator::Handles {
+struct CvodeIntegrator::Handles : sundials_handles::CallbackState {
   // Declaration order is destruction order reversed: the CVODE memory goes
   // first, the context last.
   sundials::Context context;
@@ -44,11 +44,8 @@ struct CvodeIntegrator::Handles {
   sundials_handles::NonlinearSolver nonlinear_solver;
   std::unique_ptr<void, CvodeMemoryDeleter> memory;
 
-  OdeSystem* system = nullptr;
   double t = 0;
-  bool linear = false;                // a linear solver is attached (Newton)
-  std::exception_ptr callback_error;  // thrown inside a callback, rethrown after CVode
-  std::string last_message;           // CVODE's last error text
+  bool linear = false;  // a linear solver is attached (Newton)
 
   void check(int flag, const char* call) const {
     if (flag < 0) {
@@ -57,42 +54,12 @@ struct CvodeIntegrator::Handles {
     }
   }
 
-  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    auto* h = static_cast<Handles*>(data);
-    try {
-      // A positive return is "recoverable": CVODE retries with a smaller step.
-      return h->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
-    } catch (...) {
-      h->callback_error = std::current_exception();
-      return -1;
-    }
-  }
-
   static int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
                       N_Vector, N_Vector) {
-    auto* h = static_cast<Handles*>(data);
-    try {
-      h->system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));  // column-major
+    return guarded(data, [&](CallbackState& s) {
+      s.system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));  // column-major
       return 0;
-    } catch (...) {
-      h->callback_error = std::current_exception();
-      return -1;
-    }
-  }
-
-  static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
-    auto* h = static_cast<Handles*>(data);
-    try {
-      h->system->roots(t, N_VGetArrayPointer(y), g);
-      return 0;
-    } catch (...) {
-      h->callback_error = std::current_exception();
-      return -1;
-    }
-  }
-
-  static void error_text(int, const char*, const char* function, char* message, void* data) {
-    static_cast<Handles*>(data)->last_message = std::string(function) + ": " + message;
+    });
   }
 };
 
@@ -117,9 +84,10 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, std::span<const d
       CVodeCreate(settings.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, h.context),
       "the CVODE memory");
   void* mem = h.memory.get();
-  h.check(CVodeSetErrHandlerFn(mem, &Handles::error_text, &h), "CVodeSetErrHandlerFn");
-  h.check(CVodeInit(mem, &Handles::rhs, t0, h.y.get()), "CVodeInit");
-  h.check(CVodeSetUserData(mem, &h), "CVodeSetUserData");
+  CallbackState* state = &h;  // what every callback's user_data points at
+  h.check(CVodeSetErrHandlerFn(mem, &CallbackState::error_text, state), "CVodeSetErrHandlerFn");
+  h.check(CVodeInit(mem, &CallbackState::rhs, t0, h.y.get()), "CVodeInit");
+  h.check(CVodeSetUserData(mem, state), "CVodeSetUserData");
   h.check(CVodeSStolerances(mem, settings.rtol, settings.atol), "CVodeSStolerances");
   h.check(CVodeSetMaxNumSteps(mem, settings.max_steps), "CVodeSetMaxNumSteps");
   if (settings.max_step > 0) h.check(CVodeSetMaxStep(mem, settings.max_step), "CVodeSetMaxStep");
@@ -143,7 +111,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, std::span<const d
     }
   }
   if (system.root_count() > 0) {
-    h.check(CVodeRootInit(mem, system.root_count(), &Handles::roots), "CVodeRootInit");
+    h.check(CVodeRootInit(mem, system.root_count(), &CallbackState::roots), "CVodeRootInit");
     if (system.root_directions()) {
       std::vector<int> directions(system.root_directions(),
                                   system.root_directions() + system.root_count());
@@ -160,21 +128,6 @@ void CvodeIntegrator::set_stop_time(double t_stop) {
   handles_->check(CVodeSetStopTime(handles_->memory.get(), t_stop), "CVodeSetStopTime");
 }
 
-namespace {
-
-OdeIntegrator::Step step_result(int flag, double t) {
-  using Kind = OdeIntegrator::Step::Kind;
-  return {flag == CV_ROOT_RETURN ? Kind::root
-          : flag < 0             ? Kind::failure
-          : flag == CV_SUCCESS   ? Kind::stepped
-                                 : Kind::reached,
-          t,
-          {},
-          {}};
-}
-
-}  // namespace
-
 CvodeIntegrator::Step CvodeIntegrator::advance(double tout) {
   Step s = step(tout, CV_NORMAL);
   if (s.kind == Step::Kind::stepped) s.kind = Step::Kind::reached;  // CV_SUCCESS: at tout
@@ -185,14 +138,13 @@ CvodeIntegrator::Step CvodeIntegrator::step(double tout) { return step(tout, CV_
 
 CvodeIntegrator::Step CvodeIntegrator::step(double tout, int task) {
   Handles& h = *handles_;
-  h.last_message.clear();
+  h.begin_call();
   sunrealtype t = h.t;
   const int flag = CVode(h.memory.get(), tout, h.y.get(), &t, task);
   h.t = t;
-  if (h.callback_error) std::rethrow_exception(std::exchange(h.callback_error, nullptr));
-  Step step = step_result(flag, t);
+  h.end_call();
+  Step step{sundials_handles::step_kind(flag), t, {}, {}};
   if (flag == CV_ROOT_RETURN) {
-    step.kind = Step::Kind::root;
     step.roots.resize(h.system->root_count());
     h.check(CVodeGetRootInfo(h.memory.get(), step.roots.data()), "CVodeGetRootInfo");
   } else if (flag < 0) {

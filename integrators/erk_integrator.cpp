@@ -42,7 +42,7 @@ ARKODE_ERKTableID table_id(ErkTable t) {
 
 }  // namespace
 
-struct ErkIntegrator::Handles {
+struct ErkIntegrator::Handles : sundials_handles::CallbackState {
   // Declaration order is destruction order reversed: the ARKODE memory goes
   // first, the context last.
   sundials::Context context;
@@ -50,42 +50,13 @@ struct ErkIntegrator::Handles {
   sundials_handles::Vector interpolant;  // interpolate()'s output
   std::unique_ptr<void, ErkMemoryDeleter> memory;
 
-  OdeSystem* system = nullptr;
   double t = 0;
-  std::exception_ptr callback_error;  // thrown inside a callback, rethrown after ERKStepEvolve
-  std::string last_message;           // ARKODE's last error text
 
   void check(int flag, const char* call) const {
     if (flag < 0) {
       throw std::invalid_argument(std::string(call) + " failed: " + flag_name(flag) +
                                   (last_message.empty() ? "" : " (" + last_message + ")"));
     }
-  }
-
-  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    auto* h = static_cast<Handles*>(data);
-    try {
-      // A positive return is "recoverable": ARKODE retries with a smaller step.
-      return h->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
-    } catch (...) {
-      h->callback_error = std::current_exception();
-      return -1;
-    }
-  }
-
-  static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
-    auto* h = static_cast<Handles*>(data);
-    try {
-      h->system->roots(t, N_VGetArrayPointer(y), g);
-      return 0;
-    } catch (...) {
-      h->callback_error = std::current_exception();
-      return -1;
-    }
-  }
-
-  static void error_text(int, const char*, const char* function, char* message, void* data) {
-    static_cast<Handles*>(data)->last_message = std::string(function) + ": " + message;
   }
 };
 
@@ -106,11 +77,12 @@ ErkIntegrator::ErkIntegrator(OdeSystem& system, double t0, std::span<const doubl
   }
   h.y = serial_vector(n, h.context, y0.data());
   h.interpolant = serial_vector(n, h.context);
-  h.memory = owned<ErkMemoryDeleter>(ERKStepCreate(&Handles::rhs, t0, h.y.get(), h.context),
+  h.memory = owned<ErkMemoryDeleter>(ERKStepCreate(&CallbackState::rhs, t0, h.y.get(), h.context),
                                      "the ERKStep memory");
   void* mem = h.memory.get();
-  h.check(ERKStepSetErrHandlerFn(mem, &Handles::error_text, &h), "ERKStepSetErrHandlerFn");
-  h.check(ERKStepSetUserData(mem, &h), "ERKStepSetUserData");
+  CallbackState* state = &h;  // what every callback's user_data points at
+  h.check(ERKStepSetErrHandlerFn(mem, &CallbackState::error_text, state), "ERKStepSetErrHandlerFn");
+  h.check(ERKStepSetUserData(mem, state), "ERKStepSetUserData");
   h.check(ERKStepSetTableNum(mem, table_id(settings.table)), "ERKStepSetTableNum");
   h.check(ERKStepSStolerances(mem, settings.rtol, settings.atol), "ERKStepSStolerances");
   h.check(ERKStepSetMaxNumSteps(mem, settings.max_steps), "ERKStepSetMaxNumSteps");
@@ -121,7 +93,7 @@ ErkIntegrator::ErkIntegrator(OdeSystem& system, double t0, std::span<const doubl
   // must not be the weak link: the highest degree ARKODE offers.
   h.check(ERKStepSetInterpolantDegree(mem, ARK_INTERP_MAX_DEGREE), "ERKStepSetInterpolantDegree");
   if (system.root_count() > 0) {
-    h.check(ERKStepRootInit(mem, system.root_count(), &Handles::roots), "ERKStepRootInit");
+    h.check(ERKStepRootInit(mem, system.root_count(), &CallbackState::roots), "ERKStepRootInit");
     if (system.root_directions()) {
       std::vector<int> directions(system.root_directions(),
                                   system.root_directions() + system.root_count());
@@ -149,19 +121,12 @@ OdeIntegrator::Step ErkIntegrator::step(double tout) { return step(tout, ARK_ONE
 
 OdeIntegrator::Step ErkIntegrator::step(double tout, int task) {
   Handles& h = *handles_;
-  h.last_message.clear();
+  h.begin_call();
   sunrealtype t = h.t;
   const int flag = ERKStepEvolve(h.memory.get(), tout, h.y.get(), &t, task);
   h.t = t;
-  if (h.callback_error) std::rethrow_exception(std::exchange(h.callback_error, nullptr));
-  using Kind = Step::Kind;
-  Step s{flag == ARK_ROOT_RETURN ? Kind::root
-         : flag < 0              ? Kind::failure
-         : flag == ARK_SUCCESS   ? Kind::stepped
-                                 : Kind::reached,
-         t,
-         {},
-         {}};
+  h.end_call();
+  Step s{sundials_handles::step_kind(flag), t, {}, {}};
   if (flag == ARK_ROOT_RETURN) {
     s.roots.resize(h.system->root_count());
     h.check(ERKStepGetRootInfo(h.memory.get(), s.roots.data()), "ERKStepGetRootInfo");

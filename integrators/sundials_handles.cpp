@@ -1,6 +1,10 @@
 #include "integrators/sundials_handles.hpp"
 
+#include <arkode/arkode.h>
+#include <cvode/cvode.h>
+
 #include <algorithm>
+#include <utility>
 
 namespace gaitlab::sundials_handles {
 
@@ -11,6 +15,34 @@ Vector serial_vector(sunindextype n, SUNContext context, const double* values) {
     throw std::runtime_error("SUNDIALS refused fused vector operations");
   }
   return v;
+}
+
+int CallbackState::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+  return guarded(data, [&](CallbackState& s) {
+    return s.system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
+  });
+}
+
+int CallbackState::roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+  return guarded(data, [&](CallbackState& s) {
+    s.system->roots(t, N_VGetArrayPointer(y), g);
+    return 0;
+  });
+}
+
+void CallbackState::error_text(int, const char*, const char* function, char* message, void* data) {
+  static_cast<CallbackState*>(data)->last_message = std::string(function) + ": " + message;
+}
+
+static_assert(CV_SUCCESS == ARK_SUCCESS && CV_TSTOP_RETURN == ARK_TSTOP_RETURN &&
+              CV_ROOT_RETURN == ARK_ROOT_RETURN);
+
+OdeIntegrator::Step::Kind step_kind(int flag) {
+  using Kind = OdeIntegrator::Step::Kind;
+  return flag == CV_ROOT_RETURN ? Kind::root
+         : flag < 0             ? Kind::failure
+         : flag == CV_SUCCESS   ? Kind::stepped
+                                : Kind::reached;
 }
 
 }  // namespace gaitlab::sundials_handles

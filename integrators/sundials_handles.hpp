@@ -1,6 +1,7 @@
-// RAII owners of the SUNDIALS handles the integrators share (vectors,
-// matrices, solvers): a deleter per handle type and one checked constructor.
-// Internal to integrators/.
+// What the SUNDIALS integrators share: RAII owners of their handles
+// (vectors, matrices, solvers: a deleter per handle type and one checked
+// constructor), the state their C callbacks reach through user_data, and
+// the meaning of their return flags. Internal to integrators/.
 #pragma once
 
 #include <nvector/nvector_serial.h>
@@ -8,10 +9,14 @@
 #include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nonlinearsolver.h>
 
+#include <exception>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
+
+#include "integrators/ode_integrator.hpp"
 
 namespace gaitlab::sundials_handles {
 
@@ -45,5 +50,45 @@ std::unique_ptr<std::remove_pointer_t<T>, D> owned(T handle, const char* what) {
 // with fused kernels on: for a 10-state system the integrators' per-step
 // vector work, not the right-hand side, is most of the cost.
 Vector serial_vector(sunindextype n, SUNContext context, const double* values = nullptr);
+
+// What the callbacks reach through user_data (pass a CallbackState*): the
+// system, an exception thrown inside a callback, kept until the integrator
+// returns (it must not cross C code), and the integrator's last error text.
+// The right-hand side, root and error-handler signatures are the same for
+// CVODE and ARKODE (CVRhsFn / ARKRhsFn, CVRootFn / ARKRootFn,
+// CVErrHandlerFn / ARKErrHandlerFn).
+struct CallbackState {
+  OdeSystem* system = nullptr;
+  std::exception_ptr error;
+  std::string last_message;
+
+  // f() inside a try: an exception is kept and -1 (unrecoverable) returned.
+  template <typename F>
+  static int guarded(void* data, F&& f) {
+    auto* state = static_cast<CallbackState*>(data);
+    try {
+      return f(*state);
+    } catch (...) {
+      state->error = std::current_exception();
+      return -1;
+    }
+  }
+  // A positive return is "recoverable": the integrator retries with a
+  // smaller step (a non-finite right-hand side).
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data);
+  static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data);
+  static void error_text(int, const char*, const char* function, char* message, void* data);
+
+  // Before a call into the integrator: forget the last one's error text.
+  void begin_call() { last_message.clear(); }
+  // After it: rethrows what a callback threw.
+  void end_call() {
+    if (error) std::rethrow_exception(std::exchange(error, nullptr));
+  }
+};
+
+// A step's kind from the flag CVode or ERKStepEvolve returned (their
+// success, stop-time and root returns share the values 0, 1 and 2).
+OdeIntegrator::Step::Kind step_kind(int flag);
 
 }  // namespace gaitlab::sundials_handles

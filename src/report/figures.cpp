@@ -234,7 +234,8 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
     << "set ylabel 'deviation (deg)'\nset logscale y\nset format y '10^{%L}'\n"
     << "set yrange [1e-10:1e3]\nset xrange [0:" << num(plan.back().t) << "]\nset grid\n"
     << "set key bottom right font ',18'\n"
-    << "set label 1 '" << integrator_text(integrator, record.at("input")) << "' at graph 0.03, graph 0.92 font ',18'\n"
+    << "set label 1 '" << integrator_text(integrator, record.at("input"))
+    << "' at graph 0.03, graph 0.92 font ',18'\n"
     << "plot '" << id << "_deviation.dat' u 1:2 w l lw 2 t 'largest over joints', \\\n"
     << "     1 w l dt 2 lc rgb 'gray' t '1 deg', 10 w l dt 2 lc rgb 'black' t '10 deg'";
   // Beside the deviation, what the integrator alone gives (docs/direct.md).
@@ -335,8 +336,8 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
       }
       if (record.contains("floors") && record["floors"].contains("integration")) {
         s << ", \\\n     "
-          << num(std::max(
-                 record["floors"]["integration"]["at_settings"]["final_deg"].get<double>(), 1e-12))
+          << num(std::max(record["floors"]["integration"]["at_settings"]["final_deg"].get<double>(),
+                          1e-12))
           << " w l dt 3 lw 2 lc rgb 'dark-red' t 'floor'";
       }
       s << "\n";
@@ -400,8 +401,7 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
     std::ostringstream s;
     s << "set title \"Torque error from noisy kinematics\\n{/*0.7 median solid, p95 dashed, "
          "interior (0.1-0.9 tf) dotted}\"\n"
-      << level_tics
-      << "set ylabel 'largest joint RMS / plan peak |T|'\nset logscale y\n"
+      << level_tics << "set ylabel 'largest joint RMS / plan peak |T|'\nset logscale y\n"
       << "set format y '10^{%L}'\nset grid\n"
       << "set key outside bottom center horizontal maxrows 2 font ',15'\nplot ";
     for (std::size_t a = 0; a < inverse.size(); ++a) {
@@ -420,7 +420,8 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
       for (std::size_t l = 0; l < levels.size(); ++l) {
         joints << l;
         for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
-          joints << ' ' << value(arm, levels[l], std::string("own_relative_rms_error_") + j, "median");
+          joints << ' '
+                 << value(arm, levels[l], std::string("own_relative_rms_error_") + j, "median");
         }
         joints << '\n';
       }
@@ -428,14 +429,13 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
       write_text(out / (joint_id + ".dat"), joints.str());
       std::ostringstream g;
       g << "set title 'Torque error per joint: " << label(arm) << "'\n"
-        << level_tics
-        << "set ylabel 'RMS error / the joint''s own peak |T|'\nset logscale y\n"
+        << level_tics << "set ylabel 'RMS error / the joint''s own peak |T|'\nset logscale y\n"
         << "set format y '10^{%L}'\nset grid\nset key outside right top box\n"
         << "array J[5] = ['T1 ankle', 'T2 stance knee', 'T3 swing hip', 'T4 swing knee', "
            "'T6 stance hip']\n"
         << "plot for [j=1:5] '" << joint_id << ".dat' u 1:(column(j+1)) w lp lw 2 pt 7 t J[j]\n";
-      figures.push_back(
-          make_figure(out, joint_id, "Inverse torque error per joint against noise level", g.str()));
+      figures.push_back(make_figure(out, joint_id,
+                                    "Inverse torque error per joint against noise level", g.str()));
     }
   }
   return figures;
