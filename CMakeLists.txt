@@ -54,12 +54,18 @@ add_custom_target(gaitlab_version
   BYPRODUCTS ${GAITLAB_GENERATED}/version.hpp
   COMMENT "version.hpp")
 
+# One static library per folder, each linking only the layers below it
+# (docs/architecture.md): model <- trajectory <- io <- {signal, optim,
+# integrators} <- options <- experiments <- results <- cli, and report <- io.
+# tests/architecture_test.cmake checks that no source includes a header of a
+# layer its library does not link.
 function(gaitlab_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC gaitlab_warnings)
 endfunction()
 
+# The core: parameters, kinematics, dynamics; no I/O.
 gaitlab_library(gaitlab_model
   src/model/parameters.cpp
   src/model/five_link_model.cpp
@@ -69,6 +75,7 @@ gaitlab_library(gaitlab_model
   src/model/leg_swap.cpp)
 target_link_libraries(gaitlab_model PUBLIC Eigen3::Eigen)
 
+# Motions: sampled trajectories, quintic + Fourier plans, quadrature, records.
 gaitlab_library(gaitlab_trajectory
   src/trajectory/trajectory.cpp
   src/trajectory/sample_motion.cpp
@@ -78,7 +85,21 @@ gaitlab_library(gaitlab_trajectory
   src/trajectory/quadrature.cpp)
 target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 
-
+# File formats of the core types: CSV, JSON, INI parameter files, the
+# trajectory schema, plans, number lists, the result record.
+gaitlab_library(gaitlab_io
+  src/io/atomic_file.cpp
+  src/io/numeric_csv.cpp
+  src/io/text_csv.cpp
+  src/io/number_lists.cpp
+  src/io/trajectory_csv.cpp
+  src/io/parameter_file.cpp
+  src/io/json_file.cpp
+  src/io/plan_file.cpp
+  src/io/result_record.cpp
+  src/io/file_error.cpp)
+target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory nlohmann_json::nlohmann_json
+                      PRIVATE Boost::program_options Boost::headers)
 
 # Filters, differentiators and noise for measured kinematics and torques.
 gaitlab_library(gaitlab_signal
@@ -86,8 +107,9 @@ gaitlab_library(gaitlab_signal
   src/signal/differentiation.cpp
   src/signal/noise.cpp
   src/signal/smoothing_spline.cpp)
-target_link_libraries(gaitlab_signal PUBLIC Eigen3::Eigen)
+target_link_libraries(gaitlab_signal PUBLIC gaitlab_model)
 
+# The paper's optimizer: the first-step NLP, NLopt, multi-start, sweeps.
 gaitlab_library(gaitlab_optim
   src/optim/nlp_problem.cpp
   src/optim/nlopt_solver.cpp
@@ -100,8 +122,6 @@ gaitlab_library(gaitlab_optim
   src/optim/first_step_solution.cpp
   src/optim/speed_sweep.cpp)
 target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_NLOPT})
-
-
 
 # Direct dynamics: the integrators (ARKODE ERKStep, CVODE), torque inputs, events, replay.
 gaitlab_library(gaitlab_integrators
@@ -118,55 +138,58 @@ target_link_libraries(gaitlab_integrators PUBLIC gaitlab_trajectory
                               SUNDIALS::sunmatrixdense SUNDIALS::sunnonlinsolfixedpoint
                               Boost::headers)
 
-gaitlab_library(gaitlab_io
-  src/io/atomic_file.cpp
-  src/io/numeric_csv.cpp
-  src/io/trajectory_csv.cpp
-  src/io/parameter_file.cpp
-  src/io/json_file.cpp
-  src/io/first_step_summary.cpp
-  src/io/plan_file.cpp
-  src/io/simulation_files.cpp
-  src/io/text_csv.cpp)
-target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory gaitlab_optim gaitlab_integrators
-                      nlohmann_json::nlohmann_json
-                      PRIVATE Boost::program_options)
+# Every setting as a named key with its default, for the command line, INI
+# files and study files alike.
+gaitlab_library(gaitlab_options
+  src/options/option_values.cpp
+  src/options/ini_sections.cpp
+  src/options/first_step_options.cpp
+  src/options/integrator_options.cpp
+  src/options/differentiation_options.cpp)
+target_link_libraries(gaitlab_options PUBLIC gaitlab_optim gaitlab_integrators gaitlab_signal
+                      gaitlab_io Boost::program_options)
 
-# Sensitivity studies: perturbations, trials, Monte Carlo, summaries, files.
+# Experiments as library types: study definitions and files, trials, Monte
+# Carlo, summaries; the reproduction study.
 gaitlab_library(gaitlab_experiments
   experiments/study.cpp
+  experiments/study_file.cpp
   experiments/trial.cpp
   experiments/study_runner.cpp
-  experiments/study_files.cpp
-  experiments/reproduction.cpp)
-target_link_libraries(gaitlab_experiments PUBLIC gaitlab_integrators gaitlab_signal gaitlab_io)
+  experiments/reproduction.cpp
+  experiments/reproduction_options.cpp)
+target_link_libraries(gaitlab_experiments PUBLIC gaitlab_options gaitlab_optim
+                      gaitlab_integrators gaitlab_signal gaitlab_io)
 
+# Every result a command writes: its files, written as a set, with its record.
+gaitlab_library(gaitlab_results
+  src/results/first_step_files.cpp
+  src/results/sweep_files.cpp
+  src/results/simulation_files.cpp
+  src/results/inverse_files.cpp
+  src/results/study_files.cpp
+  src/results/reproduction_files.cpp)
+target_link_libraries(gaitlab_results PUBLIC gaitlab_experiments gaitlab_io)
 
-
-# Tables and figures from result files.
+# Tables and figures from result files: reads files only.
 gaitlab_library(gaitlab_report
   src/report/table.cpp
   src/report/result_tables.cpp
   src/report/figures.cpp)
-target_link_libraries(gaitlab_report PUBLIC gaitlab_experiments gaitlab_io)
+target_link_libraries(gaitlab_report PUBLIC gaitlab_io)
 
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
-target_link_libraries(gaitlab_core INTERFACE gaitlab_model gaitlab_trajectory gaitlab_io gaitlab_optim
-                      gaitlab_integrators gaitlab_signal gaitlab_experiments gaitlab_report)
+target_link_libraries(gaitlab_core INTERFACE gaitlab_results gaitlab_report)
 
 add_executable(gaitlab
   src/cli/main.cpp
-  src/cli/config_file.cpp
   src/cli/model_options.cpp
-  src/cli/differentiation_options.cpp
   src/cli/inverse_command.cpp
   src/cli/sample_command.cpp
-  src/cli/first_step_options.cpp
   src/cli/optimize_command.cpp
   src/cli/sweep_command.cpp
   src/cli/reproduce_command.cpp
-  src/cli/integrator_options.cpp
   src/cli/simulate_command.cpp
   src/cli/replay_command.cpp
   src/cli/study_command.cpp

@@ -3,16 +3,17 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 
-std::string study_side_name(StudySide s) { return s == StudySide::direct ? "direct" : "inverse"; }
+namespace {
+constexpr Named<StudySide> kSides[] = {{StudySide::direct, "direct"},
+                                       {StudySide::inverse, "inverse"}};
+}  // namespace
 
-StudySide parse_study_side(const std::string& name) {
-  if (name == "direct") return StudySide::direct;
-  if (name == "inverse") return StudySide::inverse;
-  throw std::invalid_argument("unknown side '" + name + "' (choices: direct, inverse)");
-}
+std::string study_side_name(StudySide s) { return name_of(kSides, s); }
+StudySide parse_study_side(const std::string& name) { return parse_named(kSides, name, "side"); }
 
 void validate(const StudyDefinition& s) {
   if (s.levels.empty()) throw std::invalid_argument("study: levels must list at least one level");

@@ -6,12 +6,13 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "model/units.hpp"
 #include "signal/noise.hpp"
 
 namespace gaitlab {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
+constexpr double kDeg = kDegPerRad;
 
 // Every length, COM distance, mass and inertia times (1 + scale e). The
 // multiplier is kept above 5 % and a COM on its link, so that even large
@@ -209,27 +210,20 @@ TrialRecord StudyContext::run_inverse(std::size_t arm_index, std::size_t level_i
   const double sigma = p.angle_noise * level * (p.angle_degrees ? 1 / kDeg : angle_rms_);
   const std::size_t n = record_.t.size();
 
-  // Noisy measured angles over the whole record, then each joint's rate and
-  // acceleration estimates.
-  std::array<Derivatives, 5> joint;
-  const Differentiator& differentiate = *differentiators_[arm_index];
-  std::vector<double> x(n);
+  // Noisy measured angles over the whole record (each joint's noise drawn in
+  // turn), then their rates and accelerations.
+  std::vector<Vector5> measured = record_.q;
   for (Eigen::Index j = 0; j < 5; ++j) {
     const std::vector<double> noise = white_noise(rng, n, sigma);
-    for (std::size_t i = 0; i < n; ++i) x[i] = record_.q[i](j) + noise[i];
-    joint[j] = differentiate(x, sigma * sigma);
+    for (std::size_t i = 0; i < n; ++i) measured[i](j) += noise[i];
   }
+  const AngleDerivatives estimate =
+      differentiate_angles(*differentiators_[arm_index], measured, sigma * sigma);
   // Errors over the step's samples, and over its interior.
   Vector5 square = Vector5::Zero(), interior = Vector5::Zero(), peak = Vector5::Zero();
   for (std::size_t i = record_.step_begin; i < record_.step_end; ++i) {
-    Vector5 q, qd, qdd;
-    for (Eigen::Index j = 0; j < 5; ++j) {
-      q(j) = joint[j].value[i];
-      qd(j) = joint[j].rate[i];
-      qdd(j) = joint[j].acceleration[i];
-    }
-    const Vector5 error =
-        inverse_dynamics(model_, q, qd, qdd) - plan_torques_[i - record_.step_begin];
+    const Vector5 error = inverse_dynamics(model_, estimate.q[i], estimate.qd[i], estimate.qdd[i]) -
+                          plan_torques_[i - record_.step_begin];
     square += error.cwiseAbs2();
     if (i >= interior_begin_ && i < interior_end_) interior += error.cwiseAbs2();
     peak = peak.cwiseMax(error.cwiseAbs());

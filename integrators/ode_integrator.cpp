@@ -6,51 +6,34 @@
 
 #include "integrators/cvode_integrator.hpp"
 #include "integrators/erk_integrator.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 namespace {
 
-template <typename E>
-using NameTable = std::initializer_list<std::pair<E, const char*>>;
-
-constexpr NameTable<OdeMethod> kMethods = {
+constexpr Named<OdeMethod> kMethods[] = {
     {OdeMethod::erk, "erk"}, {OdeMethod::adams, "adams"}, {OdeMethod::bdf, "bdf"}};
-constexpr NameTable<ErkTable> kTables = {{ErkTable::fehlberg_13_7_8, "fehlberg78"},
-                                         {ErkTable::dormand_prince_7_4_5, "dormand-prince45"},
-                                         {ErkTable::verner_8_5_6, "verner65"}};
-constexpr NameTable<NonlinearIteration> kIterations = {
+constexpr Named<ErkTable> kTables[] = {{ErkTable::fehlberg_13_7_8, "fehlberg78"},
+                                       {ErkTable::dormand_prince_7_4_5, "dormand-prince45"},
+                                       {ErkTable::verner_8_5_6, "verner65"}};
+constexpr Named<NonlinearIteration> kIterations[] = {
     {NonlinearIteration::newton, "newton"}, {NonlinearIteration::fixed_point, "fixed-point"}};
-constexpr NameTable<JacobianSource> kJacobians = {{JacobianSource::analytic, "analytic"},
-                                                  {JacobianSource::difference_quotient, "dq"}};
-
-template <typename E>
-E parse(NameTable<E> table, const std::string& name, const char* what) {
-  std::string choices;
-  for (const auto& [value, text] : table) {
-    if (name == text) return value;
-    choices += (choices.empty() ? "" : ", ") + std::string(text);
-  }
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + name +
-                              "' (choices: " + choices + ")");
-}
-
-template <typename E>
-std::string name_of(NameTable<E> table, E value) {
-  for (const auto& [v, text] : table) {
-    if (v == value) return text;
-  }
-  return "?";
-}
+constexpr Named<JacobianSource> kJacobians[] = {{JacobianSource::analytic, "analytic"},
+                                                {JacobianSource::difference_quotient, "dq"}};
 
 }  // namespace
 
-OdeMethod parse_ode_method(const std::string& name) { return parse(kMethods, name, "method"); }
-ErkTable parse_erk_table(const std::string& name) { return parse(kTables, name, "ERK table"); }
+OdeMethod parse_ode_method(const std::string& name) {
+  return parse_named(kMethods, name, "method");
+}
+ErkTable parse_erk_table(const std::string& name) {
+  return parse_named(kTables, name, "ERK table");
+}
 NonlinearIteration parse_nonlinear_iteration(const std::string& name) {
-  return parse(kIterations, name, "iteration");
+  return parse_named(kIterations, name, "iteration");
 }
 JacobianSource parse_jacobian_source(const std::string& name) {
-  return parse(kJacobians, name, "jacobian");
+  return parse_named(kJacobians, name, "jacobian");
 }
 std::string ode_method_name(OdeMethod m) { return name_of(kMethods, m); }
 std::string erk_table_name(ErkTable t) { return name_of(kTables, t); }

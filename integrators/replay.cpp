@@ -6,18 +6,20 @@
 #include <stdexcept>
 
 #include "model/kinematics.hpp"
+#include "model/units.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 
-ReplayInput parse_replay_input(const std::string& name) {
-  if (name == "exact") return ReplayInput::exact;
-  if (name == "sampled") return ReplayInput::sampled;
-  throw std::invalid_argument("unknown replay input '" + name + "' (choices: exact, sampled)");
-}
+namespace {
+constexpr Named<ReplayInput> kInputs[] = {{ReplayInput::exact, "exact"},
+                                          {ReplayInput::sampled, "sampled"}};
+}  // namespace
 
-std::string replay_input_name(ReplayInput i) {
-  return i == ReplayInput::exact ? "exact" : "sampled";
+ReplayInput parse_replay_input(const std::string& name) {
+  return parse_named(kInputs, name, "replay input");
 }
+std::string replay_input_name(ReplayInput i) { return name_of(kInputs, i); }
 
 ReplayDeviation deviation_from_plan(const FiveLinkModel& planned, const FiveLinkModel& simulated,
                                     const PlannedMotion& plan, const Trajectory& trajectory) {
@@ -66,7 +68,7 @@ ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
     r.final_angle_deviation = worst.back();
   }
   for (std::size_t k = 0; k < kDeviationThresholdsDeg.size(); ++k) {
-    const double limit = kDeviationThresholdsDeg[k] * std::numbers::pi / 180;
+    const double limit = radians(kDeviationThresholdsDeg[k]);
     for (std::size_t i = 1; i < worst.size(); ++i) {
       if (worst[i] > limit) {
         // Linear between the samples on either side of the crossing.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 namespace {
@@ -17,15 +18,11 @@ constexpr std::size_t kMaxEvents = 1000;
 }  // namespace
 
 std::string simulation_status_name(SimulationStatus s) {
-  switch (s) {
-    case SimulationStatus::completed:
-      return "completed";
-    case SimulationStatus::stopped_by_event:
-      return "stopped_by_event";
-    case SimulationStatus::integrator_failure:
-      return "integrator_failure";
-  }
-  return "?";
+  static constexpr Named<SimulationStatus> kStatuses[] = {
+      {SimulationStatus::completed, "completed"},
+      {SimulationStatus::stopped_by_event, "stopped_by_event"},
+      {SimulationStatus::integrator_failure, "integrator_failure"}};
+  return name_of(kStatuses, s);
 }
 
 std::vector<double> equally_spaced(double t0, double t1, int n) {

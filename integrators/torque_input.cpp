@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 
@@ -17,24 +18,16 @@ Vector5 PlanTorques::torque(double t) const {
   return inverse_dynamics(model_, s.q, s.qd, s.qdd);
 }
 
-Interpolation parse_interpolation(const std::string& name) {
-  if (name == "zoh") return Interpolation::zero_order_hold;
-  if (name == "linear") return Interpolation::linear;
-  if (name == "cubic") return Interpolation::cubic;
-  throw std::invalid_argument("unknown interpolation '" + name + "' (choices: zoh, linear, cubic)");
-}
+namespace {
+constexpr Named<Interpolation> kInterpolations[] = {{Interpolation::zero_order_hold, "zoh"},
+                                                    {Interpolation::linear, "linear"},
+                                                    {Interpolation::cubic, "cubic"}};
+}  // namespace
 
-std::string interpolation_name(Interpolation i) {
-  switch (i) {
-    case Interpolation::zero_order_hold:
-      return "zoh";
-    case Interpolation::linear:
-      return "linear";
-    case Interpolation::cubic:
-      return "cubic";
-  }
-  return "?";
+Interpolation parse_interpolation(const std::string& name) {
+  return parse_named(kInterpolations, name, "interpolation");
 }
+std::string interpolation_name(Interpolation i) { return name_of(kInterpolations, i); }
 
 struct SampledTorques::Splines {
   std::vector<boost::math::interpolators::cardinal_cubic_b_spline<double>> joint;

@@ -6,15 +6,12 @@
 
 #include "model/dynamics.hpp"
 #include "model/link_trig.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 namespace {
 
-struct NamedEvent {
-  EventKind kind;
-  const char* name;
-};
-constexpr NamedEvent kEvents[] = {
+constexpr Named<EventKind> kEvents[] = {
     {EventKind::ankle_scuff, "ankle_scuff"},
     {EventKind::toe_scuff, "toe_scuff"},
     {EventKind::stance_knee_hyperextension, "stance_knee_hyperextension"},
@@ -28,21 +25,8 @@ Vector5 rates(const double* y) { return Eigen::Map<const Vector5>(y + 5); }
 
 }  // namespace
 
-std::string event_name(EventKind kind) {
-  for (const NamedEvent& e : kEvents) {
-    if (e.kind == kind) return e.name;
-  }
-  return "?";
-}
-
-EventKind parse_event_kind(const std::string& name) {
-  std::string known;
-  for (const NamedEvent& e : kEvents) {
-    if (name == e.name) return e.kind;
-    known += (known.empty() ? "" : ", ") + std::string(e.name);
-  }
-  throw std::invalid_argument("unknown event '" + name + "' (events: " + known + ")");
-}
+std::string event_name(EventKind kind) { return name_of(kEvents, kind); }
+EventKind parse_event_kind(const std::string& name) { return parse_named(kEvents, name, "event"); }
 
 WalkerOde::WalkerOde(const FiveLinkModel& model, const TorqueInput& input,
                      const EventSettings& events)

@@ -4,9 +4,9 @@
 // tilt, fall).
 #pragma once
 
-#include <numbers>
 #include <string>
 #include <vector>
+#include "model/units.hpp"
 
 #include "integrators/ode_system.hpp"
 #include "integrators/torque_input.hpp"
@@ -29,11 +29,11 @@ EventKind parse_event_kind(const std::string& name);
 struct EventSettings {
   // Thresholds beyond the constraint itself, so that a plan that touches a
   // constraint (an active one) does not fire on roundoff; docs/direct.md.
-  double scuff_depth = 1e-3;                             // m
-  bool toe = false;                                      // check the swing toe too
-  double hyperextension = 1.0 * std::numbers::pi / 180;  // rad
-  double trunk_tilt = 10.0 * std::numbers::pi / 180;     // rad
-  double fall_height = 0.5;                              // m, hip height
+  double scuff_depth = 1e-3;             // m
+  bool toe = false;                      // check the swing toe too
+  double hyperextension = radians(1.0);  // rad
+  double trunk_tilt = radians(10.0);     // rad
+  double fall_height = 0.5;              // m, hip height
   // Events that end the run; the others are recorded and the run continues.
   std::vector<EventKind> stop_on{EventKind::fall};
 };

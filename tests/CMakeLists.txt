@@ -45,3 +45,8 @@ target_compile_definitions(gaitlab_tests PRIVATE
 # PRE_TEST: discovery runs the binary at test time, not build time, so
 # sanitizer builds and slow starts do not break the build.
 gtest_discover_tests(gaitlab_tests DISCOVERY_MODE PRE_TEST)
+
+# The dependency rule of docs/architecture.md, on every source's includes.
+add_test(NAME Architecture.IncludesFollowTheLayerRule
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)

@@ -1,28 +1,37 @@
 // A gaitlab subcommand: its options (with defaults) and the function that
-// runs it. main() owns parsing and error reporting; commands own nothing else.
+// runs it. main() parses the options, runs the command and turns every
+// error into one line and an exit status; a command maps its options onto
+// the library's settings, calls one library function, writes its result
+// through src/results/ and prints a summary.
 #pragma once
 
-#include <boost/program_options.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "io/result_record.hpp"
 #include "model/five_link_model.hpp"
+#include "options/option_values.hpp"
 
 namespace gaitlab::cli {
 
-namespace po = boost::program_options;
-
 // Exit statuses shared by every command (README, "Exit status").
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;  // bad input, unreadable or unwritable file
-inline constexpr int kExitUsage = 2;    // unknown command or option, bad option value
-// 3: an optimization's best point is infeasible (cli/first_step_options.hpp)
+inline constexpr int kExitFailure = 1;     // bad input or file (named), unwritable output
+inline constexpr int kExitUsage = 2;       // unknown command or option, bad option value
+inline constexpr int kExitInfeasible = 3;  // an optimization's best point is infeasible
 
 // What every command may need beyond its own options.
 struct Context {
   std::optional<std::filesystem::path> config;  // --config FILE, if given
+  std::vector<std::string> command_line;        // as typed, argv[0] first
+
+  // The record of a result this command writes (version, command line,
+  // config file, seed, inputs); the result's writer adds its settings.
+  ResultRecord record(const std::string& command, std::optional<std::uint64_t> seed = {},
+                      std::vector<InputFile> inputs = {}) const;
 };
 
 struct Command {
@@ -38,15 +47,16 @@ struct Command {
 
 const std::vector<Command>& commands();
 
-// A double option with its default shown in shortest form ("2.3", not
-// Boost's "2.2999999999999998").
-po::typed_value<double>* number_with_default(double value);
-
 // The --params option shared by commands that use the model.
 po::options_description model_options();
 // The model from --params FILE if given, else from the [model] section of the
-// --config file if it has one, else the paper's parameters.
-FiveLinkModel model_from(const po::variables_map& options, const Context& context);
+// --config file if it has one, else the paper's parameters; and the file it
+// came from, for the record's inputs.
+struct ModelSource {
+  FiveLinkModel model;
+  std::vector<InputFile> inputs;
+};
+ModelSource model_from(const po::variables_map& options, const Context& context);
 
 // Declared here, defined in one file per command.
 Command inverse_command();

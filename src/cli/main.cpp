@@ -1,16 +1,21 @@
 // gaitlab: the command-line driver. Parses the global options and the
 // subcommand, merges the --config file, runs the command and turns every
-// error into a one-line message and an exit status.
+// error into a one-line message and an exit status: 2 for usage (an unknown
+// command or option, a bad value typed on the command line), 1 for input
+// (a file, or a bad value that came from the --config file, named with its
+// section and key), 1 for anything else that fails.
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/command.hpp"
-#include "cli/config_file.hpp"
+#include "io/file_error.hpp"
+#include "options/ini_sections.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {
@@ -96,23 +101,49 @@ int run_main(int argc, char** argv) {
 
   Context context;
   if (global_vm.count("config")) context.config = global_vm["config"].as<std::string>();
+  context.command_line.assign(argv, argv + argc);
 
   po::variables_map vm;
+  std::set<std::string> typed;  // the options given on the command line
   try {
     po::positional_options_description positional;
     if (command->positional) positional.add(command->positional, -1);
-    po::store(po::command_line_parser(rest).options(options).positional(positional).run(), vm);
+    const po::parsed_options line =
+        po::command_line_parser(rest).options(options).positional(positional).run();
+    for (const po::option& o : line.options) typed.insert(o.string_key);
+    po::store(line, vm);
+  } catch (const po::error& e) {
+    std::cerr << "gaitlab " << name << ": " << safe_what(e) << " (see gaitlab " << name
+              << " --help)\n";
+    return kExitUsage;
+  }
+  try {
+    // The file's entries fill what the command line left (the first store wins).
     if (context.config) store_config_section(*context.config, name, options, vm);
     po::notify(vm);
   } catch (const po::error& e) {
-    std::cerr << "gaitlab " << name << ": " << e.what() << " (see gaitlab " << name << " --help)\n";
+    std::cerr << "gaitlab " << name << ": " << safe_what(e) << " (see gaitlab " << name
+              << " --help)\n";
     return kExitUsage;
   }
   try {
     return command->run(vm, context);
+  } catch (const OptionError& e) {
+    // A bad value: usage if typed, an error in the file if the file gave it.
+    if (typed.count(e.option()) || !context.config) {
+      std::cerr << "gaitlab " << name << ": " << e.what() << '\n';
+      return kExitUsage;
+    }
+    std::string message = e.what();
+    if (message.rfind("--" + e.option(), 0) == 0) message.erase(0, 2);  // a key, not an option
+    std::cerr << "gaitlab " << name << ": " << context.config->string() << ": [" << name << "] "
+              << message << '\n';
+    return kExitFailure;
+  } catch (const FileError& e) {
+    std::cerr << "gaitlab " << name << ": " << e.what() << '\n';
+    return kExitFailure;
   } catch (const std::invalid_argument& e) {
-    // Library preconditions on option values ("--starts must be at least 1");
-    // errors in files arrive as std::runtime_error (status 1).
+    // A precondition of the library on a combination of option values.
     std::cerr << "gaitlab " << name << ": " << e.what() << '\n';
     return kExitUsage;
   }
@@ -126,7 +157,7 @@ int main(int argc, char** argv) {
   try {
     return gaitlab::cli::run_main(argc, argv);
   } catch (const po::error& e) {
-    std::cerr << "gaitlab: " << e.what() << '\n';
+    std::cerr << "gaitlab: " << gaitlab::safe_what(e) << '\n';
     return gaitlab::cli::kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "gaitlab: error: " << e.what() << '\n';

@@ -1,12 +1,20 @@
 #include "cli/command.hpp"
-#include "cli/config_file.hpp"
-#include "io/numeric_csv.hpp"
 #include "io/parameter_file.hpp"
+#include "options/ini_sections.hpp"
+#include "version.hpp"
 
 namespace gaitlab::cli {
 
-po::typed_value<double>* number_with_default(double value) {
-  return po::value<double>()->default_value(value, format_double(value));
+ResultRecord Context::record(const std::string& command, std::optional<std::uint64_t> seed,
+                             std::vector<InputFile> inputs) const {
+  ResultRecord r;
+  r.version = kVersion;
+  r.command = command;
+  r.command_line = command_line;
+  if (config) r.config_file = config->string();
+  r.seed = seed;
+  r.inputs = std::move(inputs);
+  return r;
 }
 
 po::options_description model_options() {
@@ -17,14 +25,16 @@ po::options_description model_options() {
   return o;
 }
 
-FiveLinkModel model_from(const po::variables_map& options, const Context& context) {
+ModelSource model_from(const po::variables_map& options, const Context& context) {
   if (options.count("params")) {
-    return FiveLinkModel(read_parameter_file(options["params"].as<std::string>()));
+    const std::string file = options["params"].as<std::string>();
+    return {FiveLinkModel(read_parameter_file(file)), {input_file("params", file)}};
   }
   if (context.config && config_has_section(*context.config, "model")) {
-    return FiveLinkModel(read_parameter_file(*context.config));
+    return {FiveLinkModel(read_parameter_file(*context.config)),
+            {input_file("params", *context.config)}};
   }
-  return FiveLinkModel();
+  return {FiveLinkModel(), {}};
 }
 
 }  // namespace gaitlab::cli

@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/first_step_options.hpp"
+#include "cli/command.hpp"
+#include "options/first_step_options.hpp"
+#include "results/first_step_files.hpp"
 
 namespace gaitlab::cli {
 namespace {
@@ -14,7 +16,7 @@ po::options_description options() {
   o.add_options()("out", po::value<std::string>()->default_value("results/first_step"),
                   "output directory: trajectory.csv and summary.json")(
       "samples", po::value<int>()->default_value(201), "rows of trajectory.csv");
-  o.add(first_step_problem_options()).add(solver_options());
+  o.add(first_step_problem_options()).add(model_options()).add(solver_options());
   return o;
 }
 
@@ -59,11 +61,12 @@ void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, 
 
 int run(const po::variables_map& vm, const Context& context) {
   const auto began = std::chrono::steady_clock::now();
-  const FirstStepProblem problem(model_from(vm, context), first_step_definition_from(vm));
+  const ModelSource model = model_from(vm, context);
+  const FirstStepProblem problem(model.model, first_step_definition_from(vm));
   const SolverOptions solver = solver_options_from(vm);
   const MultiStartSettings starts = multistart_settings_from(vm);
   const int samples = vm["samples"].as<int>();
-  if (samples < 2) throw std::invalid_argument("--samples must be at least 2");
+  require(samples >= 2 && samples <= 1'000'000, "samples", "must be in 2..1000000");
   const std::filesystem::path out = vm["out"].as<std::string>();
 
   const FirstStepSolution solution = solve_first_step(problem, solver, starts);
@@ -71,10 +74,8 @@ int run(const po::variables_map& vm, const Context& context) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   const std::span<const double> x = solution.search.best.x;
-  Json config = options_json(vm);
-  if (context.config) config["config_file"] = context.config->string();
-  write_first_step_outputs(out, problem, solution, solver, starts, seconds, std::move(config),
-                           samples);
+  write_first_step_result(out, context.record("optimize", starts.seed, model.inputs), problem,
+                          solution, solver, starts, seconds, samples);
 
   print_summary(problem, solution, seconds);
   std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(),

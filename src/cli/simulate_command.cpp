@@ -2,12 +2,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli/first_step_options.hpp"
-#include "cli/integrator_options.hpp"
+#include <numbers>
+#include "cli/command.hpp"
 #include "integrators/simulation.hpp"
-#include "io/simulation_files.hpp"
 #include "io/trajectory_csv.hpp"
-#include "version.hpp"
+#include "options/integrator_options.hpp"
+#include "results/simulation_files.hpp"
 
 namespace gaitlab::cli {
 namespace {
@@ -24,7 +24,7 @@ po::options_description options() {
       "out", po::value<std::string>()->required()->value_name("OUT.csv"),
       "simulated trajectory (schema: T = applied torques, thdd = computed), then X1, X2, Y1, Ytoe")(
       "events", po::value<std::string>()->value_name("EVENTS.csv"),
-      "events file (default: OUT with _events.csv)");
+      "events file (default: OUT with _events.csv); OUT with .json gets the record");
   o.add(integrator_options()).add(event_options()).add(model_options());
   return o;
 }
@@ -38,13 +38,19 @@ std::filesystem::path events_path(const po::variables_map& vm, const std::filesy
 }
 
 int run(const po::variables_map& vm, const Context& context) {
-  const FiveLinkModel model = model_from(vm, context);
+  const ModelSource source = model_from(vm, context);
+  const FiveLinkModel& model = source.model;
   const std::filesystem::path in = vm["torques"].as<std::string>();
   const std::filesystem::path out = vm["out"].as<std::string>();
   const std::string initial = vm["initial"].as<std::string>();
-  if (initial != "first-row" && initial != "rest") {
-    throw std::invalid_argument("--initial: '" + initial + "' is neither first-row nor rest");
-  }
+  require(initial == "first-row" || initial == "rest", "initial",
+          "must be first-row or rest, not '" + initial + "'");
+  const Interpolation interpolation = parsed(vm, "interp", parse_interpolation);
+  SimulationSettings settings;
+  settings.integrator = integrator_settings_from(vm);
+  settings.events = event_settings_from(vm);
+  const double rate = vm["rate"].as<double>();
+  require(rate >= 0 && std::isfinite(rate), "rate", "must be finite, not negative");
   // Upright rest needs only the torque columns; the first row's state needs
   // the whole schema.
   TorqueTable table;
@@ -60,33 +66,30 @@ int run(const po::variables_map& vm, const Context& context) {
   } else {
     table = read_torque_csv(in);
   }
-  const double rate = vm["rate"].as<double>();
-  if (!(rate >= 0)) throw std::invalid_argument("--rate must not be negative");
-  SimulationSettings settings;
-  settings.integrator = integrator_settings_from(vm);
-  settings.events = event_settings_from(vm);
   settings.output_times = table.t;
   if (rate > 0) {
-    const int points =
-        static_cast<int>(std::floor((table.t.back() - table.t.front()) * rate + 1e-9)) + 1;
+    const double count = std::floor((table.t.back() - table.t.front()) * rate + 1e-9) + 1;
+    require(count <= 1e7, "rate", "gives more than 10^7 output samples over the file's span");
+    const int points = static_cast<int>(count);
     settings.output_times.clear();
     for (int i = 0; i < points; ++i) settings.output_times.push_back(table.t.front() + i / rate);
     if (table.t.back() - settings.output_times.back() > 1e-9 / rate) {
       settings.output_times.push_back(table.t.back());
     }
   }
-  const SampledTorques input(std::move(table.t), std::move(table.torque),
-                             parse_interpolation(vm["interp"].as<std::string>()));
+  const SampledTorques input(std::move(table.t), std::move(table.torque), interpolation);
 
   const SimulationResult result = simulate(model, input, q0, qd0, settings);
-  GaitColumns gait = gait_columns(model, result.trajectory);
-  write_trajectory_csv(out, result.trajectory,
-                       {{"X1", std::move(gait.X1)},
-                        {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)},
-                        {"Ytoe", std::move(gait.toe_height)}});
   const std::filesystem::path events = events_path(vm, out);
-  write_events_csv(events, result.events);
+  std::vector<InputFile> inputs = source.inputs;
+  inputs.push_back(input_file("torques", in));
+  const Json record_settings = {{"initial", initial},
+                                {"interpolation", interpolation_name(interpolation)},
+                                {"output_rate_hz", rate},
+                                {"integrator", integrator_settings_json(settings.integrator)},
+                                {"events", event_settings_json(settings.events)}};
+  write_simulation_result(out, events, context.record("simulate", {}, inputs), model, result,
+                          record_settings);
 
   std::printf("simulate: %s, %zu samples to t = %.4g s, %zu events, %ld steps, %.3g ms\n",
               simulation_status_name(result.status).c_str(), result.trajectory.size(),

@@ -57,7 +57,7 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
                              ": cannot open plan (summary.json of gaitlab optimize)");
   try {
     const Json summary = Json::parse(in);
-    PlanFile out{ModelParameters{}, plan_from(summary.at("plan"), "plan"), std::nullopt};
+    PlanFile out{file, ModelParameters{}, plan_from(summary.at("plan"), "plan"), std::nullopt};
     if (summary.contains("steady_plan")) {
       out.continuation = plan_from(summary.at("steady_plan"), "steady_plan");
     }

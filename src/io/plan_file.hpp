@@ -16,6 +16,7 @@ namespace gaitlab {
 Json plan_json(const PlannedMotion& plan);
 
 struct PlanFile {
+  std::filesystem::path file;  // the summary.json read
   ModelParameters model;
   PlannedMotion plan;
   // The steady step of a periodic continuation (summary.json's

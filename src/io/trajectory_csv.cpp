@@ -194,4 +194,13 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
   write_numeric_csv(path, table);
 }
 
+std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
+                                            const Trajectory& trajectory) {
+  GaitColumns gait = gait_columns(model, trajectory);
+  return {{"X1", std::move(gait.X1)},
+          {"X2", std::move(gait.X2)},
+          {"Y1", std::move(gait.Y1)},
+          {"Ytoe", std::move(gait.toe_height)}};
+}
+
 }  // namespace gaitlab

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/five_link_model.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace gaitlab {
@@ -43,6 +44,12 @@ struct ExtraColumn {
   std::string name;
   std::vector<double> values;  // one per sample
 };
+
+// The gait columns every trajectory file of the lab carries after the
+// schema's own: X1, X2, Y1 (spec, "The paper's displacements") and Ytoe, the
+// swing toe's height. The one place they are assembled.
+std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
+                                            const Trajectory& trajectory);
 
 // Writes atomically, at full precision. Throws if an extra column's length
 // differs from the number of samples or its name clashes with the schema.

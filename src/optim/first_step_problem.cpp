@@ -11,36 +11,12 @@
 #include "model/leg_swap.hpp"
 #include "model/link_trig.hpp"
 #include "trajectory/quadrature.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 namespace {
 
 constexpr double kUpright = std::numbers::pi / 2;
-
-template <typename E>
-struct Named {
-  E value;
-  const char* name;
-};
-
-template <typename E, std::size_t N>
-E parse_named(const Named<E> (&table)[N], const std::string& name, const char* what) {
-  std::string known;
-  for (const Named<E>& n : table) {
-    if (name == n.name) return n.value;
-    known += (known.empty() ? "" : ", ") + std::string(n.name);
-  }
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + name +
-                              "' (choices: " + known + ")");
-}
-
-template <typename E, std::size_t N>
-std::string name_of(const Named<E> (&table)[N], E value) {
-  for (const Named<E>& n : table) {
-    if (n.value == value) return n.name;
-  }
-  return "?";
-}
 
 constexpr Named<PerformanceIndex> kIndices[] = {
     {PerformanceIndex::torque_squared_per_distance, "torque_squared_per_distance"},
@@ -138,13 +114,14 @@ void validate(const FirstStepDefinition& d, const FiveLinkModel& model) {
 namespace {
 
 // The first step's coordinates: at t = 0 every angle is 90 deg at rest
-// (spec); per free coordinate thdd(0), th(tf), thd(tf), thdd(tf), a_1..a_K,
-// b_1..b_K from x. `add` appends a variable and returns its index.
+// (spec); per free coordinate thdd(0) (unless held at zero), th(tf),
+// thd(tf), thdd(tf), a_1..a_K, b_1..b_K from x. `add` appends a variable and
+// returns its index.
 template <typename Add>
 std::array<CoordinateWeights, 5> first_step_coordinates(const FirstStepDefinition& d, Add add) {
   const int K = d.fourier_terms, nb = 6 + 2 * K;
   std::array<CoordinateWeights, 5> c;
-  for (Eigen::Index j = 0; j < 4; ++j) {
+  for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
     const std::string n = std::to_string(kLinkNumber[j]);
     std::vector<WeightSource> s(nb);
     s[0] = {-1, kUpright, 0};
@@ -183,7 +160,7 @@ std::array<CoordinateWeights, 5> steady_step_coordinates(
     const FirstStepDefinition& d, const std::array<CoordinateWeights, 5>& first, Add add) {
   const int K = d.fourier_terms, nb = 6 + 2 * K;
   std::array<CoordinateWeights, 5> c;
-  for (Eigen::Index j = 0; j < 4; ++j) {
+  for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
     const std::string n = std::to_string(kLinkNumber[j]);
     const std::vector<WeightSource>& from = first[swapped_coordinate(j)].sources();
     const std::vector<WeightSource>& to = first[j].sources();
@@ -300,13 +277,13 @@ PlannedMotion FirstStepProblem::steady_motion(std::span<const double> x) const {
 }
 
 std::vector<double> FirstStepProblem::nominal_start() const {
-  const double lean = 25.0 * std::numbers::pi / 180.0;
+  const double lean = radians(25.0);
   const ModelParameters& p = model_.parameters();
   // A straight stance leg at 90 - lean deg moves the hip forward at
   // -L thd cos(lean); the swing leg mirrors it with its foot on the ground.
   const double stance_rate = -definition_.speed / ((p.L1 + p.L2) * std::cos(lean));
   std::vector<double> x(dimension(), 0.0);
-  for (Eigen::Index j = 0; j < free_coordinates(); ++j) {
+  for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
     const std::vector<WeightSource>& s = first_->coordinate(j).sources();
     const bool stance = j == kLink1 || j == kLink2;
     x[s[3].variable] = stance ? kUpright - lean : kUpright + lean;
@@ -320,28 +297,31 @@ std::vector<double> FirstStepProblem::nominal_start() const {
   return x;
 }
 
-namespace {
+// The first step's state at touchdown and the kinematics the terminal
+// conditions and the cost's distances need.
+struct FirstStepProblem::TerminalState {
+  Vector5 q, qd;  // th(tf), thd(tf): exactly the boundary weights (the Fourier part vanishes there)
+  ChainPoint hip, ankle;
+  Eigen::Matrix<double, 2, 5> J_hip, J_ankle;  // dH/dq, dA2/dq (m/rad)
+  double travel;                               // d = X1(tf) - X1(0), m
+  double step_length;                          // X2(tf) = A2.x, m
+};
 
 // The cost's denominator and its dependence on the touchdown angles and
 // the durations.
-struct Normalization {
+struct FirstStepProblem::Normalization {
   double value = 1;
   Eigen::Matrix<double, 1, 5> d_angles = Eigen::Matrix<double, 1, 5>::Zero();
   double d_tf = 0;
   double d_steady_duration = 0;
 };
 
-}  // namespace
-
 FirstStepProblem::StepBreakdown FirstStepProblem::first_step_breakdown(
     std::span<const double> x) const {
   NlpEvaluation scratch;
   StepSegment::Integrals integrals;
   first_->evaluate(x, false, static_cast<int>(dimension()), integrals, scratch);
-  const Vector5 qf = first_->end_angles(x);
-  const double travel = position(hip_point(model_), qf).x() -
-                        position(hip_point(model_), Vector5::Constant(kUpright)).x();
-  return {duration(x), travel, position(swing_ankle_point(model_), qf).x(), integrals.energy};
+  return {integrals.energy};
 }
 
 FirstStepProblem::StepBreakdown FirstStepProblem::steady_step_breakdown(
@@ -350,93 +330,156 @@ FirstStepProblem::StepBreakdown FirstStepProblem::steady_step_breakdown(
   NlpEvaluation scratch;
   StepSegment::Integrals integrals;
   steady_->evaluate(x, false, static_cast<int>(dimension()), integrals, scratch);
-  // From the swapped touchdown state to the touchdown state: the hip
-  // advances by exactly one step length.
-  const double step = position(swing_ankle_point(model_), first_->end_angles(x)).x();
-  return {steady_duration(x), step, step, integrals.energy};
+  return {integrals.energy};
 }
 
+// Crocoddyl's calc / calcDiff order: every value, then every derivative.
+// Each segment is a sub-model whose evaluate() gives its own integrals and
+// path constraints, with their derivatives when asked.
 void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
                                 NlpEvaluation& out) const {
-  const FirstStepDefinition& d = definition_;
   const int dim = static_cast<int>(dimension());
-  const double n = d.steady_steps;
-  const double tf = duration(x);
+  const TerminalState end = terminal_state(x);
 
+  // Values. The inequalities in inequality_name()'s order: each segment
+  // appends its path constraints (with gradients, their rows too), so the
+  // terminal rows are reserved before the steady step's.
+  StepSegment::Integrals first, steady;
   out.inequality.clear();
   out.inequality_jacobian.clear();
-  StepSegment::Integrals first, steady;
   first_->evaluate(x, gradients, dim, first, out);
-
-  // Terminal state: exactly the boundary weights (the Fourier part vanishes there).
-  const Vector5 qf = first_->end_angles(x), qdf = first_->end_rates(x);
-  const ChainPoint hip = hip_point(model_), ankle = swing_ankle_point(model_);
-  const Vector5 q0 = Vector5::Constant(kUpright);
-  const double travel = position(hip, qf).x() - position(hip, q0).x();
-  const double step_length = position(ankle, qf).x();
-  const Eigen::Matrix<double, 2, 5> J_hip = jacobian(hip, qf), J_ankle = jacobian(ankle, qf);
-  const ModelParameters& p = model_.parameters();
-  const bool toe = d.clearance == Clearance::ankle_and_toe;
-  const double min_hip_height = d.min_hip_height * (p.L1 + p.L2);
-
-  out.inequality.push_back(qf(kLink1) - qf(kLink2));
-  out.inequality.push_back(qf(kLink4) - qf(kLink3));
-  if (toe) out.inequality.push_back(-(position(ankle, qf).y() - p.L5 * std::cos(qf(kLink4))));
-  if (d.hip_height_bound != HipHeightBound::none) {
-    out.inequality.push_back(min_hip_height - position(hip, qf).y());
-  }
+  append_terminal_inequalities(end, out.inequality);
   if (gradients) out.inequality_jacobian.resize(out.inequality.size() * dim, 0.0);
   if (steady_) steady_->evaluate(x, gradients, dim, steady, out);
-  out.inequality.push_back(d.min_hip_travel - travel);
+  out.inequality.push_back(definition_.min_hip_travel - end.travel);  // the hip travel, last
+  const Normalization norm = normalization(x, end);
+  out.cost = cost(norm, first, steady);
+  terminal_equalities(x, end, out.equality);
+  if (!gradients) return;
 
-  // Cost (E_1 + n E_s + n w S) / (D_1 + n D_s): S the steady step's speed
-  // error integral when constraint 1 is read as least squares. Below the
-  // minimum travel (or step length) its constraint is violated; holding the
-  // distance there keeps J finite and positive on the infeasible side.
+  // Derivatives.
+  cost_gradient(norm, first, steady, out);
+  terminal_equality_jacobian(end, out);
+  terminal_inequality_jacobian(end, out);
+}
+
+FirstStepProblem::TerminalState FirstStepProblem::terminal_state(std::span<const double> x) const {
+  TerminalState end;
+  end.q = first_->end_angles(x);
+  end.qd = first_->end_rates(x);
+  end.hip = hip_point(model_);
+  end.ankle = swing_ankle_point(model_);
+  end.J_hip = jacobian(end.hip, end.q);
+  end.J_ankle = jacobian(end.ankle, end.q);
+  const Vector5 q0 = Vector5::Constant(kUpright);
+  end.travel = position(end.hip, end.q).x() - position(end.hip, q0).x();
+  end.step_length = position(end.ankle, end.q).x();
+  return end;
+}
+
+// The inequalities at tf (g <= 0): th2 >= th1 and th3 >= th4 (constraint
+// 3; spec, "The paper's first step", by continuity from 0 < t < tf), and
+// when enabled the toe T2 = A2 + L5 (sin th4, -cos th4) above the ground
+// (spec, "Generalized coordinates") and the hip above its minimum.
+void FirstStepProblem::append_terminal_inequalities(const TerminalState& end,
+                                                    std::vector<double>& g) const {
+  const FirstStepDefinition& d = definition_;
+  const ModelParameters& p = model_.parameters();
+  const Vector5& qf = end.q;
+  g.push_back(qf(kLink1) - qf(kLink2));
+  g.push_back(qf(kLink4) - qf(kLink3));
+  if (d.clearance == Clearance::ankle_and_toe) {
+    g.push_back(-(position(end.ankle, qf).y() - p.L5 * std::cos(qf(kLink4))));
+  }
+  if (d.hip_height_bound != HipHeightBound::none) {
+    const double min_hip_height = d.min_hip_height * (p.L1 + p.L2);
+    g.push_back(min_hip_height - position(end.hip, qf).y());
+  }
+}
+
+// The cost's denominator D_1 + n D_s: 1, the durations tf + n T, the step
+// lengths (1 + n) X2(tf), or the distances d + n X2(tf) (spec, "The paper's
+// first step": J = E / d; with steady steps the paper's Simulation section:
+// "the total energy consumption of all steps divided by the distance
+// travelled"). Each distance is clamped below at min-hip-travel, so J stays
+// finite and positive on the infeasible side of the hip-travel constraint.
+FirstStepProblem::Normalization FirstStepProblem::normalization(std::span<const double> x,
+                                                                const TerminalState& end) const {
+  const FirstStepDefinition& d = definition_;
+  const double n = d.steady_steps;
   Normalization norm;
   switch (d.index) {
     case PerformanceIndex::torque_squared:
       break;
     case PerformanceIndex::torque_squared_per_duration:
-      norm.value = tf + (steady_ ? n * steady_->duration(x) : 0.0);
+      norm.value = duration(x) + (steady_ ? n * steady_->duration(x) : 0.0);
       norm.d_tf = 1;
       norm.d_steady_duration = n;
       break;
     case PerformanceIndex::torque_squared_per_step_length:
-      norm.value = (1 + n) * std::max(step_length, d.min_hip_travel);
-      if (step_length > d.min_hip_travel) norm.d_angles = (1 + n) * J_ankle.row(0);
+      norm.value = (1 + n) * std::max(end.step_length, d.min_hip_travel);
+      if (end.step_length > d.min_hip_travel) norm.d_angles = (1 + n) * end.J_ankle.row(0);
       break;
     case PerformanceIndex::torque_squared_per_distance:
     case PerformanceIndex::absolute_work_per_distance:
-      norm.value = std::max(travel, d.min_hip_travel);
-      if (travel > d.min_hip_travel) norm.d_angles = J_hip.row(0);
+      norm.value = std::max(end.travel, d.min_hip_travel);
+      if (end.travel > d.min_hip_travel) norm.d_angles = end.J_hip.row(0);
       if (steady_) {
-        norm.value += n * std::max(step_length, d.min_hip_travel);
-        if (step_length > d.min_hip_travel) norm.d_angles += n * J_ankle.row(0);
+        norm.value += n * std::max(end.step_length, d.min_hip_travel);
+        if (end.step_length > d.min_hip_travel) norm.d_angles += n * end.J_ankle.row(0);
       }
       break;
   }
+  return norm;
+}
+
+// J = (E_1 + n E_s + n w S) / (D_1 + n D_s): E each step's integral of
+// paper eq. 1, S the steady step's speed error integral when constraint 1
+// is read as least squares.
+double FirstStepProblem::cost(const Normalization& norm, const StepSegment::Integrals& first,
+                              const StepSegment::Integrals& steady) const {
+  const FirstStepDefinition& d = definition_;
+  const double n = d.steady_steps;
   const double weight = d.steady_speed_weight;
   const bool tracking = steady_ && d.steady_speed == SteadySpeed::least_squares;
   const double numerator = first.energy + (steady_ ? n * steady.energy : 0.0) +
                            (tracking ? n * weight * steady.speed_error : 0.0);
-  out.cost = numerator / norm.value;
+  return numerator / norm.value;
+}
 
-  const Vector2 v_hip = J_hip * qdf, v_ankle = J_ankle * qdf;
-  out.equality.clear();
-  out.equality.push_back(position(ankle, qf).y());
-  if (d.touchdown == Touchdown::ankle_velocity) out.equality.push_back(v_ankle.x());
-  if (d.touchdown != Touchdown::none) out.equality.push_back(v_ankle.y());
-  out.equality.push_back(v_hip.x() - d.speed);
-  if (d.hip == HipCondition::velocity_vector) out.equality.push_back(v_hip.y());
-  const bool mean_speed = steady_ && d.steady_speed == SteadySpeed::mean;
-  if (mean_speed) out.equality.push_back(step_length - d.speed * steady_->duration(x));
-  if (!gradients) return;
+// Touchdown at tf (spec, "The paper's first step"): Y1 = 0 and the swing
+// ankle's velocity zero (constraint 5 as the spec reads it, or a part of
+// it), the hip's speed dX1/dt = v (or its velocity (v, 0)); with mean-speed
+// steady steps, constraint 1 as step length = v T.
+void FirstStepProblem::terminal_equalities(std::span<const double> x, const TerminalState& end,
+                                           std::vector<double>& h) const {
+  const FirstStepDefinition& d = definition_;
+  const Vector2 v_hip = end.J_hip * end.qd, v_ankle = end.J_ankle * end.qd;
+  h.clear();
+  h.push_back(position(end.ankle, end.q).y());
+  if (d.touchdown == Touchdown::ankle_velocity) h.push_back(v_ankle.x());
+  if (d.touchdown != Touchdown::none) h.push_back(v_ankle.y());
+  h.push_back(v_hip.x() - d.speed);
+  if (d.hip == HipCondition::velocity_vector) h.push_back(v_hip.y());
+  if (steady_ && d.steady_speed == SteadySpeed::mean) {
+    h.push_back(end.step_length - d.speed * steady_->duration(x));
+  }
+}
 
-  // --- Gradients -----------------------------------------------------------
-  const auto variable = [&](Eigen::Index j, int m) {
-    return first_->coordinate(j).sources()[m].variable;
-  };
+int FirstStepProblem::boundary_variable(Eigen::Index j, int m) const {
+  return first_->coordinate(j).sources()[m].variable;
+}
+
+// dJ/dx by the quotient rule: the numerator's gradient over D, minus J dD/dx
+// / D, D depending on th(tf) (weight 3) and the durations.
+void FirstStepProblem::cost_gradient(const Normalization& norm, const StepSegment::Integrals& first,
+                                     const StepSegment::Integrals& steady,
+                                     NlpEvaluation& out) const {
+  const FirstStepDefinition& d = definition_;
+  const int dim = static_cast<int>(dimension());
+  const double n = d.steady_steps;
+  const double weight = d.steady_speed_weight;
+  const bool tracking = steady_ && d.steady_speed == SteadySpeed::least_squares;
   out.cost_gradient = first.d_energy;
   if (steady_) {
     for (int k = 0; k < dim; ++k) {
@@ -445,26 +488,34 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
     }
   }
   for (double& g : out.cost_gradient) g /= norm.value;
-  for (Eigen::Index j = 0; j < free_coordinates(); ++j) {
-    out.cost_gradient[variable(j, 3)] -= out.cost * norm.d_angles(j) / norm.value;
+  for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
+    out.cost_gradient[boundary_variable(j, 3)] -= out.cost * norm.d_angles(j) / norm.value;
   }
   if (tf_variable_ >= 0) out.cost_gradient[tf_variable_] -= out.cost * norm.d_tf / norm.value;
   if (steady_) {
     out.cost_gradient[steady_->duration_variable()] -=
         out.cost * norm.d_steady_duration / norm.value;
   }
+}
 
-  // Terminal equalities depend on th(tf) (weight 3) and thd(tf) (weight 4) only.
+// The touchdown equalities' rows: functions of th(tf) (weight 3) and
+// thd(tf) (weight 4), the mean-speed row also of the steady duration.
+void FirstStepProblem::terminal_equality_jacobian(const TerminalState& end,
+                                                  NlpEvaluation& out) const {
+  const FirstStepDefinition& d = definition_;
+  const int dim = static_cast<int>(dimension());
+  const Eigen::Matrix<double, 2, 5>& J_hip = end.J_hip;
+  const Eigen::Matrix<double, 2, 5>& J_ankle = end.J_ankle;
   out.equality_jacobian.assign(equality_count() * dim, 0.0);
-  const Eigen::Matrix<double, 2, 5> dv_hip = velocity_angle_derivative(hip, qf, qdf);
-  const Eigen::Matrix<double, 2, 5> dv_ankle = velocity_angle_derivative(ankle, qf, qdf);
+  const Eigen::Matrix<double, 2, 5> dv_hip = velocity_angle_derivative(end.hip, end.q, end.qd);
+  const Eigen::Matrix<double, 2, 5> dv_ankle = velocity_angle_derivative(end.ankle, end.q, end.qd);
   std::size_t row = 0;
   const auto terminal_row = [&](const Eigen::Matrix<double, 1, 5>& d_angle,
                                 const Eigen::Matrix<double, 1, 5>& d_rate) {
     double* r = &out.equality_jacobian[row++ * dim];
-    for (Eigen::Index j = 0; j < free_coordinates(); ++j) {
-      r[variable(j, 3)] += d_angle(j);
-      r[variable(j, 4)] += d_rate(j);
+    for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
+      r[boundary_variable(j, 3)] += d_angle(j);
+      r[boundary_variable(j, 4)] += d_rate(j);
     }
     return r;
   };
@@ -474,14 +525,24 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
   if (d.touchdown != Touchdown::none) terminal_row(dv_ankle.row(1), J_ankle.row(1));
   terminal_row(dv_hip.row(0), J_hip.row(0));
   if (d.hip == HipCondition::velocity_vector) terminal_row(dv_hip.row(1), J_hip.row(1));
-  if (mean_speed) terminal_row(J_ankle.row(0), zero)[steady_->duration_variable()] -= d.speed;
+  if (steady_ && d.steady_speed == SteadySpeed::mean) {
+    terminal_row(J_ankle.row(0), zero)[steady_->duration_variable()] -= d.speed;
+  }
+}
 
-  // Inequalities at tf: functions of the terminal angles (weight 3) alone.
-  row = first_->inequality_count();
+// The rows of the inequalities at tf and of the hip travel: functions of
+// the terminal angles (weight 3) alone.
+void FirstStepProblem::terminal_inequality_jacobian(const TerminalState& end,
+                                                    NlpEvaluation& out) const {
+  const FirstStepDefinition& d = definition_;
+  const int dim = static_cast<int>(dimension());
+  const ModelParameters& p = model_.parameters();
+  std::size_t row = first_->inequality_count();
   const auto final_row = [&](const Eigen::Matrix<double, 1, 5>& dg_dqf) {
     double* r = &out.inequality_jacobian[row++ * dim];
-    for (Eigen::Index j = 0; j < free_coordinates(); ++j) r[variable(j, 3)] += dg_dqf(j);
+    for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) r[boundary_variable(j, 3)] += dg_dqf(j);
   };
+  const Eigen::Matrix<double, 1, 5> zero = Eigen::Matrix<double, 1, 5>::Zero();
   Eigen::Matrix<double, 1, 5> g = zero;
   g(kLink1) = 1;
   g(kLink2) = -1;
@@ -490,16 +551,16 @@ void FirstStepProblem::evaluate(std::span<const double> x, bool gradients,
   g(kLink4) = 1;
   g(kLink3) = -1;
   final_row(g);
-  if (toe) {
-    Eigen::Matrix<double, 1, 5> dtoe = J_ankle.row(1);
-    dtoe(kLink4) += p.L5 * std::sin(qf(kLink4));
+  if (d.clearance == Clearance::ankle_and_toe) {
+    Eigen::Matrix<double, 1, 5> dtoe = end.J_ankle.row(1);
+    dtoe(kLink4) += p.L5 * std::sin(end.q(kLink4));
     final_row(-dtoe);
   }
-  if (d.hip_height_bound != HipHeightBound::none) final_row(-J_hip.row(1));
+  if (d.hip_height_bound != HipHeightBound::none) final_row(-end.J_hip.row(1));
   // The hip travel, last.
   out.inequality_jacobian.resize(out.inequality.size() * dim, 0.0);
   row = out.inequality.size() - 1;
-  final_row(-J_hip.row(0));
+  final_row(-end.J_hip.row(0));
 }
 
 }  // namespace gaitlab

@@ -15,6 +15,7 @@
 
 #include "model/five_link_model.hpp"
 #include "model/link_trig.hpp"
+#include "model/units.hpp"
 #include "optim/coordinate_weights.hpp"
 #include "optim/nlp_problem.hpp"
 #include "optim/step_segment.hpp"
@@ -66,8 +67,6 @@ SteadySpeed parse_steady_speed(const std::string& name);
 std::string steady_speed_name(SteadySpeed s);
 HipHeightBound parse_hip_height_bound(const std::string& name);
 std::string hip_height_bound_name(HipHeightBound h);
-
-inline constexpr double kRadPerDeg = std::numbers::pi / 180;
 
 struct Range {
   double lower;
@@ -146,12 +145,9 @@ class FirstStepProblem final : public NlpProblem {
   double steady_duration(std::span<const double> x) const;
   PlannedMotion steady_motion(std::span<const double> x) const;
 
-  // Per-step parts of the cost, for reports.
+  // A step's part of the cost's numerator, for reports.
   struct StepBreakdown {
-    double duration;     // s
-    double hip_travel;   // m: X1 at the end minus X1 at the start, in the step's frame
-    double step_length;  // m: the distance between the feet at its touchdown
-    double energy;       // the index's integral, e.g. int sum T^2 dt
+    double energy;  // the index's integral over the step, e.g. int sum T^2 dt
   };
   StepBreakdown first_step_breakdown(std::span<const double> x) const;
   StepBreakdown steady_step_breakdown(std::span<const double> x) const;
@@ -162,9 +158,26 @@ class FirstStepProblem final : public NlpProblem {
   std::vector<double> nominal_start() const;
 
  private:
-  int free_coordinates() const { return 4; }  // th1..th4; th6 is held at 90 deg
   // Inequalities at tf: the knees (and the toe), the hip height.
   std::size_t terminal_inequalities() const;
+
+  // evaluate()'s parts (first_step_problem.cpp): the touchdown state, then
+  // values, then derivatives, as Crocoddyl's calc / calcDiff.
+  struct TerminalState;
+  struct Normalization;
+  TerminalState terminal_state(std::span<const double> x) const;
+  void append_terminal_inequalities(const TerminalState& end, std::vector<double>& g) const;
+  Normalization normalization(std::span<const double> x, const TerminalState& end) const;
+  double cost(const Normalization& norm, const StepSegment::Integrals& first,
+              const StepSegment::Integrals& steady) const;
+  void terminal_equalities(std::span<const double> x, const TerminalState& end,
+                           std::vector<double>& h) const;
+  void cost_gradient(const Normalization& norm, const StepSegment::Integrals& first,
+                     const StepSegment::Integrals& steady, NlpEvaluation& out) const;
+  void terminal_equality_jacobian(const TerminalState& end, NlpEvaluation& out) const;
+  void terminal_inequality_jacobian(const TerminalState& end, NlpEvaluation& out) const;
+  // The decision variable of the first step's boundary weight m of coordinate j.
+  int boundary_variable(Eigen::Index j, int m) const;
 
   FiveLinkModel model_;
   FirstStepDefinition definition_;

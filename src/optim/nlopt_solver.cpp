@@ -10,19 +10,22 @@
 #include <stdexcept>
 
 #include "parallel/parallel_for.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 
 namespace {
 
-struct NamedAlgorithm {
-  Algorithm algorithm;
-  const char* name;
-};
-constexpr NamedAlgorithm kAlgorithms[] = {{Algorithm::nelder_mead, "neldermead"},
-                                          {Algorithm::sbplx, "sbplx"},
-                                          {Algorithm::cobyla, "cobyla"},
-                                          {Algorithm::slsqp, "slsqp"}};
+constexpr Named<Algorithm> kAlgorithms[] = {{Algorithm::nelder_mead, "neldermead"},
+                                            {Algorithm::sbplx, "sbplx"},
+                                            {Algorithm::cobyla, "cobyla"},
+                                            {Algorithm::slsqp, "slsqp"}};
+constexpr Named<ConstraintHandling> kConstraintHandlings[] = {
+    {ConstraintHandling::penalty, "penalty"}, {ConstraintHandling::auglag, "auglag"}};
+constexpr Named<SolveStatus> kStatuses[] = {
+    {SolveStatus::converged, "converged"},   {SolveStatus::evaluation_limit, "evaluation_limit"},
+    {SolveStatus::time_limit, "time_limit"}, {SolveStatus::roundoff_limited, "roundoff_limited"},
+    {SolveStatus::infeasible, "infeasible"}, {SolveStatus::failed, "failed"}};
 
 // The solver's view of a problem: variables scaled to [0, 1] by their bounds
 // (so one simplex size and one tolerance fit angles, rates and times alike),
@@ -201,48 +204,16 @@ std::string nlopt_reason(int code) {
 }  // namespace
 
 Algorithm parse_algorithm(const std::string& name) {
-  for (const NamedAlgorithm& a : kAlgorithms) {
-    if (name == a.name) return a.algorithm;
-  }
-  throw std::invalid_argument("unknown solver '" + name +
-                              "' (solvers: neldermead, sbplx, cobyla, slsqp)");
+  return parse_named(kAlgorithms, name, "solver");
 }
-
-std::string algorithm_name(Algorithm a) {
-  for (const NamedAlgorithm& n : kAlgorithms) {
-    if (n.algorithm == a) return n.name;
-  }
-  return "?";
-}
-
+std::string algorithm_name(Algorithm a) { return name_of(kAlgorithms, a); }
 ConstraintHandling parse_constraint_handling(const std::string& name) {
-  if (name == "penalty") return ConstraintHandling::penalty;
-  if (name == "auglag") return ConstraintHandling::auglag;
-  throw std::invalid_argument("unknown constraint handling '" + name +
-                              "' (choices: penalty, auglag)");
+  return parse_named(kConstraintHandlings, name, "constraint handling");
 }
-
 std::string constraint_handling_name(ConstraintHandling c) {
-  return c == ConstraintHandling::penalty ? "penalty" : "auglag";
+  return name_of(kConstraintHandlings, c);
 }
-
-std::string status_name(SolveStatus s) {
-  switch (s) {
-    case SolveStatus::converged:
-      return "converged";
-    case SolveStatus::evaluation_limit:
-      return "evaluation_limit";
-    case SolveStatus::time_limit:
-      return "time_limit";
-    case SolveStatus::roundoff_limited:
-      return "roundoff_limited";
-    case SolveStatus::infeasible:
-      return "infeasible";
-    case SolveStatus::failed:
-      return "failed";
-  }
-  return "?";
-}
+std::string status_name(SolveStatus s) { return name_of(kStatuses, s); }
 
 bool is_feasible(SolveStatus s) { return s != SolveStatus::infeasible && s != SolveStatus::failed; }
 
@@ -335,11 +306,10 @@ SolveResult solve_once(const NlpProblem& problem, std::span<const double> start,
   return r;
 }
 
-// The order in which results are preferred: feasible first, then by cost, an
-// infeasible one by its violation.
-
 }  // namespace
 
+// The order in which results are preferred: feasible first, then by cost, an
+// infeasible one by its violation.
 bool better(const SolveResult& a, const SolveResult& b) {
   const bool fa = is_feasible(a.status), fb = is_feasible(b.status);
   if (fa != fb) return fa;

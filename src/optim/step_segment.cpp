@@ -32,8 +32,6 @@ IndexTerms index_terms(bool absolute_work, double smoothing, const Vector5& T, c
           generalized_forces(slope.cwiseProduct(T))};
 }
 
-constexpr int kFreeCoordinates = 4;  // th1..th4; th6 is held at 90 deg
-
 }  // namespace
 
 StepSegment::StepSegment(const FiveLinkModel& model, const SegmentSettings& settings,
@@ -109,58 +107,79 @@ PlannedMotion StepSegment::motion(std::span<const double> x) const {
                         coordinates_[4].trajectory(x, T, K)});
 }
 
+// Crocoddyl's "data" beside the segment's "model": the node kinematics, the
+// sines and cosines kept for the path constraints, and (with gradients) the
+// integrands' partials at the nodes. Local to each call: evaluate() runs
+// concurrently from multi-start threads.
+struct StepSegment::Workspace {
+  explicit Workspace(double duration) : tf(duration), tf_powers(duration) {}
+  double tf;
+  DurationPowers tf_powers;
+  NodeMatrix W;           // basis weights, a column per coordinate
+  NodeMatrix Q, QD, QDD;  // q, qd, qdd at the nodes
+  std::vector<LinkTrig> node_trig, constraint_trig;
+  // s_i d(phi_i)/d(q, qd, qdd) and s_i d(e_i^2)/d(q, qd) at node i, and the
+  // integrals' tf-derivatives through qd and qdd at fixed weights.
+  NodeMatrix GQ, GQD, GQDD, SQ, SQD;
+  double d_energy_d_tf = 0, d_speed_d_tf = 0;
+};
+
 void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
                            Integrals& out_integrals, NlpEvaluation& out) const {
-  const SegmentSettings& s = settings_;
-  const int n = settings_.intervals + 1, nb = basis_.size();
-  const double tf = duration(x);
-  const DurationPowers tf_powers(tf);
+  const bool tracking = settings_.tracked_speed.has_value();
+  Workspace ws = node_kinematics(x);
+  out_integrals.energy = index_integral(ws, gradients);
+  out_integrals.speed_error = tracking ? speed_error_integral(ws, gradients) : 0.0;
+  append_path_constraints(ws, out.inequality);
+  if (!gradients) return;
 
-  Eigen::Matrix<double, Eigen::Dynamic, 5> W(nb, 5);
-  for (Eigen::Index j = 0; j < 5; ++j) W.col(j) = coordinates_[j].weights(x, tf_powers);
-  // Node kinematics: q = B W, qd = B' W / tf, qdd = B'' W / tf^2 (tau = t/tf).
+  integral_gradient(ws, x, dim, ws.GQ, ws.GQD, &ws.GQDD, ws.d_energy_d_tf, out_integrals.energy,
+                    out_integrals.d_energy);
+  if (tracking) {
+    integral_gradient(ws, x, dim, ws.SQ, ws.SQD, nullptr, ws.d_speed_d_tf,
+                      out_integrals.speed_error, out_integrals.d_speed_error);
+  }
+  append_path_constraint_jacobian(ws, x, dim, out);
+}
+
+// The joint angles of paper eqs. 2-4 at the nodes, in QuinticFourierBasis
+// form: q = B W, qd = B' W / tf, qdd = B'' W / tf^2 (tau = t / tf).
+StepSegment::Workspace StepSegment::node_kinematics(std::span<const double> x) const {
+  const int n = settings_.intervals + 1, nb = basis_.size();
+  Workspace ws(duration(x));
+  const double tf = ws.tf;
+  ws.W.resize(nb, 5);
+  for (Eigen::Index j = 0; j < 5; ++j) ws.W.col(j) = coordinates_[j].weights(x, ws.tf_powers);
   // Coefficient-wise products: at these sizes Eigen's blocked GEMM spends
   // more on packing than on arithmetic.
-  const Eigen::Matrix<double, Eigen::Dynamic, 5> Q = basis_value_.lazyProduct(W);
-  const Eigen::Matrix<double, Eigen::Dynamic, 5> QD = basis_d1_.lazyProduct(W) / tf;
-  const Eigen::Matrix<double, Eigen::Dynamic, 5> QDD = basis_d2_.lazyProduct(W) / (tf * tf);
-  const ModelParameters& p = model_.parameters();
+  ws.Q = basis_value_.lazyProduct(ws.W);
+  ws.QD = basis_d1_.lazyProduct(ws.W) / tf;
+  ws.QDD = basis_d2_.lazyProduct(ws.W) / (tf * tf);
+  ws.node_trig.resize(n);
+  for (int i = 0; i < n; ++i) ws.node_trig[i] = link_trig(ws.Q.row(i).transpose());
+  return ws;
+}
 
-  // I = sum_i s_i phi_i, s_i = tf * Simpson's unit weight; the same for the
-  // speed error. Each node's sines and cosines are kept for the path
-  // constraints there. (Workspace is local: evaluate() runs concurrently
-  // from multi-start threads.)
-  std::vector<LinkTrig> node_trig(n);
-  double energy = 0, speed_error = 0;
-  Eigen::Matrix<double, Eigen::Dynamic, 5> GQ, GQD, GQDD, SQ, SQD;  // s_i d(.)_i/d(q, qd, qdd)
-  double d_energy_d_tf = 0, d_speed_d_tf = 0;  // through qd and qdd at fixed weights
-  const bool tracking = s.tracked_speed.has_value();
+// The performance index's integral int_0^tf phi dt (paper eq. 1; phi = sum
+// T^2 or the smoothed sum |T w|) by composite Simpson's rule (spec, "The
+// paper's first step": Cost): sum_i s_i phi_i, s_i = tf * Simpson's unit
+// weight, T from the inverse dynamics at each node. With gradients the
+// dynamics' derivative routine gives T and its partials at once, and the
+// node partials go to ws.GQ, ws.GQD, ws.GQDD and ws.d_energy_d_tf.
+double StepSegment::index_integral(Workspace& ws, bool gradients) const {
+  const SegmentSettings& s = settings_;
+  const int n = s.intervals + 1;
+  const double tf = ws.tf;
   if (gradients) {
-    GQ.resize(n, 5);
-    GQD.resize(n, 5);
-    GQDD.resize(n, 5);
-    if (tracking) {
-      SQ.setZero(n, 5);
-      SQD.setZero(n, 5);
-    }
+    ws.GQ.resize(n, 5);
+    ws.GQD.resize(n, 5);
+    ws.GQDD.resize(n, 5);
   }
+  double energy = 0;
   for (int i = 0; i < n; ++i) {
-    const Vector5 qd = QD.row(i).transpose(), qdd = QDD.row(i).transpose();
-    const LinkTrig& trig = node_trig[i] = link_trig(Q.row(i).transpose());
+    const Vector5 qd = ws.QD.row(i).transpose(), qdd = ws.QDD.row(i).transpose();
+    const LinkTrig& trig = ws.node_trig[i];
     const double w = tf * simpson_unit_(i);
-    if (tracking) {
-      // dX1/dt = -L1 sin(th1) thd1 - L2 sin(th2) thd2 (the hip's forward speed).
-      const double e = -p.L1 * trig.sin_q(kLink1) * qd(kLink1) -
-                       p.L2 * trig.sin_q(kLink2) * qd(kLink2) - *s.tracked_speed;
-      speed_error += w * e * e;
-      if (gradients) {
-        SQ(i, kLink1) = w * 2 * e * (-p.L1 * trig.cos_q(kLink1) * qd(kLink1));
-        SQ(i, kLink2) = w * 2 * e * (-p.L2 * trig.cos_q(kLink2) * qd(kLink2));
-        SQD(i, kLink1) = w * 2 * e * (-p.L1 * trig.sin_q(kLink1));
-        SQD(i, kLink2) = w * 2 * e * (-p.L2 * trig.sin_q(kLink2));
-        d_speed_d_tf += -SQD.row(i).dot(qd.transpose()) / tf;
-      }
-    }
     if (!gradients) {
       const Vector5 T = inverse_dynamics(model_, trig, qd, qdd);
       energy += w * index_terms(s.absolute_work, s.power_smoothing, T, qd).value;
@@ -175,54 +194,99 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
     const Eigen::Matrix<double, 1, 5> gq = by_Q * D.d_angles;
     const Eigen::Matrix<double, 1, 5> gqd = by_Q * D.d_rates + phi.d_rate.transpose();
     const Eigen::Matrix<double, 1, 5> gqdd = by_Q * D.d_accelerations;
-    GQ.row(i) = w * gq;
-    GQD.row(i) = w * gqd;
-    GQDD.row(i) = w * gqdd;
-    d_energy_d_tf += w * (-gqd.dot(qd) - 2.0 * gqdd.dot(qdd)) / tf;
+    ws.GQ.row(i) = w * gq;
+    ws.GQD.row(i) = w * gqd;
+    ws.GQDD.row(i) = w * gqdd;
+    ws.d_energy_d_tf += w * (-gqd.dot(qd) - 2.0 * gqdd.dot(qdd)) / tf;
   }
-  out_integrals.energy = energy;
-  out_integrals.speed_error = speed_error;
+  return energy;
+}
 
-  // Path constraints (g <= 0) at the interior constraint points.
+// Constraint 1 (paper: dX1/dt = v) read as least squares inside the step:
+// int_0^tf (dX1/dt - v)^2 dt on the same Simpson weights, with dX1/dt =
+// -L1 sin(th1) thd1 - L2 sin(th2) thd2 (spec, "Generalized coordinates": H =
+// A1 + L1 u(th1) + L2 u(th2)). With gradients the node partials go to ws.SQ,
+// ws.SQD and ws.d_speed_d_tf.
+double StepSegment::speed_error_integral(Workspace& ws, bool gradients) const {
+  const int n = settings_.intervals + 1;
+  const double tf = ws.tf, v = *settings_.tracked_speed;
+  const ModelParameters& p = model_.parameters();
+  if (gradients) {
+    ws.SQ.setZero(n, 5);
+    ws.SQD.setZero(n, 5);
+  }
+  double speed_error = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vector5 qd = ws.QD.row(i).transpose();
+    const LinkTrig& trig = ws.node_trig[i];
+    const double w = tf * simpson_unit_(i);
+    const double e =
+        -p.L1 * trig.sin_q(kLink1) * qd(kLink1) - p.L2 * trig.sin_q(kLink2) * qd(kLink2) - v;
+    speed_error += w * e * e;
+    if (!gradients) continue;
+    ws.SQ(i, kLink1) = w * 2 * e * (-p.L1 * trig.cos_q(kLink1) * qd(kLink1));
+    ws.SQ(i, kLink2) = w * 2 * e * (-p.L2 * trig.cos_q(kLink2) * qd(kLink2));
+    ws.SQD(i, kLink1) = w * 2 * e * (-p.L1 * trig.sin_q(kLink1));
+    ws.SQD(i, kLink2) = w * 2 * e * (-p.L2 * trig.sin_q(kLink2));
+    ws.d_speed_d_tf += -ws.SQD.row(i).dot(qd.transpose()) / tf;
+  }
+  return speed_error;
+}
+
+// The path constraints g <= 0 at the interior constraint points (spec, "The
+// paper's first step": th2 >= th1 and th3 >= th4, constraint 3; Y1 >= 0,
+// constraint 4), and when enabled the toe T2 = A2 + L5 (sin th4, -cos th4)
+// (spec, "Generalized coordinates") above the ground and the hip above its
+// minimum. Each point's sines and cosines are kept for the Jacobian.
+void StepSegment::append_path_constraints(Workspace& ws, std::vector<double>& g) const {
+  const SegmentSettings& s = settings_;
+  const ModelParameters& p = model_.parameters();
   const ChainPoint ankle = swing_ankle_point(model_), hip = hip_point(model_);
   const int r = s.constraint_refinement;
-  std::vector<LinkTrig> constraint_trig(constraint_points());
+  ws.constraint_trig.resize(constraint_points());
   for (int c = 0; c < constraint_points(); ++c) {
     // Every r-th constraint point is a quadrature node: reuse its trig.
     const bool at_node = (c + 1) % r == 0;
-    const Vector5 q = at_node ? Vector5(Q.row((c + 1) / r).transpose())
-                              : Vector5((constraint_basis_.row(c) * W).transpose());
-    const LinkTrig& trig = constraint_trig[c] = at_node ? node_trig[(c + 1) / r] : link_trig(q);
-    out.inequality.push_back(q(kLink1) - q(kLink2));
-    out.inequality.push_back(q(kLink4) - q(kLink3));
+    const Vector5 q = at_node ? Vector5(ws.Q.row((c + 1) / r).transpose())
+                              : Vector5((constraint_basis_.row(c) * ws.W).transpose());
+    const LinkTrig& trig = ws.constraint_trig[c] =
+        at_node ? ws.node_trig[(c + 1) / r] : link_trig(q);
+    g.push_back(q(kLink1) - q(kLink2));
+    g.push_back(q(kLink4) - q(kLink3));
     const double Y1 = position(ankle, trig).y();
-    out.inequality.push_back(-Y1);
-    if (s.toe_clearance) out.inequality.push_back(-(Y1 - p.L5 * trig.cos_q(kLink4)));
-    if (s.min_hip_height) out.inequality.push_back(*s.min_hip_height - position(hip, trig).y());
+    g.push_back(-Y1);
+    if (s.toe_clearance) g.push_back(-(Y1 - p.L5 * trig.cos_q(kLink4)));
+    if (s.min_hip_height) g.push_back(*s.min_hip_height - position(hip, trig).y());
   }
-  if (!gradients) return;
+}
 
-  // Integrals: d/dW per coordinate, then through the weights to x.
-  const auto integral_gradient = [&](const auto& gq, const auto& gqd, const auto* gqdd,
-                                     double explicit_tf, double value, std::vector<double>& grad) {
-    grad.assign(dim, 0.0);
-    Eigen::Matrix<double, Eigen::Dynamic, 5> dW =
-        basis_value_.transpose() * gq + basis_d1_.transpose() * gqd / tf;
-    if (gqdd) dW += basis_d2_.transpose() * (*gqdd) / (tf * tf);
-    for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
-      coordinates_[j].add_gradient(dW.col(j), 1.0, x, tf_powers, duration_variable_, grad.data());
-    }
-    // Simpson's weights scale with the duration.
-    if (duration_variable_ >= 0) grad[duration_variable_] += explicit_tf + value / tf;
-  };
-  integral_gradient(GQ, GQD, &GQDD, d_energy_d_tf, energy, out_integrals.d_energy);
-  if (tracking) {
-    integral_gradient(SQ, SQD,
-                      static_cast<const Eigen::Matrix<double, Eigen::Dynamic, 5>*>(nullptr),
-                      d_speed_d_tf, speed_error, out_integrals.d_speed_error);
+// An integral's gradient in x from its node partials (gq, gqd, gqdd: s_i
+// times the integrand's derivatives): through q = B W, qd = B' W / tf and
+// qdd = B'' W / tf^2 to each free coordinate's weights, then to x. The
+// duration enters through qd and qdd (explicit_tf) and through Simpson's
+// weights, which scale with it (value / tf).
+void StepSegment::integral_gradient(const Workspace& ws, std::span<const double> x, int dim,
+                                    const NodeMatrix& gq, const NodeMatrix& gqd,
+                                    const NodeMatrix* gqdd, double explicit_tf, double value,
+                                    std::vector<double>& grad) const {
+  const double tf = ws.tf;
+  grad.assign(dim, 0.0);
+  NodeMatrix dW = basis_value_.transpose() * gq + basis_d1_.transpose() * gqd / tf;
+  if (gqdd) dW += basis_d2_.transpose() * (*gqdd) / (tf * tf);
+  for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
+    coordinates_[j].add_gradient(dW.col(j), 1.0, x, ws.tf_powers, duration_variable_, grad.data());
   }
+  if (duration_variable_ >= 0) grad[duration_variable_] += explicit_tf + value / tf;
+}
 
-  // Path constraints: g(q_c) with q_cj = B_c . w_j.
+// The path constraints' rows, appended below those already in
+// out.inequality_jacobian: g(q_c) with q_cj = B_c . w_j, so dg/dw_j =
+// dg/dq_j B_c, then through the weights to x.
+void StepSegment::append_path_constraint_jacobian(const Workspace& ws, std::span<const double> x,
+                                                  int dim, NlpEvaluation& out) const {
+  const SegmentSettings& s = settings_;
+  const ModelParameters& p = model_.parameters();
+  const ChainPoint ankle = swing_ankle_point(model_), hip = hip_point(model_);
   const Eigen::Matrix<double, 1, 5> zero = Eigen::Matrix<double, 1, 5>::Zero();
   std::size_t row = out.inequality_jacobian.size() / dim;
   out.inequality_jacobian.resize(out.inequality.size() * dim, 0.0);
@@ -230,12 +294,12 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
     double* g = &out.inequality_jacobian[row++ * dim];
     for (Eigen::Index j = 0; j < kFreeCoordinates; ++j) {
       if (dg_dq(j) == 0) continue;
-      coordinates_[j].add_gradient(constraint_basis_.row(c), dg_dq(j), x, tf_powers,
+      coordinates_[j].add_gradient(constraint_basis_.row(c), dg_dq(j), x, ws.tf_powers,
                                    duration_variable_, g);
     }
   };
   for (int c = 0; c < constraint_points(); ++c) {
-    const LinkTrig& trig = constraint_trig[c];
+    const LinkTrig& trig = ws.constraint_trig[c];
     Eigen::Matrix<double, 1, 5> g = zero;
     g(kLink1) = 1;
     g(kLink2) = -1;

@@ -18,6 +18,9 @@
 
 namespace gaitlab {
 
+// th1..th4 come from the decision vector; th6 is held at 90 deg (constraint 2).
+inline constexpr int kFreeCoordinates = 4;
+
 struct SegmentSettings {
   int fourier_terms = 2;
   int intervals = 100;                   // Simpson intervals (even)
@@ -63,6 +66,8 @@ class StepSegment {
   };
   // The integrals, and the path constraints appended to out.inequality (and
   // their rows to out.inequality_jacobian, `dim` columns, with gradients).
+  // Values first (the integrands' node partials alongside, with gradients),
+  // then the derivatives in x, as Crocoddyl's calc / calcDiff.
   void evaluate(std::span<const double> x, bool gradients, int dim, Integrals& integrals,
                 NlpEvaluation& out) const;
 
@@ -74,6 +79,21 @@ class StepSegment {
   PlannedMotion motion(std::span<const double> x) const;
 
  private:
+  using NodeMatrix = Eigen::Matrix<double, Eigen::Dynamic, 5>;  // a row per node, q order
+  // One evaluation's node values and partials (step_segment.cpp).
+  struct Workspace;
+
+  // evaluate()'s steps, in order.
+  Workspace node_kinematics(std::span<const double> x) const;
+  double index_integral(Workspace& ws, bool gradients) const;
+  double speed_error_integral(Workspace& ws, bool gradients) const;
+  void append_path_constraints(Workspace& ws, std::vector<double>& g) const;
+  void integral_gradient(const Workspace& ws, std::span<const double> x, int dim,
+                         const NodeMatrix& gq, const NodeMatrix& gqd, const NodeMatrix* gqdd,
+                         double explicit_tf, double value, std::vector<double>& grad) const;
+  void append_path_constraint_jacobian(const Workspace& ws, std::span<const double> x, int dim,
+                                       NlpEvaluation& out) const;
+
   FiveLinkModel model_;  // a copy: problems holding segments may be moved
   SegmentSettings settings_;
   std::array<CoordinateWeights, 5> coordinates_;

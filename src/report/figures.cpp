@@ -8,20 +8,21 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiments/study_files.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/kinematics.hpp"
+#include "model/units.hpp"
 #include "report/result_tables.hpp"
 
 namespace gaitlab {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = 180 / std::numbers::pi;
+constexpr double kDeg = kDegPerRad;
 
 // One size for every figure: readable at a paper's column width when the
 // SVG is placed at 3.5 in (fonts 9 pt there) and the PNG at 300 dpi.
@@ -81,7 +82,7 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const FiveLinkModel model(p);
   const double tf = plan.back().t;
   const std::string tag = dir.filename().string();
-  const std::string speed = format_double(summary.at("problem").at("speed").get<double>());
+  const std::string speed = format_double(summary.at("step").at("speed").get<double>());
 
   std::ostringstream angles, torques, path, stick, frames;
   for (const TrajectorySample& s : plan) {
@@ -185,7 +186,11 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
   // The plan as named when the replay ran (relative to where it ran, or to
   // the replay's parent), else the replay's default place (PLAN/replay), so
   // that moved result trees still plot.
-  const fs::path named = fs::path(record.at("plan").get<std::string>()).parent_path();
+  const ResultRecord provenance = read_record(record, (dir / "replay.json").string());
+  fs::path named;
+  for (const InputFile& f : provenance.inputs) {
+    if (f.role == "plan") named = fs::path(f.path).parent_path();
+  }
   fs::path plan_dir = dir.parent_path();
   for (const fs::path& candidate : {named, dir.parent_path() / named}) {
     if (fs::exists(candidate / "trajectory.csv")) {
@@ -210,8 +215,9 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
   }
   write_text(out / (id + "_plan.dat"), "# t th1..th4 (deg)\n" + p.str());
   write_text(out / (id + "_replay.dat"), "# t th1..th4 (deg)\n" + r.str());
-  const Json& integrator = record.at("integrator");
-  const std::string how = integrator_text(integrator, record.at("input"));
+  const Json& settings = provenance.settings.at("replay");
+  const Json& integrator = settings.at("integrator");
+  const std::string how = integrator_text(integrator, settings.at("input"));
   std::ostringstream a;
   a << "set title 'Plan (solid), open-loop replay (dashed)'\n"
     << "set label 1 '" << how << "' at graph 0.02, graph 0.06 font ',18'\n"
@@ -234,7 +240,7 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
     << "set ylabel 'deviation (deg)'\nset logscale y\nset format y '10^{%L}'\n"
     << "set yrange [1e-10:1e3]\nset xrange [0:" << num(plan.back().t) << "]\nset grid\n"
     << "set key bottom right font ',18'\n"
-    << "set label 1 '" << integrator_text(integrator, record.at("input"))
+    << "set label 1 '" << integrator_text(integrator, settings.at("input"))
     << "' at graph 0.03, graph 0.92 font ',18'\n"
     << "plot '" << id << "_deviation.dat' u 1:2 w l lw 2 t 'largest over joints', \\\n"
     << "     1 w l dt 2 lc rgb 'gray' t '1 deg', 10 w l dt 2 lc rgb 'black' t '10 deg'";
@@ -253,7 +259,8 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
 
 std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
   const Json record = read_json_file(dir / "study.json");
-  const Json& study = record.at("study");
+  const ResultRecord provenance = read_record(record, (dir / "study.json").string());
+  const Json& study = provenance.settings.at("study");
   const std::vector<double> levels = study.at("levels").get<std::vector<double>>();
   const double tf = record.at("plan_tf").get<double>();
   const int points = study.at("output_points").get<int>();
@@ -443,6 +450,12 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
 
 // --- reproduce: what the paper's duration costs ------------------------------
 
+// The study's speed, m/s, from reproduction.json's record.
+std::string reproduction_speed(const Json& record, const fs::path& dir) {
+  const ResultRecord r = read_record(record, (dir / "reproduction.json").string());
+  return format_double(r.settings.at("reproduction").at("speed_m_s").get<double>());
+}
+
 // J at each fixed tf, one series per reading, with the free optimum beside it.
 std::optional<Figure> cost_vs_fixed_tf_figure(const TextTable& t, const Json& record,
                                               const fs::path& dir, const fs::path& out) {
@@ -459,7 +472,7 @@ std::optional<Figure> cost_vs_fixed_tf_figure(const TextTable& t, const Json& re
   if (fixed.empty()) return std::nullopt;
   const std::string id = "reproduction_" + dir.filename().string() + "_cost_vs_tf";
   std::ostringstream plot;
-  plot << "set title 'Cost against a fixed t_f (" << record.at("config").value("speed", 0.0)
+  plot << "set title 'Cost against a fixed t_f (" << reproduction_speed(record, dir)
        << " m/s); open circles: free t_f'\nset xlabel 't_f (s)'\nset ylabel 'J (N^2 m s)'\n"
        << "set logscale y\nset grid\nset key bottom left\n"
        << "set arrow 1 from " << num(paper_tf) << ", graph 0 to " << num(paper_tf)
@@ -499,8 +512,7 @@ std::optional<Figure> hip_bound_figure(const TextTable& t, const Json& record, c
   if (hip.empty()) return std::nullopt;
   const std::string hid = "reproduction_" + dir.filename().string() + "_hip_bound";
   std::ostringstream hp;
-  hp << "set title 't_f and J against the hip-height bound ("
-     << record.at("config").value("speed", 0.0)
+  hp << "set title 't_f and J against the hip-height bound (" << reproduction_speed(record, dir)
      << " m/s)'\nset xlabel 'hip bound (% of leg length)'\nset ylabel 't_f (s)'\n"
      << "set y2label 'J (N^2 m s)'\nset logscale y2\nset ytics nomirror\nset y2tics\n"
      << "set grid\nset key below\nset yrange [" << num(paper_tf - 0.1)

@@ -7,6 +7,7 @@
 
 #include "io/json_file.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "model/types.hpp"
 
@@ -25,21 +26,18 @@ std::optional<double> cell_number(const std::string& s) {
   return std::stod(s);
 }
 
-std::string provenance(const Json& record, const std::string& what) {
-  std::string s = what;
-  if (record.contains("config_file")) s += ", config " + record["config_file"].get<std::string>();
-  if (record.contains("config") && record["config"].contains("config_file")) {
-    s += ", config " + record["config"]["config_file"].get<std::string>();
-  }
-  if (record.contains("study_file")) s += ", study " + record["study_file"].get<std::string>();
-  if (record.contains("gaitlab_version"))
-    s += "; gaitlab " + record["gaitlab_version"].get<std::string>();
-  return s;
-}
+// A result file's JSON and its record, read once (the record's one reader).
+struct ResultFile {
+  Json json;
+  ResultRecord record;
+  explicit ResultFile(const fs::path& file)
+      : json(read_json_file(file)), record(read_record(json, file.string())) {}
+};
 
 // summary.csv of a study, indexed by (arm, level, metric).
 struct StudySummary {
-  Json record;
+  Json record;  // study.json
+  ResultRecord provenance;
   std::vector<std::string> arms;  // in the study's order
   std::map<std::string, std::string> side;
   std::vector<double> levels;
@@ -47,14 +45,16 @@ struct StudySummary {
   std::map<std::string, std::size_t> column;
 
   explicit StudySummary(const fs::path& dir) {
-    record = read_json_file(dir / "study.json");
+    const ResultFile file(dir / "study.json");
+    record = file.json;
+    provenance = file.record;
     const TextTable t = read_text_csv(dir / "summary.csv");
     for (std::size_t i = 0; i < t.columns.size(); ++i) column[t.columns[i]] = i;
-    for (const Json& arm : record.at("study").at("arms")) {
+    for (const Json& arm : study().at("arms")) {
       arms.push_back(arm.at("name").get<std::string>());
       side[arms.back()] = arm.at("side").get<std::string>();
     }
-    levels = record.at("study").at("levels").get<std::vector<double>>();
+    levels = study().at("levels").get<std::vector<double>>();
     for (const auto& row : t.rows) {
       rows[{row[column.at("arm")], std::stod(row[column.at("level")]), row[column.at("metric")]}] =
           row;
@@ -73,12 +73,13 @@ struct StudySummary {
     }
     return out;
   }
+  // The study as resolved (its record's settings).
+  const Json& study() const { return provenance.settings.at("study"); }
   std::string note(const std::string& units) const {
-    const Json& study = record.at("study");
-    return "Units: " + units + ". " + std::to_string(study.at("trials").get<int>()) +
+    return "Units: " + units + ". " + std::to_string(study().at("trials").get<int>()) +
            " trials per arm and level, seed " +
-           std::to_string(study.at("seed").get<std::uint64_t>()) + ". " +
-           provenance(record, "From gaitlab study");
+           std::to_string(study().at("seed").get<std::uint64_t>()) + ". " +
+           provenance_text(provenance, "From gaitlab study");
   }
 };
 
@@ -125,7 +126,7 @@ std::string worst_joint(const StudySummary& s, const std::string& arm, double le
 
 Table speed_sweep_table(const fs::path& dir) {
   const NumericTable t = read_numeric_csv(dir / "sweep.csv");
-  const Json record = read_json_file(dir / "sweep.json");
+  const ResultFile file(dir / "sweep.json");
   Table out{"speed_sweep",
             "First step at each speed (the paper's 1.0-2.5 m/s)",
             {"v (m/s)", "tf (s)", "step length X2(tf) (m)", "J (N^2 m s)", "T1 (N m)", "T2 (N m)",
@@ -142,11 +143,11 @@ Table speed_sweep_table(const fs::path& dir) {
     row.push_back(r[col("feasible")] == 1.0 ? "yes" : "no");
     out.rows.push_back(std::move(row));
   }
-  const Json& config = record.at("config");
+  const Json& solver = file.record.settings.at("solver");
   out.note = "Units as headed; T columns are peak |T| over the step. Solver " +
-             config.value("solver", std::string("?")) + ", " +
-             std::to_string(config.value("starts", 0)) + " starts per speed. " +
-             provenance(record, "From gaitlab sweep");
+             solver.at("name").get<std::string>() + ", " +
+             std::to_string(solver.at("starts").get<int>()) + " starts per speed. " +
+             provenance_text(file.record, "From gaitlab sweep");
   return out;
 }
 
@@ -159,8 +160,9 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
             ""};
   std::set<std::string> versions;
   for (const fs::path& dir : dirs) {
-    const Json s = read_json_file(dir / "summary.json");
-    const Json& solver = s.at("solver");
+    const ResultFile file(dir / "summary.json");
+    const Json& s = file.json;
+    const Json& solver = file.record.settings.at("solver");
     const std::string name = solver.at("name").get<std::string>();
     const bool simplex = name == "neldermead" || name == "sbplx";
     std::string constraints = simplex ? solver.at("constraints").get<std::string>() : "native";
@@ -172,7 +174,7 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
         {name, constraints, r.at("status").get<std::string>(), significant(number(r.at("cost"))),
          significant(number(s.at("step").at("tf"))), significant(number(r.at("violation")), 2),
          significant(number(r.at("evaluations"))), significant(number(r.at("wall_time_s")), 3)});
-    versions.insert(s.at("gaitlab_version").get<std::string>());
+    versions.insert(file.record.version);
   }
   std::string v;
   for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
@@ -194,8 +196,9 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
   std::set<std::string> versions;
   std::vector<std::pair<std::pair<std::string, double>, std::vector<std::string>>> keyed;
   for (const fs::path& dir : dirs) {
-    const Json r = read_json_file(dir / "replay.json");
-    const Json& integrator = r.at("integrator");
+    const ResultFile file(dir / "replay.json");
+    const Json& r = file.json;
+    const Json& integrator = file.record.settings.at("replay").at("integrator");
     // erk/TABLE, or a CVODE method/iteration (with Newton's Jacobian source).
     std::string method = integrator.at("method").get<std::string>() + "/" +
                          integrator.value("table", integrator.value("iteration", "?"));
@@ -213,7 +216,7 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
           significant(number(dev.at("final_angle_deg")), 3),
           significant(number(sim.at("end_time"))),
           significant(number(dev.at("first_exceeds_s").at("1_deg")), 3)}});
-    versions.insert(r.at("gaitlab_version").get<std::string>());
+    versions.insert(file.record.version);
   }
   // By method, then from the loosest tolerance to the tightest.
   std::sort(keyed.begin(), keyed.end());
@@ -265,17 +268,18 @@ Table direct_sensitivity_table(const fs::path& dir) {
 
 Table inverse_sensitivity_table(const fs::path& dir) {
   const StudySummary s(dir);
-  Table out{"inverse_sensitivity",
-            "Inverse dynamics from noisy kinematics",
-            {"level", "method"},
-            {},
-            s.note("Tj: the joint's RMS torque error in N m over the step, and in parentheses "
-                   "relative to that joint's own peak |T| in the plan (medians over trials); "
-                   "relative RMS: the largest joint RMS error / the plan's largest |T|, over the "
-                   "step and over its interior (" +
-                   s.record.value("record", Json::object()).value("interior", std::string("?")) +
-                   "); worst joint by its own peak; level 'noise-free': the estimate from exact "
-                   "samples, the method's own floor")};
+  Table out{
+      "inverse_sensitivity",
+      "Inverse dynamics from noisy kinematics",
+      {"level", "method"},
+      {},
+      s.note("Tj: the joint's RMS torque error in N m over the step, and in parentheses "
+             "relative to that joint's own peak |T| in the plan (medians over trials); "
+             "relative RMS: the largest joint RMS error / the plan's largest |T|, over the "
+             "step and over its interior (" +
+             s.record.value("measured_record", Json::object()).value("interior", std::string("?")) +
+             "); worst joint by its own peak; level 'noise-free': the estimate from exact "
+             "samples, the method's own floor")};
   for (const char* j : kJoints) out.header.push_back(std::string(j) + " RMS (N m, / peak)");
   out.header.insert(out.header.end(), {"relative RMS median", "relative RMS p95",
                                        "interior relative RMS median", "worst joint (/ peak)"});
@@ -356,8 +360,8 @@ Table paired_table(const fs::path& dir) {
 
 Table reproduction_table(const fs::path& dir) {
   const TextTable t = read_text_csv(dir / "reproduction.csv");
-  const Json record = read_json_file(dir / "reproduction.json");
-  const double paper_tf = record.at("paper_tf").get<double>();
+  const ResultFile file(dir / "reproduction.json");
+  const double paper_tf = file.json.at("paper_tf").get<double>();
   Table out{"reproduction",
             "The paper's 2.3 m/s first step under each reading (paper: tf = " +
                 format_double(paper_tf) + " s)",
@@ -399,19 +403,20 @@ Table reproduction_table(const fs::path& dir) {
     row.push_back(result);
     out.rows.push_back(std::move(row));
   }
-  const Json& config = record.at("config");
+  const Json& config = file.record.settings.at("reproduction");
   out.note =
       "Peak |T| over the first step and when (s from its start). Claims (docs/reproduction.md): "
       "C1 int(T1^2+T2^2+T6^2) > int(T3^2+T4^2); C2 T1 has the largest peak, at t >= 0.9 tf; "
       "C3 T4 the smallest peak; C4 |th2 - th1| < 1 deg on more than half the step. "
       "Stable: the best of the first half of the starts equals the best of all (starts "
       "doubled from " +
-      std::to_string(config.value("starts", 0)) + " until so, at most " +
-      std::to_string(config.value("max-starts", 0)) + "). " + "Physical: the hip at or above " +
-      significant(100 * config.value("min-hip-fraction", 0.0), 3) +
+      std::to_string(config.at("starts").get<int>()) + " until so, at most " +
+      std::to_string(config.at("max_starts").get<int>()) + "). " +
+      "Physical: the hip at or above " +
+      significant(100 * config.at("min_hip_fraction").get<double>(), 3) +
       " % of the leg and every step at least " +
-      significant(100 * config.value("min-step-fraction", 0.0), 3) + " % of it long. " +
-      provenance(record, "From gaitlab reproduce");
+      significant(100 * config.at("min_step_fraction").get<double>(), 3) + " % of it long. " +
+      provenance_text(file.record, "From gaitlab reproduce");
   return out;
 }
 

@@ -5,26 +5,19 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/named_values.hpp"
+
 namespace gaitlab {
 
-TableFormat parse_table_format(const std::string& name) {
-  if (name == "md") return TableFormat::markdown;
-  if (name == "csv") return TableFormat::csv;
-  if (name == "tex") return TableFormat::latex;
-  throw std::invalid_argument("unknown table format '" + name + "' (choices: md, csv, tex)");
-}
+namespace {
+constexpr Named<TableFormat> kFormats[] = {
+    {TableFormat::markdown, "md"}, {TableFormat::csv, "csv"}, {TableFormat::latex, "tex"}};
+}  // namespace
 
-std::string table_extension(TableFormat f) {
-  switch (f) {
-    case TableFormat::markdown:
-      return "md";
-    case TableFormat::csv:
-      return "csv";
-    case TableFormat::latex:
-      return "tex";
-  }
-  return "txt";
+TableFormat parse_table_format(const std::string& name) {
+  return parse_named(kFormats, name, "table format");
 }
+std::string table_extension(TableFormat f) { return name_of(kFormats, f); }
 
 std::string significant(std::optional<double> v, int digits) {
   if (!v) return "";

@@ -7,31 +7,21 @@
 #include <stdexcept>
 
 #include "signal/butterworth.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 
-Differentiation parse_differentiation(const std::string& name) {
-  if (name == "central") return Differentiation::central;
-  if (name == "butterworth") return Differentiation::butterworth;
-  if (name == "savgol") return Differentiation::savitzky_golay;
-  if (name == "spline") return Differentiation::spline;
-  throw std::invalid_argument("unknown differentiation '" + name +
-                              "' (choices: central, butterworth, savgol, spline)");
-}
+namespace {
+constexpr Named<Differentiation> kMethods[] = {{Differentiation::central, "central"},
+                                               {Differentiation::butterworth, "butterworth"},
+                                               {Differentiation::savitzky_golay, "savgol"},
+                                               {Differentiation::spline, "spline"}};
+}  // namespace
 
-std::string differentiation_name(Differentiation d) {
-  switch (d) {
-    case Differentiation::central:
-      return "central";
-    case Differentiation::butterworth:
-      return "butterworth";
-    case Differentiation::savitzky_golay:
-      return "savgol";
-    case Differentiation::spline:
-      return "spline";
-  }
-  return "?";
+Differentiation parse_differentiation(const std::string& name) {
+  return parse_named(kMethods, name, "differentiation");
 }
+std::string differentiation_name(Differentiation d) { return name_of(kMethods, d); }
 
 Derivatives central_differences(std::span<const double> x, double h) {
   const std::size_t n = x.size();
@@ -191,6 +181,23 @@ Derivatives Differentiator::operator()(std::span<const double> x, double noise_v
     }
   }
   throw std::logic_error("unknown differentiation");
+}
+
+AngleDerivatives differentiate_angles(const Differentiator& differentiate,
+                                      std::span<const Vector5> angles, double noise_variance) {
+  const std::size_t n = angles.size();
+  AngleDerivatives out{std::vector<Vector5>(n), std::vector<Vector5>(n), std::vector<Vector5>(n)};
+  std::vector<double> x(n);
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = angles[i](j);
+    const Derivatives d = differentiate(x, noise_variance);
+    for (std::size_t i = 0; i < n; ++i) {
+      out.q[i](j) = d.value[i];
+      out.qd[i](j) = d.rate[i];
+      out.qdd[i](j) = d.acceleration[i];
+    }
+  }
+  return out;
 }
 
 }  // namespace gaitlab

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "model/types.hpp"
 #include "signal/smoothing_spline.hpp"
 
 namespace gaitlab {
@@ -69,6 +70,16 @@ class Differentiator {
   struct Cache;
   std::unique_ptr<Cache> cache_;
 };
+
+// The five angles of a uniformly sampled record differentiated, each joint
+// on its own: the estimated angles, rates and accelerations at every
+// sample, in q order. The one entry point for measured kinematics
+// (`gaitlab inverse`, a study's inverse trials).
+struct AngleDerivatives {
+  std::vector<Vector5> q, qd, qdd;
+};
+AngleDerivatives differentiate_angles(const Differentiator& differentiator,
+                                      std::span<const Vector5> angles, double noise_variance = 0);
 
 // Second-order central differences in the interior, second-order one-sided
 // differences at the ends (exact for quadratics everywhere).

@@ -9,44 +9,26 @@
 #include <stdexcept>
 #include <utility>
 #include <vector>
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 
+namespace {
+constexpr Named<SplineOrder> kOrders[] = {{SplineOrder::cubic, "cubic"},
+                                          {SplineOrder::quintic, "quintic"}};
+constexpr Named<SplineCriterion> kCriteria[] = {{SplineCriterion::gcv, "gcv"},
+                                                {SplineCriterion::known_variance, "variance"},
+                                                {SplineCriterion::fixed, "fixed"}};
+}  // namespace
+
 SplineOrder parse_spline_order(const std::string& name) {
-  if (name == "cubic") return SplineOrder::cubic;
-  if (name == "quintic") return SplineOrder::quintic;
-  throw std::invalid_argument("unknown spline order '" + name + "' (choices: cubic, quintic)");
+  return parse_named(kOrders, name, "spline order");
 }
-
-std::string spline_order_name(SplineOrder order) {
-  switch (order) {
-    case SplineOrder::cubic:
-      return "cubic";
-    case SplineOrder::quintic:
-      return "quintic";
-  }
-  return "?";
-}
-
+std::string spline_order_name(SplineOrder order) { return name_of(kOrders, order); }
 SplineCriterion parse_spline_criterion(const std::string& name) {
-  if (name == "gcv") return SplineCriterion::gcv;
-  if (name == "variance") return SplineCriterion::known_variance;
-  if (name == "fixed") return SplineCriterion::fixed;
-  throw std::invalid_argument("unknown spline criterion '" + name +
-                              "' (choices: gcv, variance, fixed)");
+  return parse_named(kCriteria, name, "spline criterion");
 }
-
-std::string spline_criterion_name(SplineCriterion criterion) {
-  switch (criterion) {
-    case SplineCriterion::gcv:
-      return "gcv";
-    case SplineCriterion::known_variance:
-      return "variance";
-    case SplineCriterion::fixed:
-      return "fixed";
-  }
-  return "?";
-}
+std::string spline_criterion_name(SplineCriterion c) { return name_of(kCriteria, c); }
 
 // The method, in index units (samples at u = 0 .. n-1, spacing 1; see the
 // header for time units). With N = n - m:

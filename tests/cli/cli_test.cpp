@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/json_file.hpp"
+#include "io/result_record.hpp"
 #include "io/numeric_csv.hpp"
 #include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
@@ -189,15 +190,19 @@ TEST(CliOptimize, WritesTheTrajectoryAndSummary) {
             "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
             "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe,step,stance_leg,stance_x");
   const Json summary = Json::parse(read_text(dir / "summary.json"));
-  EXPECT_EQ(summary["command"], "optimize");
-  EXPECT_EQ(summary["problem"]["speed"], 2.3);
-  EXPECT_EQ(summary["solver"]["name"], "slsqp");
-  EXPECT_EQ(summary["solver"]["starts"], 2);
+  // The record: who made it, how, with what settings.
+  const ResultRecord record = read_record(summary, "summary.json");
+  EXPECT_EQ(record.command, "optimize");
+  EXPECT_EQ(record.command_line.back(), dir.path().string());
+  EXPECT_EQ(record.seed, 1u);
+  EXPECT_EQ(record.settings["problem"]["speed"], 2.3);
+  EXPECT_EQ(record.settings["solver"]["name"], "slsqp");
+  EXPECT_EQ(record.settings["solver"]["starts"], 2);
+  EXPECT_TRUE(record.settings["problem"]["bounds"].contains("acceleration"));
   EXPECT_EQ(summary["result"]["feasible"], true);
   EXPECT_EQ(summary["step"]["tf"].get<double>(), plan.back().t);
   EXPECT_EQ(summary["decision_vector"]["names"].size(), 33u);
   EXPECT_TRUE(summary["step"]["peak_torque"].contains("T6"));
-  EXPECT_TRUE(summary["config"].contains("accel-bounds"));
   EXPECT_NE(r.out.find("status converged"), std::string::npos) << r.out;
 }
 
@@ -210,6 +215,37 @@ TEST(CliOptimize, AnInfeasibleStepExitsThreeWithOneLine) {
   EXPECT_NE(r.err.find("infeasible at v = 2.3 m/s: hip vx(tf) - v"), std::string::npos) << r.err;
   // The infeasible result is still written, whole, for diagnosis.
   EXPECT_EQ(Json::parse(read_text(dir / "summary.json"))["result"]["status"], "infeasible");
+}
+
+TEST(Cli, ABadValueIsUsageOnTheCommandLineAndTheFilesErrorInAConfig) {
+  // The rule (README, "Exit status"): typed, a usage error (2); from a file,
+  // an error in that file (1), naming it, the section and the key.
+  TempDir dir;
+  CommandResult r = gaitlab(dir, "optimize --starts 0 --out " + dir.path().string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "gaitlab optimize: --starts must be at least 1\n");
+  write_text(dir / "c.ini", "[optimize]\nstarts = 0\n");
+  r = gaitlab(dir, "--config " + (dir / "c.ini").string() + " optimize --out " +
+                       dir.path().string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "gaitlab optimize: " + (dir / "c.ini").string() +
+                       ": [optimize] starts must be at least 1\n");
+  // The command line wins over the file, and a good value there is no error.
+  r = gaitlab(dir, "--config " + (dir / "c.ini").string() + " replay --plan " +
+                       (dir / "none").string());
+  EXPECT_EQ(r.status, 1) << r.err;  // [replay] has no entries; the plan is missing
+  write_text(dir / "c.ini", "[optimize]\nsolver = bfgs\n");
+  r = gaitlab(dir, "--config " + (dir / "c.ini").string() + " optimize");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("[optimize] solver: unknown solver 'bfgs'"), std::string::npos) << r.err;
+  // A placeholder in a value or a name is printed, not expanded (Boost 1.74
+  // loops for ever formatting it).
+  r = gaitlab(dir, "optimize --speed %value%");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  r = gaitlab(dir, "inverse --%canonical_option%");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
 TEST(CliOptimize, BadOptionValuesAreUsageErrors) {
@@ -310,9 +346,9 @@ TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset
                                       dir.path().string());
   ASSERT_TRUE(r.status == 0 || r.status == 3) << r.err;
   const Json summary = Json::parse(read_text(dir / "summary.json"));
-  EXPECT_EQ(summary["config"]["problem"], "periodic1");
-  EXPECT_EQ(summary["problem"]["steady_steps"], 3);       // the explicit option
-  EXPECT_EQ(summary["problem"]["steady_speed"], "mean");  // the preset's
+  const Json problem = read_record(summary, "summary.json").settings["problem"];
+  EXPECT_EQ(problem["steady_steps"], 3);       // the explicit option
+  EXPECT_EQ(problem["steady_speed"], "mean");  // the preset's
   ASSERT_EQ(summary["steps"].size(), 2u);
   EXPECT_EQ(summary["steps"][1]["stance_leg"], 2);
   EXPECT_TRUE(summary.contains("steady_plan"));
@@ -362,9 +398,15 @@ TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {
     EXPECT_TRUE(std::filesystem::exists(dir / "plan" / "replay" / f)) << f;
   }
   const Json j = Json::parse(read_text(dir / "plan" / "replay" / "replay.json"));
-  EXPECT_EQ(j["command"], "replay");
-  EXPECT_EQ(j["integrator"]["method"], "erk");
-  EXPECT_EQ(j["integrator"]["table"], "fehlberg78");
+  const ResultRecord record = read_record(j, "replay.json");
+  EXPECT_EQ(record.command, "replay");
+  const Json& integrator = record.settings["replay"]["integrator"];
+  EXPECT_EQ(integrator["method"], "erk");
+  EXPECT_EQ(integrator["table"], "fehlberg78");
+  // The plan it replayed, by path and content.
+  ASSERT_EQ(record.inputs.size(), 1u);
+  EXPECT_EQ(record.inputs[0].role, "plan");
+  EXPECT_EQ(record.inputs[0].sha1, input_file("plan", dir / "plan" / "summary.json").sha1);
   EXPECT_TRUE(j["deviation"]["first_exceeds_s"].contains("1_deg"));
   // Beside the deviation, its numerical floor: the exact-input replay at
   // 100x tighter tolerances lies below the one at the settings.
@@ -441,7 +483,9 @@ TEST(CliStudy, RunsShardsAndMergesThemIntoTheWholeStudy) {
             read_text(dir / "whole" / "deviation_curves.csv"));
   const Json merged = Json::parse(read_text(dir / "merged" / "study.json"));
   EXPECT_EQ(merged["run"]["complete"], true);
-  EXPECT_EQ(Json::parse(read_text(dir / "whole" / "study.json"))["study"]["seed"], 2);
+  const ResultRecord whole = read_record(Json::parse(read_text(dir / "whole" / "study.json")), "");
+  EXPECT_EQ(whole.settings["study"]["seed"], 2);
+  EXPECT_EQ(whole.seed, 2u);
   // --trials overrides the file.
   r = gaitlab(dir,
               "study " + (dir / "s.ini").string() + " --trials 1 --out " + (dir / "one").string());
@@ -458,17 +502,38 @@ TEST(CliStudy, RunsShardsAndMergesThemIntoTheWholeStudy) {
                        (dir / "plan").string() + " --out " + (dir / "override").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read_text(dir / "override" / "trials.csv"), read_text(dir / "whole" / "trials.csv"));
-  EXPECT_EQ(Json::parse(read_text(dir / "override" / "study.json"))["plan"]["plan"],
-            (dir / "plan").string());
+  // The plan is recorded by its path and its content's hash.
+  const ResultRecord over =
+      read_record(Json::parse(read_text(dir / "override" / "study.json")), "");
+  ASSERT_EQ(over.inputs.size(), 2u);
+  EXPECT_EQ(over.inputs[1].role, "plan");
+  EXPECT_EQ(over.inputs[1].path, (dir / "plan" / "summary.json").string());
+  EXPECT_EQ(over.inputs[1].sha1, whole.inputs[1].sha1);
 }
 
 TEST(CliStudy, BadStudyFilesAreNamed) {
   TempDir dir;
+  // A bad value in a file is the file's error: exit 1, naming file, section
+  // and key.
   write_text(dir / "s.ini", "[study]\nplan = x\nlevels = 0.1\n[arm.a]\nside = sideways\n");
   CommandResult r =
       gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "o").string());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("unknown side 'sideways'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find((dir / "s.ini").string() + ": [arm.a] side: unknown side 'sideways'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  write_text(dir / "s.ini", "[study]\nplan = x\nlevels = 0.1, x\n[arm.a]\nside = direct\n");
+  r = gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("[study] levels: 'x' is not a finite number"), std::string::npos) << r.err;
+  write_text(dir / "s.ini",
+             "[study]\nplan = x\nlevels = 0.1\n[arm.a]\nside = direct\ntorque-noise = -1\n");
+  r = gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("[arm.a] perturbation scales must be finite and not negative"),
+            std::string::npos)
+      << r.err;
   write_text(dir / "s.ini",
              "[study]\nplan = x\nlevels = 0.1\n[arm.a]\nside = direct\ntorque-nois = 1\n");
   r = gaitlab(dir, "study " + (dir / "s.ini").string() + " --out " + (dir / "o").string());

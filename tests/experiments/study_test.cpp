@@ -2,9 +2,9 @@
 
 #include <numbers>
 
-#include "experiments/study_files.hpp"
 #include "experiments/study_runner.hpp"
 #include "optim/first_step_problem.hpp"
+#include "results/study_files.hpp"
 #include "support/default_plan.hpp"
 #include "support/temp_dir.hpp"
 

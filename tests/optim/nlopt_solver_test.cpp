@@ -105,7 +105,7 @@ TEST(NloptSolver, MultiStartIsIndependentOfTheThreadCount) {
 TEST(NloptSolver, NamesParseAndUnknownOnesAreListed) {
   for (Algorithm a : kAll) EXPECT_EQ(parse_algorithm(algorithm_name(a)), a);
   EXPECT_EQ(test::error_of([] { parse_algorithm("bfgs"); }),
-            "unknown solver 'bfgs' (solvers: neldermead, sbplx, cobyla, slsqp)");
+            "unknown solver 'bfgs' (choices: neldermead, sbplx, cobyla, slsqp)");
   EXPECT_THROW(parse_constraint_handling("barrier"), std::invalid_argument);
 }
 

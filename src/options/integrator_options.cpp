@@ -1,16 +1,12 @@
-#include "cli/integrator_options.hpp"
+#include "options/integrator_options.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-namespace gaitlab::cli {
-namespace {
+#include "model/units.hpp"
 
-constexpr double kRadPerDegree = std::numbers::pi / 180;
-
-}  // namespace
+namespace gaitlab {
 
 po::options_description integrator_options() {
   const IntegratorSettings s;
@@ -37,9 +33,9 @@ po::options_description event_options() {
   o.add_options()("scuff-depth", number_with_default(e.scuff_depth),
                   "m below ground before a foot scuff counts")(
       "toe", po::bool_switch(), "check the swing toe for scuffs too")(
-      "hyperextension-deg", number_with_default(e.hyperextension / kRadPerDegree),
+      "hyperextension-deg", number_with_default(e.hyperextension / kRadPerDeg),
       "deg of knee hyperextension before it counts")(
-      "tilt-deg", number_with_default(e.trunk_tilt / kRadPerDegree),
+      "tilt-deg", number_with_default(e.trunk_tilt / kRadPerDeg),
       "deg of trunk tilt from vertical")("fall-height", number_with_default(e.fall_height),
                                          "m, hip height below which the model has fallen")(
       "stop-on", po::value<std::string>()->default_value("fall"),
@@ -50,18 +46,18 @@ po::options_description event_options() {
 
 IntegratorSettings integrator_settings_from(const po::variables_map& vm) {
   IntegratorSettings s;
-  s.method = parse_ode_method(vm["method"].as<std::string>());
-  s.table = parse_erk_table(vm["table"].as<std::string>());
-  s.iteration = parse_nonlinear_iteration(vm["iteration"].as<std::string>());
-  s.jacobian = parse_jacobian_source(vm["jacobian"].as<std::string>());
+  s.method = parsed(vm, "method", parse_ode_method);
+  s.table = parsed(vm, "table", parse_erk_table);
+  s.iteration = parsed(vm, "iteration", parse_nonlinear_iteration);
+  s.jacobian = parsed(vm, "jacobian", parse_jacobian_source);
   s.rtol = vm["rtol"].as<double>();
   s.atol = vm["atol"].as<double>();
   s.max_steps = vm["max-steps"].as<long>();
   s.max_step = vm["max-step"].as<double>();
-  if (!(s.rtol > 0) || !(s.atol > 0) || !std::isfinite(s.rtol) || !std::isfinite(s.atol))
-    throw std::invalid_argument("--rtol and --atol must be positive and finite");
-  if (s.max_steps < 1) throw std::invalid_argument("--max-steps must be at least 1");
-  if (!(s.max_step >= 0)) throw std::invalid_argument("--max-step must not be negative");
+  require(s.rtol > 0 && std::isfinite(s.rtol), "rtol", "must be positive and finite");
+  require(s.atol > 0 && std::isfinite(s.atol), "atol", "must be positive and finite");
+  require(s.max_steps >= 1, "max-steps", "must be at least 1");
+  require(s.max_step >= 0 && std::isfinite(s.max_step), "max-step", "must be finite, not negative");
   return s;
 }
 
@@ -69,20 +65,21 @@ EventSettings event_settings_from(const po::variables_map& vm) {
   EventSettings e;
   e.scuff_depth = vm["scuff-depth"].as<double>();
   e.toe = vm["toe"].as<bool>();
-  e.hyperextension = vm["hyperextension-deg"].as<double>() * kRadPerDegree;
-  e.trunk_tilt = vm["tilt-deg"].as<double>() * kRadPerDegree;
+  e.hyperextension = vm["hyperextension-deg"].as<double>() * kRadPerDeg;
+  e.trunk_tilt = vm["tilt-deg"].as<double>() * kRadPerDeg;
   e.fall_height = vm["fall-height"].as<double>();
-  for (double v : {e.scuff_depth, e.hyperextension, e.trunk_tilt, e.fall_height}) {
-    if (!std::isfinite(v)) throw std::invalid_argument("event thresholds must be finite numbers");
-  }
+  require(std::isfinite(e.scuff_depth), "scuff-depth", "must be a finite number");
+  require(std::isfinite(e.hyperextension), "hyperextension-deg", "must be a finite number");
+  require(std::isfinite(e.trunk_tilt), "tilt-deg", "must be a finite number");
+  require(std::isfinite(e.fall_height), "fall-height", "must be a finite number");
   e.stop_on.clear();
   const std::string list = vm["stop-on"].as<std::string>();
   if (list != "none") {
     std::stringstream items(list);
     for (std::string item; std::getline(items, item, ',');) {
-      const EventKind kind = parse_event_kind(item);
+      const EventKind kind = for_option("stop-on", [&] { return parse_event_kind(item); });
       if (kind == EventKind::touchdown) {
-        throw std::invalid_argument("--stop-on: touchdown always ends a replay; list the others");
+        throw OptionError("stop-on", "--stop-on: touchdown always ends a replay; list the others");
       }
       e.stop_on.push_back(kind);
     }
@@ -90,4 +87,29 @@ EventSettings event_settings_from(const po::variables_map& vm) {
   return e;
 }
 
-}  // namespace gaitlab::cli
+po::options_description replay_options(const ReplaySettings& d, const std::string& fs_help) {
+  po::options_description o("Torque input");
+  o.add_options()("input", po::value<std::string>()->default_value(replay_input_name(d.input)),
+                  "exact (the plan's inverse dynamics at every step) or sampled")(
+      "fs", number_with_default(d.sample_rate), fs_help.c_str())(
+      "interp", po::value<std::string>()->default_value(interpolation_name(d.interpolation)),
+      "sampled torques between samples: zoh, linear, cubic")(
+      "points", po::value<int>()->default_value(d.output_points), "output samples over [0, tf]");
+  o.add(integrator_options()).add(event_options());
+  return o;
+}
+
+ReplaySettings replay_settings_from(const po::variables_map& vm) {
+  ReplaySettings s;
+  s.input = parsed(vm, "input", parse_replay_input);
+  s.sample_rate = vm["fs"].as<double>();
+  require(s.sample_rate > 0 && std::isfinite(s.sample_rate), "fs", "must be positive and finite");
+  s.interpolation = parsed(vm, "interp", parse_interpolation);
+  s.output_points = vm["points"].as<int>();
+  require(s.output_points >= 2, "points", "must be at least 2");
+  s.integrator = integrator_settings_from(vm);
+  s.events = event_settings_from(vm);
+  return s;
+}
+
+}  // namespace gaitlab

@@ -1,16 +1,20 @@
-#include "cli/config_file.hpp"
+#include "options/ini_sections.hpp"
 
 #include <fstream>
-#include <stdexcept>
 
-namespace gaitlab::cli {
+#include <stdexcept>
+#include "io/file_error.hpp"
+
+namespace gaitlab {
 
 namespace po = boost::program_options;
 
 void store_config_section(const std::filesystem::path& file, const std::string& section,
                           const po::options_description& options, po::variables_map& vm) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open config file");
+  if (!in || !std::filesystem::is_regular_file(file)) {
+    throw FileError(file.string() + ": cannot open config file (not a readable file)");
+  }
   try {
     // With no options declared, every entry comes back unregistered as
     // "section.key"; keep this section's entries under their bare names.
@@ -22,15 +26,17 @@ void store_config_section(const std::filesystem::path& file, const std::string& 
       if (o.string_key.rfind(prefix, 0) != 0) continue;
       o.string_key.erase(0, prefix.size());
       if (!options.find_nothrow(o.string_key, /*approx=*/false)) {
-        throw std::runtime_error("[" + section + "] " + o.string_key + ": not an option of '" +
-                                 section + "' (see gaitlab " + section + " --help)");
+        throw FileError("[" + section + "] " + o.string_key + ": not an option of '" + section +
+                        "' (see gaitlab " + section + " --help)");
       }
       o.unregistered = false;
       mine.options.push_back(std::move(o));
     }
     po::store(mine, vm);
-  } catch (const std::exception& e) {  // po::error, or ours: both named with the file
-    throw std::runtime_error(file.string() + ": " + e.what());
+  } catch (const po::error& e) {
+    throw FileError(file.string() + ": " + safe_what(e));
+  } catch (const FileError& e) {
+    throw FileError(file.string() + ": " + e.what());
   }
 }
 
@@ -45,4 +51,21 @@ bool config_has_section(const std::filesystem::path& file, const std::string& se
   return false;
 }
 
-}  // namespace gaitlab::cli
+std::vector<std::string> section_names(const std::filesystem::path& file,
+                                       const std::string& prefix) {
+  std::ifstream in(file);
+  std::vector<std::string> names;
+  std::string line;
+  const std::string header = "[" + prefix;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line.compare(first, header.size(), header) != 0) continue;
+    const auto close = line.find(']', first);
+    if (close != std::string::npos) {
+      names.push_back(line.substr(first + header.size(), close - first - header.size()));
+    }
+  }
+  return names;
+}
+
+}  // namespace gaitlab

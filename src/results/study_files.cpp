@@ -1,13 +1,17 @@
-#include "experiments/study_files.hpp"
+#include "results/study_files.hpp"
 
 #include <charconv>
+#include <chrono>
 #include <map>
 #include <stdexcept>
 #include <tuple>
 
 #include "io/numeric_csv.hpp"
-#include "io/simulation_files.hpp"
 #include "io/text_csv.hpp"
+#include "optim/problem_presets.hpp"
+#include "results/first_step_files.hpp"
+#include "results/inverse_files.hpp"
+#include "results/simulation_files.hpp"
 
 namespace gaitlab {
 namespace {
@@ -240,19 +244,7 @@ Json study_json(const StudyDefinition& s) {
       const InversePerturbation& i = a.inverse;
       arm["angle_noise"] = i.angle_noise;
       arm["angle_units"] = i.angle_degrees ? "degrees" : "relative";
-      arm["differentiate"] = differentiation_name(i.method);
-      arm["cutoff_hz"] = i.settings.cutoff;
-      arm["savgol_window"] = i.settings.savgol_window;
-      arm["savgol_order"] = i.settings.savgol_order;
-      arm["end_extension"] = i.settings.end_extension;
-      arm["end_fit"] = i.settings.end_fit;
-      if (i.method == Differentiation::spline) {
-        arm["spline_order"] = spline_order_name(i.settings.spline.order);
-        arm["spline_criterion"] = spline_criterion_name(i.settings.spline.criterion);
-        if (i.settings.spline.criterion == SplineCriterion::fixed) {
-          arm["spline_lambda"] = i.settings.spline.lambda;
-        }
-      }
+      arm.update(differentiation_settings_json(i.method, i.settings));
     }
     arms.push_back(arm);
   }
@@ -268,6 +260,150 @@ Json study_json(const StudyDefinition& s) {
           {"integrator", integrator_settings_json(s.replay.integrator)},
           {"events", event_settings_json(s.replay.events)},
           {"arms", arms}};
+}
+
+namespace {
+
+std::vector<double> values(const Vector5& v) { return {v.begin(), v.end()}; }
+
+Json measured_record_json(const MeasuredRecord& r) {
+  return {{"samples", r.t.size()},
+          {"step_samples", r.step_end - r.step_begin},
+          {"before", r.before_source},
+          {"after", r.after_source},
+          {"interior", "the step's samples with " + format_double(kInteriorFraction) +
+                           " tf <= t <= " + format_double(1 - kInteriorFraction) + " tf"}};
+}
+
+}  // namespace
+
+PlanFile study_plan(const PlanSource& source, const std::filesystem::path& out,
+                    ResultRecord record) {
+  if (source.directory) return read_plan_file(*source.directory);
+  FirstStepDefinition d = problem_preset(kDefaultProblem);
+  d.speed = source.speed.value();
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  const auto began = std::chrono::steady_clock::now();
+  const FirstStepSolution solution =
+      solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  if (!is_feasible(solution.search.best.status)) {
+    throw std::runtime_error("the plan for v = " + format_double(d.speed) + " m/s is infeasible: " +
+                             worst_violation(problem, solution.search.best.x));
+  }
+  record.command = "study (plan)";
+  write_first_step_result(out / "plan", record, problem, solution, SolverOptions{},
+                          MultiStartSettings{}, seconds);
+  return read_plan_file(out / "plan");
+}
+
+void write_study_result(const std::filesystem::path& out, ResultRecord record,
+                        const StudyContext& context, const std::vector<TrialRecord>& records,
+                        const RunSettings& run, double seconds) {
+  const StudyDefinition& study = context.study();
+  write_trials_csv(out / "trials.csv", records);
+  write_deviation_curves_csv(out / "deviation_curves.csv", records, study.replay.output_points);
+  write_summary_csv(out / "summary.csv", summarize(records));
+  record.settings = {
+      {"study", study_json(study)},
+      {"run",
+       {{"threads", run.threads},
+        {"shard", std::to_string(run.shard.index) + "/" + std::to_string(run.shard.count)}}}};
+  const Json result = {{"record", record_json(record)},
+                       {"plan_tf", context.plan().duration()},
+                       {"scales",
+                        {{"torque_rms_Nm", values(context.torque_rms())},
+                         {"angle_rms_rad", context.angle_rms()},
+                         {"plan_peak_torque_Nm", context.plan_peak_torque()},
+                         {"plan_joint_peak_torque_Nm", values(context.plan_joint_peak_torque())}}},
+                       {"measured_record", measured_record_json(context.record())},
+                       {"floors", study_floors_json(context)},
+                       {"run",
+                        {{"trials", records.size()},
+                         {"wall_time_s", seconds},
+                         {"trials_per_second", records.size() / std::max(seconds, 1e-9)}}}};
+  write_json_file(out / "study.json", result);
+}
+
+namespace {
+
+// The study definition back from study.json (levels, trials and the arms'
+// names are what sorting and summarizing need).
+StudyDefinition definition_from(const Json& study) {
+  StudyDefinition s;
+  s.levels = study.at("levels").get<std::vector<double>>();
+  s.trials = study.at("trials").get<int>();
+  for (const Json& arm : study.at("arms")) {
+    StudyArm a;
+    a.name = arm.at("name").get<std::string>();
+    a.side = parse_study_side(arm.at("side").get<std::string>());
+    s.arms.push_back(a);
+  }
+  return s;
+}
+
+// The plan's content hash in a part's record (the plan, not its path: the
+// same plan by two paths is one plan; a plan re-optimised in place is not).
+std::string plan_hash(const ResultRecord& r) {
+  for (const InputFile& f : r.inputs) {
+    if (f.role == "plan") return f.sha1;
+  }
+  return "";
+}
+
+}  // namespace
+
+MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
+                               const std::filesystem::path& out, ResultRecord record) {
+  if (parts.empty()) throw std::invalid_argument("merge: no parts");
+  Json first;
+  ResultRecord first_record;
+  std::vector<TrialRecord> records;
+  Json shards = Json::array();
+  double seconds = 0;
+  for (const std::filesystem::path& part : parts) {
+    const Json result = read_json_file(part / "study.json");
+    const ResultRecord r = read_record(result, (part / "study.json").string());
+    if (first.is_null()) {
+      first = result;
+      first_record = r;
+    } else if (r.settings.at("study") != first_record.settings.at("study") ||
+               plan_hash(r) != plan_hash(first_record)) {
+      throw std::runtime_error(part.string() + ": a different study (or plan) from " +
+                               parts.front().string());
+    }
+    shards.push_back(r.settings.at("run").at("shard"));
+    seconds += result.at("run").at("wall_time_s").get<double>();
+    std::vector<TrialRecord> mine = read_trials_csv(part / "trials.csv");
+    read_deviation_curves_csv(part / "deviation_curves.csv", mine);
+    records.insert(records.end(), std::make_move_iterator(mine.begin()),
+                   std::make_move_iterator(mine.end()));
+  }
+  const Json& study_settings = first_record.settings.at("study");
+  const StudyDefinition study = definition_from(study_settings);
+  sort_trials(records, study);
+  MergeSummary summary;
+  summary.trials = records.size();
+  summary.expected = study.arms.size() * study.levels.size() * study.trials;
+  write_trials_csv(out / "trials.csv", records);
+  write_deviation_curves_csv(out / "deviation_curves.csv", records,
+                             study_settings.at("output_points").get<int>());
+  write_summary_csv(out / "summary.csv", summarize(records));
+  // The parts' own record (their study and plan), as the merge's settings.
+  record.settings = first_record.settings;
+  record.inputs.insert(record.inputs.begin(), first_record.inputs.begin(),
+                       first_record.inputs.end());
+  Json merged = first;
+  merged["record"] = record_json(record);
+  merged["run"] = {{"parts", Json::array()},
+                   {"shards", shards},
+                   {"trials", records.size()},
+                   {"complete", summary.trials == summary.expected},
+                   {"wall_time_s_summed", seconds}};
+  for (const std::filesystem::path& p : parts) merged["run"]["parts"].push_back(p.string());
+  write_json_file(out / "study.json", merged);
+  return summary;
 }
 
 }  // namespace gaitlab

@@ -1,9 +1,9 @@
-#include "cli/differentiation_options.hpp"
+#include "options/differentiation_options.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace gaitlab::cli {
+namespace gaitlab {
 
 po::options_description differentiation_options(const std::string& default_method,
                                                 bool allow_none) {
@@ -33,15 +33,15 @@ po::options_description differentiation_options(const std::string& default_metho
 DifferentiationChoice differentiation_from(const po::variables_map& vm) {
   DifferentiationChoice c;
   const std::string method = vm["differentiate"].as<std::string>();
-  if (method != "none") c.method = parse_differentiation(method);
+  if (method != "none") c.method = parsed(vm, "differentiate", parse_differentiation);
   DifferentiationSettings& s = c.settings;
   s.cutoff = vm["cutoff"].as<double>();
   s.savgol_window = vm["savgol-window"].as<int>();
   s.savgol_order = vm["savgol-order"].as<int>();
   s.end_extension = vm["end-extension"].as<int>();
   s.end_fit = vm["end-fit"].as<int>();
-  s.spline.order = parse_spline_order(vm["spline-order"].as<std::string>());
-  s.spline.criterion = parse_spline_criterion(vm["spline-criterion"].as<std::string>());
+  s.spline.order = parsed(vm, "spline-order", parse_spline_order);
+  s.spline.criterion = parsed(vm, "spline-criterion", parse_spline_criterion);
   s.spline.lambda = vm["spline-lambda"].as<double>();
   if (!std::isfinite(s.cutoff)) throw std::invalid_argument("cutoff must be a finite number");
   if (s.spline.criterion == SplineCriterion::fixed &&
@@ -52,4 +52,4 @@ DifferentiationChoice differentiation_from(const po::variables_map& vm) {
   return c;
 }
 
-}  // namespace gaitlab::cli
+}  // namespace gaitlab

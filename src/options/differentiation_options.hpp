@@ -4,10 +4,12 @@
 
 #include <string>
 
-#include "cli/command.hpp"
+#include <optional>
+
+#include "options/option_values.hpp"
 #include "signal/differentiation.hpp"
 
-namespace gaitlab::cli {
+namespace gaitlab {
 
 // "differentiate" (with `default_method` and the extra choice `none` when
 // `allow_none`), then the methods' settings: cutoff, savgol-window,
@@ -19,7 +21,7 @@ struct DifferentiationChoice {
   std::optional<Differentiation> method;  // empty for "none"
   DifferentiationSettings settings;
 };
-// Throws std::invalid_argument naming the option for a bad value.
+// Throws OptionError naming the option for a bad value.
 DifferentiationChoice differentiation_from(const po::variables_map& vm);
 
-}  // namespace gaitlab::cli
+}  // namespace gaitlab

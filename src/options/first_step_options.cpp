@@ -1,86 +1,31 @@
-#include "cli/first_step_options.hpp"
+#include "options/first_step_options.hpp"
 
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <stdexcept>
 
-#include "io/first_step_summary.hpp"
+#include "io/number_lists.hpp"
 #include "io/numeric_csv.hpp"
-#include "io/trajectory_csv.hpp"
 #include "optim/problem_presets.hpp"
-#include "version.hpp"
 
-namespace gaitlab::cli {
+namespace gaitlab {
 namespace {
-
-double parse_number(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) {
-    throw std::invalid_argument("--" + option + ": '" + text + "' is not a finite number");
-  }
-  return v;
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (std::size_t at; (at = text.find(separator, start)) != std::string::npos; start = at + 1) {
-    parts.push_back(text.substr(start, at - start));
-  }
-  parts.push_back(text.substr(start));
-  return parts;
-}
 
 std::string range_text(const Range& r) {
   return format_double(r.lower) + ":" + format_double(r.upper);
 }
 
+// A range option "LOWER:UPPER", its errors naming the option.
+Range range_option(const po::variables_map& vm, const std::string& option) {
+  try {
+    const NumberRange r = parse_number_range(vm[option].as<std::string>(), "--" + option);
+    return {r.lower, r.upper};
+  } catch (const std::invalid_argument& e) {
+    throw OptionError(option, e.what());
+  }
+}
+
 }  // namespace
-
-Range parse_range(const std::string& text, const std::string& option) {
-  const std::vector<std::string> parts = split(text, ':');
-  if (parts.size() != 2) {
-    throw std::invalid_argument("--" + option + ": '" + text + "' is not LOWER:UPPER");
-  }
-  const Range r{parse_number(parts[0], option), parse_number(parts[1], option)};
-  if (r.lower > r.upper) {
-    throw std::invalid_argument("--" + option + ": lower bound " + parts[0] +
-                                " exceeds upper bound " + parts[1]);
-  }
-  return r;
-}
-
-std::vector<double> parse_steps(const std::string& text, const std::string& option) {
-  const std::vector<std::string> parts = split(text, ':');
-  if (parts.size() == 1) return {parse_number(parts[0], option)};
-  if (parts.size() != 3) {
-    throw std::invalid_argument("--" + option + ": '" + text + "' is not FIRST:LAST:STEP");
-  }
-  const double first = parse_number(parts[0], option), last = parse_number(parts[1], option),
-               step = parse_number(parts[2], option);
-  if (!(step > 0) || last < first) {
-    throw std::invalid_argument("--" + option + ": need FIRST <= LAST and STEP > 0");
-  }
-  std::vector<double> values;
-  // Index-based, with a half-step allowance for roundoff at the last value.
-  const long count = static_cast<long>(std::floor((last - first) / step + 1e-9)) + 1;
-  if (count > 10000) throw std::invalid_argument("--" + option + ": more than 10000 values");
-  // Rounded to 12 significant digits, so that 1.0 + 13 * 0.1 is the 2.3 a
-  // user types, not 2.3000000000000003 (the optimizer would see another speed).
-  for (long i = 0; i < count; ++i) {
-    const double v = first + i * step;
-    const double scale = std::pow(10.0, 11 - std::floor(std::log10(std::abs(v) + 1e-300)));
-    values.push_back(v == 0 ? 0.0 : std::round(v * scale) / scale);
-  }
-  return values;
-}
 
 po::options_description first_step_problem_options() {
   const FirstStepDefinition d;
@@ -141,7 +86,6 @@ po::options_description first_step_problem_options() {
       "rad/s^2, initial and terminal accelerations")(
       "fourier-bounds", po::value<std::string>()->default_value(range_text(b.fourier)),
       "rad, Fourier coefficients");
-  o.add(model_options());
   return o;
 }
 
@@ -173,7 +117,7 @@ po::options_description solver_options() {
 }
 
 FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
-  FirstStepDefinition d = problem_preset(vm["problem"].as<std::string>());
+  FirstStepDefinition d = parsed(vm, "problem", problem_preset);
   // The preset's values stand unless the option was given (command line or config).
   const auto given = [&](const char* name) { return vm.count(name) != 0 && !vm[name].defaulted(); };
   const auto text = [&](const char* name) { return vm[name].as<std::string>(); };
@@ -182,15 +126,21 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
   if (given("intervals")) d.intervals = vm["intervals"].as<int>();
   if (given("constraint-refinement"))
     d.constraint_refinement = vm["constraint-refinement"].as<int>();
-  if (given("index")) d.index = parse_performance_index(text("index"));
+  if (given("index")) d.index = parsed(vm, "index", parse_performance_index);
   if (given("power-smoothing")) d.power_smoothing = vm["power-smoothing"].as<double>();
-  if (given("touchdown")) d.touchdown = parse_touchdown(text("touchdown"));
-  if (given("hip")) d.hip = parse_hip_condition(text("hip"));
-  if (given("clearance")) d.clearance = parse_clearance(text("clearance"));
+  if (given("touchdown")) d.touchdown = parsed(vm, "touchdown", parse_touchdown);
+  if (given("hip")) d.hip = parsed(vm, "hip", parse_hip_condition);
+  if (given("clearance")) d.clearance = parsed(vm, "clearance", parse_clearance);
   if (given("tf")) {
     const std::string tf = text("tf");
     d.fixed_duration.reset();
-    if (tf != "free") d.fixed_duration = parse_number(tf, "tf");
+    if (tf != "free") {
+      try {
+        d.fixed_duration = parse_number(tf, "--tf");
+      } catch (const std::invalid_argument& e) {
+        throw OptionError("tf", e.what());
+      }
+    }
   }
   if (given("min-hip-travel")) d.min_hip_travel = vm["min-hip-travel"].as<double>();
   if (given("constraint-tolerance"))
@@ -199,29 +149,26 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
     d.zero_initial_accelerations = vm["zero-initial-accelerations"].as<bool>();
   }
   if (given("hip-height-bound"))
-    d.hip_height_bound = parse_hip_height_bound(text("hip-height-bound"));
+    d.hip_height_bound = parsed(vm, "hip-height-bound", parse_hip_height_bound);
   if (given("min-hip-height")) d.min_hip_height = vm["min-hip-height"].as<double>();
   if (given("steady-steps")) d.steady_steps = vm["steady-steps"].as<int>();
-  if (given("steady-speed")) d.steady_speed = parse_steady_speed(text("steady-speed"));
+  if (given("steady-speed")) d.steady_speed = parsed(vm, "steady-speed", parse_steady_speed);
   if (given("steady-speed-weight")) d.steady_speed_weight = vm["steady-speed-weight"].as<double>();
-  if (given("tf-bounds")) d.bounds.duration = parse_range(text("tf-bounds"), "tf-bounds");
+  if (given("tf-bounds")) d.bounds.duration = range_option(vm, "tf-bounds");
   if (given("angle-bounds-deg")) {
-    const Range angle = parse_range(text("angle-bounds-deg"), "angle-bounds-deg");
+    const Range angle = range_option(vm, "angle-bounds-deg");
     d.bounds.terminal_angle = {angle.lower * kRadPerDeg, angle.upper * kRadPerDeg};
   }
-  if (given("rate-bounds"))
-    d.bounds.terminal_rate = parse_range(text("rate-bounds"), "rate-bounds");
-  if (given("accel-bounds"))
-    d.bounds.acceleration = parse_range(text("accel-bounds"), "accel-bounds");
-  if (given("fourier-bounds"))
-    d.bounds.fourier = parse_range(text("fourier-bounds"), "fourier-bounds");
+  if (given("rate-bounds")) d.bounds.terminal_rate = range_option(vm, "rate-bounds");
+  if (given("accel-bounds")) d.bounds.acceleration = range_option(vm, "accel-bounds");
+  if (given("fourier-bounds")) d.bounds.fourier = range_option(vm, "fourier-bounds");
   return d;
 }
 
 SolverOptions solver_options_from(const po::variables_map& vm) {
   SolverOptions s;
-  s.algorithm = parse_algorithm(vm["solver"].as<std::string>());
-  s.constraints = parse_constraint_handling(vm["constraints"].as<std::string>());
+  s.algorithm = parsed(vm, "solver", parse_algorithm);
+  s.constraints = parsed(vm, "constraints", parse_constraint_handling);
   s.penalty_weight = vm["penalty-weight"].as<double>();
   s.restarts = vm["restarts"].as<int>();
   s.max_evaluations = vm["max-evals"].as<int>();
@@ -230,16 +177,15 @@ SolverOptions solver_options_from(const po::variables_map& vm) {
   s.ftol_rel = vm["ftol-rel"].as<double>();
   s.initial_step = vm["initial-step"].as<double>();
   const auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("--") + name + " must be positive");
+    require(v > 0 && std::isfinite(v), name, "must be positive");
   };
   positive(s.penalty_weight, "penalty-weight");
   positive(s.max_evaluations, "max-evals");
   positive(s.initial_step, "initial-step");
-  if (s.restarts < 0) throw std::invalid_argument("--restarts must not be negative");
-  if (!(s.max_seconds >= 0)) throw std::invalid_argument("--max-time must not be negative");
-  if (!(s.xtol >= 0) || !(s.ftol_rel >= 0))
-    throw std::invalid_argument("--xtol and --ftol-rel must not be negative");
+  require(s.restarts >= 0, "restarts", "must not be negative");
+  require(s.max_seconds >= 0, "max-time", "must not be negative");
+  require(s.xtol >= 0, "xtol", "must not be negative");
+  require(s.ftol_rel >= 0, "ftol-rel", "must not be negative");
   return s;
 }
 
@@ -249,50 +195,9 @@ MultiStartSettings multistart_settings_from(const po::variables_map& vm) {
   m.spread = vm["start-spread"].as<double>();
   m.seed = vm["seed"].as<std::uint64_t>();
   m.threads = vm["threads"].as<unsigned>();
-  if (m.starts < 1) throw std::invalid_argument("--starts must be at least 1");
-  if (!(m.spread >= 0) || m.spread > 1)
-    throw std::invalid_argument("--start-spread must be in 0..1");
+  require(m.starts >= 1, "starts", "must be at least 1");
+  require(m.spread >= 0 && m.spread <= 1, "start-spread", "must be in 0..1");
   return m;
 }
 
-Json options_json(const po::variables_map& vm) {
-  Json j = Json::object();
-  for (const auto& [name, value] : vm) {
-    const boost::any& v = value.value();
-    if (const auto* d = boost::any_cast<double>(&v))
-      j[name] = *d;
-    else if (const auto* i = boost::any_cast<int>(&v))
-      j[name] = *i;
-    else if (const auto* u = boost::any_cast<unsigned>(&v))
-      j[name] = *u;
-    else if (const auto* u64 = boost::any_cast<std::uint64_t>(&v))
-      j[name] = *u64;
-    else if (const auto* s = boost::any_cast<std::string>(&v))
-      j[name] = *s;
-    else if (const auto* b = boost::any_cast<bool>(&v))
-      j[name] = *b;
-  }
-  return j;
-}
-
-void write_first_step_outputs(const std::filesystem::path& out, const FirstStepProblem& problem,
-                              const FirstStepSolution& solution, const SolverOptions& solver,
-                              const MultiStartSettings& starts, double seconds, Json config,
-                              int samples) {
-  WalkingPlan plan = walking_plan(problem, solution.search.best.x, samples);
-  GaitColumns gait = gait_columns(problem.model(), plan.samples);
-  write_trajectory_csv(out / "trajectory.csv", plan.samples,
-                       {{"X1", std::move(gait.X1)},
-                        {"X2", std::move(gait.X2)},
-                        {"Y1", std::move(gait.Y1)},
-                        {"Ytoe", std::move(gait.toe_height)},
-                        {"step", std::move(plan.step)},
-                        {"stance_leg", std::move(plan.stance_leg)},
-                        {"stance_x", std::move(plan.stance_x)}});
-  Json summary = {
-      {"gaitlab_version", kVersion}, {"command", "optimize"}, {"config", std::move(config)}};
-  summary.update(first_step_summary(problem, solution, solver, starts, seconds));
-  write_json_file(out / "summary.json", summary);
-}
-
-}  // namespace gaitlab::cli
+}  // namespace gaitlab

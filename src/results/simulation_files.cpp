@@ -1,14 +1,14 @@
-#include "io/simulation_files.hpp"
-
-#include <numbers>
+#include "results/simulation_files.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/trajectory_csv.hpp"
+#include "model/units.hpp"
 
 namespace gaitlab {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
+constexpr double kDeg = kDegPerRad;
 
 Json event_json(const Event& e) {
   return {{"event", event_name(e.kind)},
@@ -60,18 +60,18 @@ Json integrator_settings_json(const IntegratorSettings& s) {
     j["jacobian"] = jacobian_source_name(s.jacobian);
   }
   j.update(
-      {{"rtol", s.rtol}, {"atol", s.atol}, {"max_steps", s.max_steps}, {"max_step", s.max_step}});
+      {{"rtol", s.rtol}, {"atol", s.atol}, {"max_steps", s.max_steps}, {"max_step_s", s.max_step}});
   return j;
 }
 
 Json event_settings_json(const EventSettings& s) {
   Json stop = Json::array();
   for (EventKind k : s.stop_on) stop.push_back(event_name(k));
-  return {{"scuff_depth", s.scuff_depth},
+  return {{"scuff_depth_m", s.scuff_depth},
           {"toe", s.toe},
           {"hyperextension_deg", s.hyperextension * kDeg},
           {"trunk_tilt_deg", s.trunk_tilt * kDeg},
-          {"fall_height", s.fall_height},
+          {"fall_height_m", s.fall_height},
           {"stop_on", stop}};
 }
 
@@ -107,7 +107,17 @@ Json numerical_floor_json(const NumericalFloor& f, const IntegratorSettings& s) 
             {"max_deg", f.tight_max_deviation * kDeg}}}};
 }
 
-Json replay_json(const ReplayResult& r, const ReplaySettings& s) {
+Json replay_settings_json(const ReplaySettings& s) {
+  return {{"input",
+           {{"kind", replay_input_name(s.input)},
+            {"sample_rate_hz", s.sample_rate},
+            {"interpolation", interpolation_name(s.interpolation)}}},
+          {"output_points", s.output_points},
+          {"integrator", integrator_settings_json(s.integrator)},
+          {"events", event_settings_json(s.events)}};
+}
+
+Json replay_json(const ReplayResult& r) {
   Json exceeds = Json::object();
   for (std::size_t k = 0; k < kDeviationThresholdsDeg.size(); ++k) {
     exceeds[format_double(kDeviationThresholdsDeg[k]) + "_deg"] =
@@ -122,19 +132,42 @@ Json replay_json(const ReplayResult& r, const ReplaySettings& s) {
                        {"hip_m", {d.hip.back().x(), d.hip.back().y()}},
                        {"swing_ankle_m", {d.swing_ankle.back().x(), d.swing_ankle.back().y()}}};
   }
-  return {{"input",
-           {{"kind", replay_input_name(s.input)},
-            {"sample_rate", s.sample_rate},
-            {"interpolation", interpolation_name(s.interpolation)}}},
-          {"output_points", s.output_points},
-          {"integrator", integrator_settings_json(s.integrator)},
-          {"events_settings", event_settings_json(s.events)},
-          {"simulation", simulation_json(r.simulation)},
+  return {{"simulation", simulation_json(r.simulation)},
           {"deviation",
            {{"first_exceeds_s", exceeds},
             {"max_angle_deg", r.max_angle_deviation * kDeg},
             {"final_angle_deg", r.final_angle_deviation * kDeg},
             {"final", final_deviation}}}};
+}
+
+void write_replay_result(const std::filesystem::path& out, ResultRecord record,
+                         const FiveLinkModel& model, const ReplayResult& r,
+                         const ReplaySettings& settings, double plan_tf,
+                         const NumericalFloor& floor, double integration_error) {
+  write_trajectory_csv(out / "replay.csv", r.simulation.trajectory,
+                       gait_extra_columns(model, r.simulation.trajectory));
+  write_deviation_csv(out / "deviation.csv", r.deviation);
+  write_events_csv(out / "events.csv", r.simulation.events);
+  record.settings = {{"replay", replay_settings_json(settings)}};
+  Json summary = {{"record", record_json(record)}, {"plan_tf", plan_tf}};
+  summary.update(replay_json(r));
+  summary["numerical_floor"] = numerical_floor_json(floor, settings.integrator);
+  summary["numerical_floor"]["this_run_vs_tightened_deg"] = integration_error * kDeg;
+  write_json_file(out / "replay.json", summary);
+}
+
+void write_simulation_result(const std::filesystem::path& out, const std::filesystem::path& events,
+                             ResultRecord record, const FiveLinkModel& model,
+                             const SimulationResult& result, Json settings) {
+  write_trajectory_csv(out, result.trajectory, gait_extra_columns(model, result.trajectory));
+  write_events_csv(events, result.events);
+  record.settings = std::move(settings);
+  std::filesystem::path json = out;
+  json.replace_extension(".json");
+  if (json == out) json += ".record.json";
+  write_json_file(json, {{"record", record_json(record)},
+                         {"events_file", events.string()},
+                         {"simulation", simulation_json(result)}});
 }
 
 }  // namespace gaitlab

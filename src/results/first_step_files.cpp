@@ -1,6 +1,7 @@
-#include "io/first_step_summary.hpp"
+#include "results/first_step_files.hpp"
 
 #include "io/plan_file.hpp"
+#include "io/trajectory_csv.hpp"
 
 namespace gaitlab {
 namespace {
@@ -98,9 +99,13 @@ Json solver_json(const SolverOptions& s, const MultiStartSettings& m) {
           {"threads", m.threads}};
 }
 
-Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution& solution,
-                        const SolverOptions& solver, const MultiStartSettings& starts,
-                        double wall_seconds) {
+Json first_step_settings_json(const FirstStepDefinition& definition, const SolverOptions& solver,
+                              const MultiStartSettings& starts) {
+  return {{"problem", problem_json(definition)}, {"solver", solver_json(solver, starts)}};
+}
+
+Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolution& solution,
+                            double wall_seconds) {
   const SolveResult& best = solution.search.best;
   const FirstStepReport& r = solution.report;
   long evaluations = 0;
@@ -121,9 +126,7 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
   }
   const NlpProblem& nlp = problem;
   Json summary = {
-      {"problem", problem_json(problem.definition())},
       {"model", model_json(problem.model().parameters())},
-      {"solver", solver_json(solver, starts)},
       {"result",
        {{"status", status_name(best.status)},
         {"feasible", is_feasible(best.status)},
@@ -166,6 +169,23 @@ Json first_step_summary(const FirstStepProblem& problem, const FirstStepSolution
     summary["steady_plan"] = plan_json(problem.steady_motion(best.x));
   }
   return summary;
+}
+
+void write_first_step_result(const std::filesystem::path& out, ResultRecord record,
+                             const FirstStepProblem& problem, const FirstStepSolution& solution,
+                             const SolverOptions& solver, const MultiStartSettings& starts,
+                             double seconds, int samples) {
+  WalkingPlan plan = walking_plan(problem, solution.search.best.x, samples);
+  std::vector<ExtraColumn> extra = gait_extra_columns(problem.model(), plan.samples);
+  extra.insert(extra.end(), {{"step", std::move(plan.step)},
+                             {"stance_leg", std::move(plan.stance_leg)},
+                             {"stance_x", std::move(plan.stance_x)}});
+  write_trajectory_csv(out / "trajectory.csv", plan.samples, extra);
+  record.settings = first_step_settings_json(problem.definition(), solver, starts);
+  record.settings["samples"] = samples;
+  Json summary = {{"record", record_json(record)}};
+  summary.update(first_step_result_json(problem, solution, seconds));
+  write_json_file(out / "summary.json", summary);
 }
 
 }  // namespace gaitlab

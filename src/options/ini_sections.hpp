@@ -1,12 +1,14 @@
-// Any command-line option may come from an INI file: the [COMMAND] section of
-// the file given by --config supplies what the command line did not.
+// INI files whose sections hold options: the [COMMAND] section of a --config
+// file supplies what the command line did not, and a study file's [study]
+// and [arm.NAME] sections are read the same way.
 #pragma once
 
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <string>
+#include <vector>
 
-namespace gaitlab::cli {
+namespace gaitlab {
 
 // Stores the entries of `section` in the INI file into vm, for options of
 // `options`. Call after storing the command line: the first store wins, so
@@ -20,4 +22,9 @@ void store_config_section(const std::filesystem::path& file, const std::string& 
 // True when the file has a [section] header.
 bool config_has_section(const std::filesystem::path& file, const std::string& section);
 
-}  // namespace gaitlab::cli
+// The names after `prefix` of the file's [PREFIXname] sections, in the order
+// they appear ("arm." gives each study arm's name).
+std::vector<std::string> section_names(const std::filesystem::path& file,
+                                       const std::string& prefix);
+
+}  // namespace gaitlab

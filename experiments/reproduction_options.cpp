@@ -1,0 +1,87 @@
+#include "experiments/reproduction_options.hpp"
+
+#include "io/number_lists.hpp"
+
+namespace gaitlab {
+
+po::options_description reproduction_options() {
+  const ReproductionSettings d;
+  po::options_description o(
+      "gaitlab reproduce: the paper's case under every reading of its problem "
+      "(docs/reproduction.md)");
+  o.add_options()("speed", number_with_default(d.speed), "m/s")(
+      "variants", po::value<std::string>()->default_value("spec"),
+      "problem presets to solve, separated by spaces")(
+      "starts", po::value<int>()->default_value(d.starts),
+      "multi-start starts per solve (>= 2), doubled until the best is stable")(
+      "max-starts", po::value<int>()->default_value(d.max_starts), "the doubling's limit")(
+      "start-spread", number_with_default(d.spread),
+      "random starts' offset, fraction of each range")(
+      "seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of the random starts")(
+      "threads", po::value<unsigned>()->default_value(d.threads), "threads (0: all cores)")(
+      "bounds-variants", po::value<std::string>()->default_value(""),
+      "presets re-solved in widened boxes")(
+      "bounds-scales", po::value<std::string>()->default_value("1 2 4 8"),
+      "box scale factors (docs/reproduction.md, \"Search bounds\")")(
+      "fixed-tf-variants", po::value<std::string>()->default_value(""),
+      "presets re-solved with tf held fixed")(
+      "fixed-tf-values", po::value<std::string>()->default_value("0.5 0.61 0.7 0.8 1.0 1.2"),
+      "s, the fixed durations")(
+      "hip-bound-variants", po::value<std::string>()->default_value(""),
+      "presets re-solved with the hip's path bound at each of hip-bound-values")(
+      "hip-bound-values", po::value<std::string>()->default_value("0.8 0.85 0.9 0.95"),
+      "the hip's path bounds, fractions of L1 + L2")(
+      "paper-era-variants", po::value<std::string>()->default_value(""),
+      "presets run by a single Nelder-Mead simplex on a penalty")(
+      "paper-era-evals", po::value<std::string>()->default_value("2000 5000 10000 20000 50000"),
+      "evaluation budgets of those runs")("paper-era-start-tf",
+                                          po::value<std::string>()->default_value("0.5 0.6 0.7"),
+                                          "s, the durations those runs start from")(
+      "paper-era-restarts", po::value<std::string>()->default_value("0"),
+      "simplex restarts within each budget, one set of runs per value")(
+      "min-hip-fraction", number_with_default(d.physical.min_hip_fraction),
+      "a physical step keeps the hip above this fraction of L1 + L2")(
+      "min-step-fraction", number_with_default(d.physical.min_step_fraction),
+      "and lands the swing foot at least this fraction of L1 + L2 ahead");
+  return o;
+}
+
+ReproductionSettings reproduction_settings_from(const po::variables_map& vm) {
+  const auto words = [&](const char* option) {
+    return parse_word_list(vm[option].as<std::string>());
+  };
+  const auto numbers = [&](const char* option) {
+    return as_option_error(option, [&] {
+      return parse_number_list(vm[option].as<std::string>(), std::string("--") + option);
+    });
+  };
+  const auto integers = [&](const char* option) {
+    return as_option_error(option, [&] {
+      return parse_integer_list(vm[option].as<std::string>(), std::string("--") + option);
+    });
+  };
+  ReproductionSettings s;
+  s.speed = vm["speed"].as<double>();
+  s.variants = words("variants");
+  s.starts = vm["starts"].as<int>();
+  s.max_starts = vm["max-starts"].as<int>();
+  s.spread = vm["start-spread"].as<double>();
+  s.seed = vm["seed"].as<std::uint64_t>();
+  s.threads = vm["threads"].as<unsigned>();
+  s.bounds_variants = words("bounds-variants");
+  s.bounds_scales = numbers("bounds-scales");
+  s.fixed_tf_variants = words("fixed-tf-variants");
+  s.fixed_tf_values = numbers("fixed-tf-values");
+  s.hip_bound_variants = words("hip-bound-variants");
+  s.hip_bound_values = numbers("hip-bound-values");
+  s.paper_era_variants = words("paper-era-variants");
+  s.paper_era_evaluations = integers("paper-era-evals");
+  s.paper_era_start_tf = numbers("paper-era-start-tf");
+  s.paper_era_restarts = integers("paper-era-restarts");
+  s.physical.min_hip_fraction = vm["min-hip-fraction"].as<double>();
+  s.physical.min_step_fraction = vm["min-step-fraction"].as<double>();
+  validate(s);
+  return s;
+}
+
+}  // namespace gaitlab

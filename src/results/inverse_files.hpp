@@ -1,0 +1,24 @@
+// The result of `gaitlab inverse`: OUT.csv, the trajectory with the torques
+// of inverse dynamics (the schema, then X1, X2, Y1, Ytoe), and OUT.json, its
+// record.
+#pragma once
+
+#include <filesystem>
+
+#include "io/json_file.hpp"
+#include "io/result_record.hpp"
+#include "model/five_link_model.hpp"
+#include "signal/differentiation.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace gaitlab {
+
+// {"differentiate", "cutoff_hz", "savgol_window", "savgol_order",
+//  "end_extension", "end_fit", and for the spline "spline_order",
+//  "spline_criterion" (and "spline_lambda" when fixed)}
+Json differentiation_settings_json(Differentiation method, const DifferentiationSettings& s);
+
+void write_inverse_result(const std::filesystem::path& out, ResultRecord record,
+                          const FiveLinkModel& model, const Trajectory& trajectory, Json settings);
+
+}  // namespace gaitlab

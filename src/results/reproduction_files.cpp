@@ -1,0 +1,157 @@
+#include "results/reproduction_files.hpp"
+
+#include "io/numeric_csv.hpp"
+#include "io/text_csv.hpp"
+#include "optim/problem_presets.hpp"
+#include "results/first_step_files.hpp"
+
+namespace gaitlab {
+namespace {
+
+std::string number(double v) { return format_double(v); }
+
+TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalStep& physical) {
+  TextTable t;
+  t.columns = {"group",
+               "variant",
+               "label",
+               "bounds_scale",
+               "max_evaluations",
+               "restarts",
+               "start_tf",
+               "hip_bound",
+               "status",
+               "feasible",
+               "stable",
+               "violation",
+               "J",
+               "tf",
+               "tf_minus_paper",
+               "step_length",
+               "hip_travel",
+               "lowest_hip",
+               "lowest_hip_fraction",
+               "shortest_step_fraction",
+               "physical"};
+  for (int n : kLinkNumber) {
+    t.columns.push_back("T" + std::to_string(n) + "_peak");
+    t.columns.push_back("T" + std::to_string(n) + "_peak_t");
+  }
+  for (const char* c :
+       {"straight_stance_knee_fraction", "claim_stance_exceeds_swing", "claim_T1_largest_near_tf",
+        "claim_T4_smallest", "claim_straight_stance_knee", "claims_held", "active_bounds", "starts",
+        "steady_tf", "steady_step_length", "evaluations", "seconds"}) {
+    t.columns.push_back(c);
+  }
+  for (const ReproductionRow& r : rows) {
+    const FirstStepReport& p = r.solution.report;
+    const SolveResult& best = r.solution.search.best;
+    long evaluations = 0;
+    double seconds = 0;
+    for (const SolveResult& s : r.solution.search.runs) {
+      evaluations += s.evaluations;
+      seconds += s.seconds;
+    }
+    std::vector<std::string> row{r.group,
+                                 r.variant,
+                                 r.label(),
+                                 number(r.bounds_scale),
+                                 std::to_string(r.max_evaluations),
+                                 std::to_string(r.restarts),
+                                 number(r.start_tf),
+                                 number(r.hip_bound),
+                                 status_name(best.status),
+                                 is_feasible(best.status) ? "1" : "0",
+                                 r.stable ? "1" : "0",
+                                 number(best.violation),
+                                 number(best.cost),
+                                 number(p.duration),
+                                 number(p.duration - kPaperDuration),
+                                 number(p.step_length),
+                                 number(p.hip_travel),
+                                 number(r.lowest_hip),
+                                 number(r.lowest_hip_fraction),
+                                 number(r.shortest_step_fraction),
+                                 is_physical_step(r, physical) ? "1" : "0"};
+    for (const PeakTorque& peak : p.peak_torque) {
+      row.push_back(number(peak.magnitude));
+      row.push_back(number(peak.time));
+    }
+    const bool steady = p.steps.size() > 1;
+    row.insert(
+        row.end(),
+        {number(p.straight_stance_knee_fraction), r.claims.stance_exceeds_swing ? "1" : "0",
+         r.claims.largest_is_T1_near_touchdown ? "1" : "0", r.claims.T4_smallest ? "1" : "0",
+         r.claims.straight_stance_knee ? "1" : "0", std::to_string(r.claims.held()),
+         std::to_string(p.active_bounds.size()), std::to_string(r.solution.search.runs.size()),
+         steady ? number(p.steps[1].duration) : "", steady ? number(p.steps[1].step_length) : "",
+         std::to_string(evaluations), number(seconds)});
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+Json verdict_json(const ReproductionRow* r) {
+  if (!r) return nullptr;
+  return {{"variant", r->variant},
+          {"tf", r->solution.report.duration},
+          {"tf_minus_paper", r->solution.report.duration - kPaperDuration},
+          {"claims_held", r->claims.held()},
+          {"lowest_hip_fraction", r->lowest_hip_fraction},
+          {"shortest_step_fraction", r->shortest_step_fraction}};
+}
+
+}  // namespace
+
+Json reproduction_settings_json(const ReproductionSettings& s) {
+  return {{"speed_m_s", s.speed},
+          {"variants", s.variants},
+          {"starts", s.starts},
+          {"max_starts", s.max_starts},
+          {"start_spread", s.spread},
+          {"seed", s.seed},
+          {"threads", s.threads},
+          {"bounds_variants", s.bounds_variants},
+          {"bounds_scales", s.bounds_scales},
+          {"fixed_tf_variants", s.fixed_tf_variants},
+          {"fixed_tf_values_s", s.fixed_tf_values},
+          {"hip_bound_variants", s.hip_bound_variants},
+          {"hip_bound_values", s.hip_bound_values},
+          {"paper_era_variants", s.paper_era_variants},
+          {"paper_era_evaluations", s.paper_era_evaluations},
+          {"paper_era_start_tf_s", s.paper_era_start_tf},
+          {"paper_era_restarts", s.paper_era_restarts},
+          {"min_hip_fraction", s.physical.min_hip_fraction},
+          {"min_step_fraction", s.physical.min_step_fraction}};
+}
+
+void write_reproduction_result(const std::filesystem::path& out, ResultRecord record,
+                               const FiveLinkModel& model, const ReproductionSettings& s,
+                               const std::vector<ReproductionRow>& rows, double seconds) {
+  record.settings = {{"reproduction", reproduction_settings_json(s)}};
+  // Each variant's optimum in full, as `gaitlab optimize --problem NAME` writes it.
+  MultiStartSettings starts;
+  starts.starts = s.starts;
+  starts.spread = s.spread;
+  starts.seed = s.seed;
+  starts.threads = s.threads;
+  for (const ReproductionRow& r : rows) {
+    if (r.group != "variant") continue;
+    const FirstStepProblem problem(model, r.definition);
+    ResultRecord variant = record;
+    variant.command = "reproduce (variant " + r.variant + ")";
+    write_first_step_result(out / "variants" / r.variant, variant, problem, r.solution,
+                            SolverOptions{}, starts, 0.0);
+  }
+  write_text_csv(out / "reproduction.csv", rows_table(rows, s.physical));
+  const ReproductionRow* closest = closest_to_paper(rows, "variant", std::nullopt);
+  const ReproductionRow* physical = closest_to_paper(rows, "variant", s.physical);
+  write_json_file(out / "reproduction.json", {{"record", record_json(record)},
+                                              {"paper_tf", kPaperDuration},
+                                              {"wall_time_s", seconds},
+                                              {"closest_reading", verdict_json(closest)},
+                                              {"closest_physical_reading", verdict_json(physical)},
+                                              {"default_problem", kDefaultProblem}});
+}
+
+}  // namespace gaitlab

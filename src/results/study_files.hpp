@@ -1,0 +1,65 @@
+// A study's directory: trials.csv (one row per trial), deviation_curves.csv,
+// summary.csv (one row per arm, level and metric) and study.json (the record
+// with the study as resolved, the scales, the measured record, the floors,
+// the run). trials.csv holds every number at full precision, so that merging
+// shards (`gaitlab merge`) recomputes a bit-identical summary.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "experiments/study_file.hpp"
+#include "experiments/study_runner.hpp"
+#include "io/json_file.hpp"
+#include "io/plan_file.hpp"
+#include "io/result_record.hpp"
+
+namespace gaitlab {
+
+void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
+// Throws std::runtime_error naming the file, the row and the column.
+std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path);
+
+// arm,level_index,trial,d0..d(P-1): each direct trial's deviation curve (deg)
+// at the replay's P output times, empty after the run ended.
+void write_deviation_curves_csv(const std::filesystem::path& path,
+                                const std::vector<TrialRecord>& records, int points);
+// Fills the deviation_curve of the matching records (same arm, level, trial).
+void read_deviation_curves_csv(const std::filesystem::path& path,
+                               std::vector<TrialRecord>& records);
+
+void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows);
+
+// What the instruments alone do in this study, for study.json's "floors":
+// "integration", the exact-input replay of the plan at the study's settings
+// and at 100x tighter tolerances (when the study has a direct arm); and
+// "unperturbed", each arm at level 0 (the direct side's input with no
+// perturbation, the inverse side's estimate from noise-free samples).
+Json study_floors_json(const StudyContext& context);
+
+// The study definition as JSON (the record's settings; `gaitlab merge`
+// compares the parts' for equality).
+Json study_json(const StudyDefinition& study);
+
+// The plan a study runs on: its directory's, or the optimizer's default
+// problem solved at the source's speed first and written to OUT/plan as
+// `gaitlab optimize` writes it (with `record`, command "study (plan)").
+// Throws std::runtime_error if that solve is infeasible.
+PlanFile study_plan(const PlanSource& source, const std::filesystem::path& out,
+                    ResultRecord record);
+
+// The directory of a study (or one shard of it): the files above.
+void write_study_result(const std::filesystem::path& out, ResultRecord record,
+                        const StudyContext& context, const std::vector<TrialRecord>& records,
+                        const RunSettings& run, double seconds);
+
+// The shards of one study (the same study and the same plan by content)
+// merged into `out`, in the study's order.
+struct MergeSummary {
+  std::size_t trials = 0;
+  std::size_t expected = 0;  // arms x levels x trials
+};
+MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
+                               const std::filesystem::path& out, ResultRecord record);
+
+}  // namespace gaitlab
