@@ -12,6 +12,7 @@
 #include "optim/problem_presets.hpp"
 #include "optim/starts.hpp"
 #include "trajectory/quadrature.hpp"
+#include "util/named_values.hpp"
 
 namespace gaitlab {
 namespace {
@@ -136,15 +137,25 @@ void validate(const ReproductionSettings& s) {
           "min-step-fraction must be in [0, 2)");
 }
 
+std::string reproduction_group_name(ReproductionGroup g) {
+  static constexpr Named<ReproductionGroup> kGroups[] = {
+      {ReproductionGroup::variant, "variant"},
+      {ReproductionGroup::bounds, "bounds"},
+      {ReproductionGroup::fixed_tf, "fixed_tf"},
+      {ReproductionGroup::hip_bound, "hip_bound"},
+      {ReproductionGroup::paper_era, "paper_era"}};
+  return name_of(kGroups, g);
+}
+
 std::string ReproductionRow::label() const {
   char text[128];
-  if (group == "bounds") {
+  if (group == ReproductionGroup::bounds) {
     std::snprintf(text, sizeof text, "%s, box x%g", variant.c_str(), bounds_scale);
-  } else if (group == "fixed_tf") {
+  } else if (group == ReproductionGroup::fixed_tf) {
     std::snprintf(text, sizeof text, "%s, tf = %g s", variant.c_str(), start_tf);
-  } else if (group == "hip_bound") {
+  } else if (group == ReproductionGroup::hip_bound) {
     std::snprintf(text, sizeof text, "%s, hip >= %g leg", variant.c_str(), hip_bound);
-  } else if (group == "paper_era") {
+  } else if (group == ReproductionGroup::paper_era) {
     if (restarts > 0) {
       std::snprintf(text, sizeof text, "%s, NM %d evals, %d restarts, from tf %g s",
                     variant.c_str(), max_evaluations, restarts, start_tf);
@@ -158,185 +169,236 @@ std::string ReproductionRow::label() const {
   return text;
 }
 
-std::vector<ReproductionRow> run_reproduction(
-    const FiveLinkModel& model, const ReproductionSettings& s,
-    const std::function<void(const ReproductionRow&)>& progress) {
-  validate(s);
-  MultiStartSettings starts;
-  starts.starts = s.starts;
-  starts.spread = s.spread;
-  starts.seed = s.seed;
-  starts.threads = s.threads;
-  std::vector<ReproductionRow> rows;
-  const auto record = [&](ReproductionRow row) {
-    rows.push_back(std::move(row));
-    if (progress) progress(rows.back());
-  };
+namespace {
+
+// One reproduction study in progress: the rows so far, and the ways a row
+// is solved (multi-start until stable, extra starts from other rows'
+// optima). One member function per group of runs.
+class ReproductionRunner {
+ public:
+  ReproductionRunner(const FiveLinkModel& model, const ReproductionSettings& s,
+                     const std::function<void(const ReproductionRow&)>& progress)
+      : model_(model), s_(s), progress_(progress) {
+    starts_.starts = s.starts;
+    starts_.spread = s.spread;
+    starts_.seed = s.seed;
+    starts_.threads = s.threads;
+  }
+
+  std::vector<ReproductionRow> run() && {
+    run_variants();
+    run_bounds();
+    for (const std::string& v : s_.fixed_tf_variants) run_fixed_tf(v);
+    for (const std::string& v : s_.hip_bound_variants) run_hip_bound(v);
+    run_paper_era();
+    return std::move(rows_);
+  }
+
+ private:
+  using Seed = std::pair<std::string, std::vector<double>>;
+
+  static std::vector<double> best_x(const ReproductionRow& r) { return r.solution.search.best.x; }
+
+  void record(ReproductionRow row) {
+    rows_.push_back(std::move(row));
+    if (progress_) progress_(rows_.back());
+  }
+
   // Appends runs from `extra` starts to a row's search and takes a better
   // best; true when one of them is the new best.
-  const auto add_starts = [&](const FirstStepProblem& problem, ReproductionRow& row,
-                              const std::vector<std::vector<double>>& extra) {
+  bool add_starts(const FirstStepProblem& problem, ReproductionRow& row,
+                  const std::vector<std::vector<double>>& extra) const {
     if (extra.empty()) return false;
     const bool improved = merge_runs(row.solution.search,
-                                     solve_multistart(problem, extra, SolverOptions{}, s.threads));
+                                     solve_multistart(problem, extra, SolverOptions{}, s_.threads));
     if (improved) row.solution.report = describe(problem, row.solution.search.best.x);
     return improved;
-  };
+  }
+
   // Named starts (another run's optimum): added to the row's search, and the
   // row's best_from names the one that gave its best, if any did.
-  using Seed = std::pair<std::string, std::vector<double>>;
-  const auto add_seeds = [&](const FirstStepProblem& problem, ReproductionRow& row,
-                             const std::vector<Seed>& seeds) {
+  void add_seeds(const FirstStepProblem& problem, ReproductionRow& row,
+                 const std::vector<Seed>& seeds) const {
     std::vector<std::vector<double>> extra;
     for (const Seed& seed : seeds) extra.push_back(seed.second);
     const std::size_t before = row.solution.search.runs.size();
     if (add_starts(problem, row, extra)) {
       row.best_from = seeds[row.solution.search.best_start - before].first;
     }
-  };
-  // `adjust` sets the row's group-specific field and its definition's change.
-  const auto multistart = [&](const std::string& group, const std::string& variant, double scale,
-                              const std::function<void(ReproductionRow&)>& adjust) {
+  }
+
+  // A row of `group` for preset `variant` in the box widened by `scale`;
+  // `adjust` sets the row's group-specific field and its definition's
+  // change. Enough starts that the best is stable: doubled until it is
+  // (each start is seeded by its index, so the first n are the same in 2n).
+  ReproductionRow multistart(ReproductionGroup group, const std::string& variant, double scale,
+                             const std::function<void(ReproductionRow&)>& adjust) const {
     ReproductionRow row;
     row.group = group;
     row.variant = variant;
     row.bounds_scale = scale;
     row.definition = problem_preset(variant);
-    row.definition.speed = s.speed;
+    row.definition.speed = s_.speed;
     row.definition.bounds = widened(row.definition.bounds, scale);
     if (adjust) adjust(row);
-    const FirstStepProblem problem(model, row.definition);
-    // Enough starts that the best is stable: double them until it is (each
-    // start is seeded by its index, so the first n are the same in 2n).
-    row.solution = solve_first_step(problem, SolverOptions{}, starts);
+    const FirstStepProblem problem(model_, row.definition);
+    row.solution = solve_first_step(problem, SolverOptions{}, starts_);
     for (std::size_t n = row.solution.search.runs.size();
-         !stable(row.solution.search) && n < static_cast<std::size_t>(s.max_starts);
+         !stable(row.solution.search) && n < static_cast<std::size_t>(s_.max_starts);
          n = row.solution.search.runs.size()) {
       const std::vector<std::vector<double>> all =
-          perturbed_starts(problem, problem.nominal_start(), 2 * n, s.spread, s.seed);
+          perturbed_starts(problem, problem.nominal_start(), 2 * n, s_.spread, s_.seed);
       add_starts(problem, row, std::vector<std::vector<double>>(all.begin() + n, all.end()));
     }
     row.stable = stable(row.solution.search);
     return row;
-  };
-  const auto best_x = [](const ReproductionRow& r) { return r.solution.search.best.x; };
+  }
+
   // The variants' rows come first, in the settings' order; nullptr when `v`
   // is not among them.
-  const auto free_row = [&](const std::string& v) -> const ReproductionRow* {
-    const auto at = std::find(s.variants.begin(), s.variants.end(), v);
-    return at == s.variants.end() ? nullptr : &rows[at - s.variants.begin()];
-  };
+  const ReproductionRow* free_row(const std::string& v) const {
+    const auto at = std::find(s_.variants.begin(), s_.variants.end(), v);
+    return at == s_.variants.end() ? nullptr : &rows_[at - s_.variants.begin()];
+  }
 
   // The variants, then each re-solved from the others' optima where they
   // share a decision vector: a reading that relaxes another (touchdown-only
   // hip bound against the path bound) must do at least as well, and random
   // starts alone did not always find that basin.
-  std::vector<ReproductionRow> variants;
-  std::vector<FirstStepProblem> problems;
-  for (const std::string& v : s.variants) {
-    variants.push_back(multistart("variant", v, 1.0, {}));
-    problems.emplace_back(model, variants.back().definition);
-  }
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    std::vector<Seed> seeds;
-    for (std::size_t j = 0; j < variants.size(); ++j) {
-      if (j == i || problems[j].variable_names() != problems[i].variable_names()) continue;
-      if (!is_feasible(variants[j].solution.search.best.status)) continue;
-      seeds.emplace_back(variants[j].variant, best_x(variants[j]));
+  void run_variants() {
+    std::vector<ReproductionRow> variants;
+    std::vector<FirstStepProblem> problems;
+    for (const std::string& v : s_.variants) {
+      variants.push_back(multistart(ReproductionGroup::variant, v, 1.0, {}));
+      problems.emplace_back(model_, variants.back().definition);
     }
-    add_seeds(problems[i], variants[i], seeds);
-  }
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    record(finished(model, problems[i], std::move(variants[i])));
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      std::vector<Seed> seeds;
+      for (std::size_t j = 0; j < variants.size(); ++j) {
+        if (j == i || problems[j].variable_names() != problems[i].variable_names()) continue;
+        if (!is_feasible(variants[j].solution.search.best.status)) continue;
+        seeds.emplace_back(variants[j].variant, best_x(variants[j]));
+      }
+      add_seeds(problems[i], variants[i], seeds);
+    }
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      record(finished(model_, problems[i], std::move(variants[i])));
+    }
   }
 
   // Wider boxes contain the narrower: each also starts from the previous
   // box's optimum (and the variant's own, for the first box).
-  for (const std::string& v : s.bounds_variants) {
-    std::vector<Seed> previous;
-    if (const ReproductionRow* r = free_row(v)) previous.emplace_back(v, best_x(*r));
-    for (double scale : s.bounds_scales) {
-      ReproductionRow row = multistart("bounds", v, scale, {});
-      const FirstStepProblem problem(model, row.definition);
-      add_seeds(problem, row, previous);
-      previous = {{row.label(), best_x(row)}};
-      record(finished(model, problem, std::move(row)));
+  void run_bounds() {
+    for (const std::string& v : s_.bounds_variants) {
+      std::vector<Seed> previous;
+      if (const ReproductionRow* r = free_row(v)) previous.emplace_back(v, best_x(*r));
+      for (double scale : s_.bounds_scales) {
+        ReproductionRow row = multistart(ReproductionGroup::bounds, v, scale, {});
+        const FirstStepProblem problem(model_, row.definition);
+        add_seeds(problem, row, previous);
+        previous = {{row.label(), best_x(row)}};
+        record(finished(model_, problem, std::move(row)));
+      }
     }
   }
+
   // A one-parameter scan of a reading: each value also starts from the
   // free optimum (carried over by variable name) and from the previous
   // value's, since random starts alone found other basins than the free
   // solve did.
-  const auto scan = [&](const std::string& group, const std::string& v,
-                        const std::vector<double>& values,
-                        const std::function<void(ReproductionRow&, double)>& apply) {
+  void scan(ReproductionGroup group, const std::string& v, const std::vector<double>& values,
+            const std::function<void(ReproductionRow&, double)>& apply) {
     // Copied out: recording rows below may move the free row.
     std::optional<FirstStepProblem> free_problem;
     std::vector<double> free_x;
     if (const ReproductionRow* free = free_row(v)) {
-      free_problem.emplace(model, free->definition);
+      free_problem.emplace(model_, free->definition);
       free_x = best_x(*free);
     }
     std::optional<Seed> previous;
     for (double value : values) {
       ReproductionRow row = multistart(group, v, 1.0, [&](ReproductionRow& r) { apply(r, value); });
-      const FirstStepProblem problem(model, row.definition);
+      const FirstStepProblem problem(model_, row.definition);
       std::vector<Seed> seeds;
       if (free_problem) seeds.emplace_back(v, carried_over(*free_problem, free_x, problem));
       if (previous) seeds.push_back(*previous);
       add_seeds(problem, row, seeds);
       previous.emplace(row.label(), best_x(row));
-      record(finished(model, problem, std::move(row)));
+      record(finished(model_, problem, std::move(row)));
     }
-  };
+  }
+
   // What the paper's duration costs: the same problem with tf held there.
-  for (const std::string& v : s.fixed_tf_variants) {
-    scan("fixed_tf", v, s.fixed_tf_values, [](ReproductionRow& r, double tf) {
+  void run_fixed_tf(const std::string& v) {
+    scan(ReproductionGroup::fixed_tf, v, s_.fixed_tf_values, [](ReproductionRow& r, double tf) {
       r.start_tf = tf;
       r.definition.fixed_duration = tf;
     });
   }
+
   // How the hip-height bound (a judgement value) sets the step: the path
   // bound at each value.
-  for (const std::string& v : s.hip_bound_variants) {
-    scan("hip_bound", v, s.hip_bound_values, [](ReproductionRow& r, double h) {
+  void run_hip_bound(const std::string& v) {
+    scan(ReproductionGroup::hip_bound, v, s_.hip_bound_values, [](ReproductionRow& r, double h) {
       r.hip_bound = h;
       r.definition.hip_height_bound = HipHeightBound::path;
       r.definition.min_hip_height = h;
     });
   }
+
   // The paper's solver as it might have been run: one simplex on an exact
   // penalty from a rough start, stopped by an evaluation budget.
-  for (const std::string& v : s.paper_era_variants) {
-    for (int restarts : s.paper_era_restarts) {
-      for (double tf : s.paper_era_start_tf) {
-        for (int evaluations : s.paper_era_evaluations) {
-          ReproductionRow row;
-          row.restarts = restarts;
-          row.group = "paper_era";
-          row.variant = v;
-          row.max_evaluations = evaluations;
-          row.start_tf = tf;
-          row.definition = problem_preset(v);
-          row.definition.speed = s.speed;
-          const FirstStepProblem problem(model, row.definition);
-          std::vector<double> start = problem.nominal_start();
-          const auto& names = problem.variable_names();
-          const auto at = std::find(names.begin(), names.end(), "tf");
-          if (at != names.end()) start[at - names.begin()] = tf;
-          SolverOptions nm;
-          nm.algorithm = Algorithm::nelder_mead;
-          nm.constraints = ConstraintHandling::penalty;
-          nm.max_evaluations = evaluations;
-          nm.restarts = restarts;
-          row.solution.search = solve_multistart(problem, {start}, nm, 1);
-          row.solution.report = describe(problem, row.solution.search.best.x);
-          record(finished(model, problem, std::move(row)));
+  void run_paper_era() {
+    for (const std::string& v : s_.paper_era_variants) {
+      for (int restarts : s_.paper_era_restarts) {
+        for (double tf : s_.paper_era_start_tf) {
+          for (int evaluations : s_.paper_era_evaluations) {
+            record(paper_era_row(v, restarts, tf, evaluations));
+          }
         }
       }
     }
   }
-  return rows;
+
+  ReproductionRow paper_era_row(const std::string& v, int restarts, double tf,
+                                int evaluations) const {
+    ReproductionRow row;
+    row.restarts = restarts;
+    row.group = ReproductionGroup::paper_era;
+    row.variant = v;
+    row.max_evaluations = evaluations;
+    row.start_tf = tf;
+    row.definition = problem_preset(v);
+    row.definition.speed = s_.speed;
+    const FirstStepProblem problem(model_, row.definition);
+    std::vector<double> start = problem.nominal_start();
+    const auto& names = problem.variable_names();
+    const auto at = std::find(names.begin(), names.end(), "tf");
+    if (at != names.end()) start[at - names.begin()] = tf;
+    SolverOptions nm;
+    nm.algorithm = Algorithm::nelder_mead;
+    nm.constraints = ConstraintHandling::penalty;
+    nm.max_evaluations = evaluations;
+    nm.restarts = restarts;
+    row.solution.search = solve_multistart(problem, {start}, nm, 1);
+    row.solution.report = describe(problem, row.solution.search.best.x);
+    return finished(model_, problem, std::move(row));
+  }
+
+  const FiveLinkModel& model_;
+  const ReproductionSettings& s_;
+  const std::function<void(const ReproductionRow&)>& progress_;
+  MultiStartSettings starts_;
+  std::vector<ReproductionRow> rows_;
+};
+
+}  // namespace
+
+std::vector<ReproductionRow> run_reproduction(
+    const FiveLinkModel& model, const ReproductionSettings& s,
+    const std::function<void(const ReproductionRow&)>& progress) {
+  validate(s);
+  return ReproductionRunner(model, s, progress).run();
 }
 
 bool is_physical_step(const ReproductionRow& row, const PhysicalStep& physical) {
@@ -351,7 +413,7 @@ bool is_physical_step(const ReproductionRow& row, const PhysicalStep& physical) 
 }
 
 const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows,
-                                        const std::string& group,
+                                        ReproductionGroup group,
                                         const std::optional<PhysicalStep>& physical) {
   const ReproductionRow* best = nullptr;
   for (const ReproductionRow& r : rows) {

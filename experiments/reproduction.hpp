@@ -74,8 +74,18 @@ struct ReproductionSettings {
 // empty list, a scale below 1, ...).
 void validate(const ReproductionSettings& settings);
 
+// The study's groups of runs, each run by one function of run_reproduction.
+enum class ReproductionGroup {
+  variant,    // each reading as it is
+  bounds,     // in a widened box
+  fixed_tf,   // with tf held at each of fixed_tf_values
+  hip_bound,  // with the hip's path bound at each of hip_bound_values
+  paper_era,  // one early-stopped Nelder-Mead simplex
+};
+std::string reproduction_group_name(ReproductionGroup g);  // "variant", ..., "paper_era"
+
 struct ReproductionRow {
-  std::string group;    // "variant", "bounds", "fixed_tf", "hip_bound" or "paper_era"
+  ReproductionGroup group = ReproductionGroup::variant;
   std::string variant;  // the preset
   double bounds_scale = 1;
   int max_evaluations = 0;  // paper_era: the Nelder-Mead limit
@@ -109,7 +119,7 @@ std::vector<ReproductionRow> run_reproduction(
 // The feasible, stable row of `group` whose tf is nearest the paper's,
 // optionally only among physical steps; nullptr when none qualifies.
 const ReproductionRow* closest_to_paper(const std::vector<ReproductionRow>& rows,
-                                        const std::string& group,
+                                        ReproductionGroup group,
                                         const std::optional<PhysicalStep>& physical);
 
 // Whether the row's optimum is feasible and a physical step.

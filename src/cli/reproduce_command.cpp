@@ -38,7 +38,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const auto progress = [](const ReproductionRow& r) {
     std::printf("  %-44s %7.4g %10.6g %6.3f %4d/4 %6s  %s\n", r.label().c_str(),
                 r.solution.report.duration, r.solution.search.best.cost, r.lowest_hip_fraction,
-                r.claims.held(), r.group == "paper_era" ? "-" : (r.stable ? "yes" : "no"),
+                r.claims.held(),
+                r.group == ReproductionGroup::paper_era ? "-" : (r.stable ? "yes" : "no"),
                 status_name(r.solution.search.best.status).c_str());
     std::fflush(stdout);
   };
@@ -48,8 +49,8 @@ int run(const po::variables_map& vm, const Context& context) {
 
   write_reproduction_result(out, context.record("reproduce", s.seed, model.inputs), model.model, s,
                             rows, seconds);
-  const ReproductionRow* closest = closest_to_paper(rows, "variant", std::nullopt);
-  const ReproductionRow* physical = closest_to_paper(rows, "variant", s.physical);
+  const ReproductionRow* closest = closest_to_paper(rows, ReproductionGroup::variant, std::nullopt);
+  const ReproductionRow* physical = closest_to_paper(rows, ReproductionGroup::variant, s.physical);
   std::printf(
       "  closest to tf = %.2f s: %s; among physical steps (hip >= %.0f %%, step >= %.0f %% of "
       "leg): %s\n",

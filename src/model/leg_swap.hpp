@@ -3,7 +3,7 @@
 // physical posture reads (th1, th2, th3, th4) <- (th4, th3, th2, th1), th6
 // unchanged (spec geometry: K1' = K2, H' = H, K2' = K1, A2' = A1). The map
 // describes the same body only when the legs are alike, which
-// legs_are_symmetric() checks.
+// leg_asymmetry() checks.
 #pragma once
 
 #include <string>

@@ -52,7 +52,7 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalSte
       evaluations += s.evaluations;
       seconds += s.seconds;
     }
-    std::vector<std::string> row{r.group,
+    std::vector<std::string> row{reproduction_group_name(r.group),
                                  r.variant,
                                  r.label(),
                                  number(r.bounds_scale),
@@ -136,7 +136,7 @@ void write_reproduction_result(const std::filesystem::path& out, ResultRecord re
   starts.seed = s.seed;
   starts.threads = s.threads;
   for (const ReproductionRow& r : rows) {
-    if (r.group != "variant") continue;
+    if (r.group != ReproductionGroup::variant) continue;
     const FirstStepProblem problem(model, r.definition);
     ResultRecord variant = record;
     variant.command = "reproduce (variant " + r.variant + ")";
@@ -144,8 +144,8 @@ void write_reproduction_result(const std::filesystem::path& out, ResultRecord re
                             SolverOptions{}, starts, 0.0);
   }
   write_text_csv(out / "reproduction.csv", rows_table(rows, s.physical));
-  const ReproductionRow* closest = closest_to_paper(rows, "variant", std::nullopt);
-  const ReproductionRow* physical = closest_to_paper(rows, "variant", s.physical);
+  const ReproductionRow* closest = closest_to_paper(rows, ReproductionGroup::variant, std::nullopt);
+  const ReproductionRow* physical = closest_to_paper(rows, ReproductionGroup::variant, s.physical);
   write_json_file(out / "reproduction.json", {{"record", record_json(record)},
                                               {"paper_tf", kPaperDuration},
                                               {"wall_time_s", seconds},

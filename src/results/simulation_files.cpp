@@ -152,7 +152,7 @@ void write_replay_result(const std::filesystem::path& out, ResultRecord record,
   Json summary = {{"record", record_json(record)}, {"plan_tf", plan_tf}};
   summary.update(replay_json(r));
   summary["numerical_floor"] = numerical_floor_json(floor, settings.integrator);
-  summary["numerical_floor"]["this_run_vs_tightened_deg"] = integration_error * kDeg;
+  summary["numerical_floor"]["this_run_vs_tightened_deg"] = degrees(integration_error);
   write_json_file(out / "replay.json", summary);
 }
 

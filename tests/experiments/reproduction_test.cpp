@@ -108,12 +108,13 @@ TEST(Reproduction, RunsEachGroupAndPicksTheReadingNearestThePaper) {
     EXPECT_DOUBLE_EQ(r.lowest_hip_fraction, r.lowest_hip / 0.95);  // L1 + L2 rounds to 0.95 + 1 ulp
   }
   // Whichever is nearer 0.61 s among stable rows; only the bounded one is physical.
-  const ReproductionRow* physical = closest_to_paper(rows, "variant", PhysicalStep{0.85, 0});
+  const ReproductionRow* physical =
+      closest_to_paper(rows, ReproductionGroup::variant, PhysicalStep{0.85, 0});
   if (rows[1].stable) {
     ASSERT_NE(physical, nullptr);
     EXPECT_EQ(physical->variant, "hip_height_touchdown");
   }
-  EXPECT_EQ(closest_to_paper(rows, "bounds", std::nullopt), nullptr);
+  EXPECT_EQ(closest_to_paper(rows, ReproductionGroup::bounds, std::nullopt), nullptr);
 }
 
 // A fixed-tf run also starts from the free optimum: held at the free
@@ -150,7 +151,7 @@ TEST(Reproduction, HipBoundScanBoundsTheHipThroughout) {
   const std::vector<ReproductionRow> rows = run_reproduction(FiveLinkModel(), s);
   ASSERT_EQ(rows.size(), 2u);
   const ReproductionRow& r = rows[1];
-  EXPECT_EQ(r.group, "hip_bound");
+  EXPECT_EQ(r.group, ReproductionGroup::hip_bound);
   EXPECT_EQ(r.label(), "spec, hip >= 0.8 leg");
   EXPECT_EQ(r.definition.hip_height_bound, HipHeightBound::path);
   ASSERT_TRUE(is_feasible(r.solution.search.best.status));
@@ -166,7 +167,7 @@ TEST(Reproduction, HipBoundScanBoundsTheHipThroughout) {
 TEST(ClosestToPaper, WantsTheHipUpToTheBetweenNodeDipAndTheFootAhead) {
   auto row = [](double tf, double hip_fraction, double step_fraction) {
     ReproductionRow r;
-    r.group = "variant";
+    r.group = ReproductionGroup::variant;
     r.variant = "tf " + std::to_string(tf);
     r.stable = true;
     r.solution.report.duration = tf;
@@ -179,8 +180,9 @@ TEST(ClosestToPaper, WantsTheHipUpToTheBetweenNodeDipAndTheFootAhead) {
                                              row(0.86, 0.84997, 1), row(0.7, 0.848, 1),
                                              row(0.62, 0.7, 1)};
   const PhysicalStep physical{0.85, 0.25};
-  EXPECT_EQ(closest_to_paper(rows, "variant", std::nullopt)->variant, rows[4].variant);
-  EXPECT_EQ(closest_to_paper(rows, "variant", physical)->variant, rows[2].variant);
+  EXPECT_EQ(closest_to_paper(rows, ReproductionGroup::variant, std::nullopt)->variant,
+            rows[4].variant);
+  EXPECT_EQ(closest_to_paper(rows, ReproductionGroup::variant, physical)->variant, rows[2].variant);
   EXPECT_FALSE(is_physical_step(rows[1], physical));  // the foot lands behind
   EXPECT_FALSE(is_physical_step(rows[3], physical));  // 1.9 mm below: more than a dip
   std::vector<ReproductionRow> infeasible = rows;
@@ -188,7 +190,8 @@ TEST(ClosestToPaper, WantsTheHipUpToTheBetweenNodeDipAndTheFootAhead) {
   EXPECT_FALSE(is_physical_step(infeasible[2], physical));  // not a solution at all
   std::vector<ReproductionRow> unstable = rows;
   unstable[2].stable = false;
-  EXPECT_EQ(closest_to_paper(unstable, "variant", physical)->variant, rows[0].variant);
+  EXPECT_EQ(closest_to_paper(unstable, ReproductionGroup::variant, physical)->variant,
+            rows[0].variant);
 }
 
 }  // namespace
