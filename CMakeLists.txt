@@ -174,6 +174,7 @@ target_link_libraries(gaitlab_results PUBLIC gaitlab_experiments gaitlab_io)
 # Tables and figures from result files: reads files only.
 gaitlab_library(gaitlab_report
   src/report/table.cpp
+  src/report/study_summary.cpp
   src/report/result_tables.cpp
   src/report/figures.cpp)
 target_link_libraries(gaitlab_report PUBLIC gaitlab_io)

@@ -32,15 +32,15 @@ std::vector<double> equally_spaced(double t0, double t1, int n) {
   return t;
 }
 
-SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, const Vector5& q0,
-                          const Vector5& qd0, const SimulationSettings& settings) {
-  const std::vector<double>& times = settings.output_times;
+namespace {
+
+// Output times must increase and lie within the input's span (1e-12 s of
+// slack for times computed from a rate).
+void check_output_times(const std::vector<double>& times, const TorqueInput& input) {
   if (times.size() < 2) throw std::invalid_argument("a simulation needs at least 2 output times");
   for (std::size_t i = 1; i < times.size(); ++i) {
     if (!(times[i] > times[i - 1])) throw std::invalid_argument("output times must increase");
   }
-  // Inputs are defined on their own span only (1e-12 s of slack for times
-  // computed from a rate).
   const double slack = 1e-12 * std::max(1.0, std::abs(input.end_time()));
   if (times.front() < input.start_time() - slack || times.back() > input.end_time() + slack) {
     throw std::invalid_argument("output times [" + std::to_string(times.front()) + ", " +
@@ -48,95 +48,138 @@ SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, 
                                 std::to_string(input.start_time()) + ", " +
                                 std::to_string(input.end_time()) + "] s");
   }
-  const auto began = std::chrono::steady_clock::now();
-  WalkerOde ode(model, input, settings.events);
-  Eigen::Matrix<double, 10, 1> y0;
-  y0 << q0, qd0;
-  const std::unique_ptr<OdeIntegrator> owner = make_integrator(
-      ode, times.front(), std::span<const double>(y0.data(), 10), settings.integrator);
-  OdeIntegrator& integrator = *owner;
-  integrator.set_stop_time(times.back());
+}
 
-  SimulationResult result;
-  result.trajectory.reserve(times.size() + 1);
-  Eigen::Matrix<double, 10, 1> y;
-  const auto record = [&](double t) {
-    const Vector5 q = y.head<5>(), qd = y.tail<5>();
-    const Vector5 T = input.torque(t);
-    result.trajectory.push_back({{t, q, qd, forward_dynamics(model, q, qd, T)}, T});
-  };
-  const auto current = [&]() {
-    const std::span<const double> s = integrator.state();
-    std::copy(s.begin(), s.end(), y.data());
-  };
-  const auto stops = [&](EventKind kind) {
-    return std::find(settings.events.stop_on.begin(), settings.events.stop_on.end(), kind) !=
-           settings.events.stop_on.end();
-  };
+// One run: the integrator stepped one internal step at a time, the outputs
+// each step passes taken from its interpolant (what a normal-mode return
+// per output would do, without the returns), and the roots turned into
+// events.
+class Run {
+ public:
+  Run(const FiveLinkModel& model, const TorqueInput& input, const Vector5& q0, const Vector5& qd0,
+      const SimulationSettings& settings)
+      : model_(model),
+        input_(input),
+        settings_(settings),
+        times_(settings.output_times),
+        ode_(model, input, settings.events) {
+    y_ << q0, qd0;
+    integrator_ = make_integrator(ode_, times_.front(), std::span<const double>(y_.data(), 10),
+                                  settings.integrator);
+    integrator_->set_stop_time(times_.back());
+    result_.trajectory.reserve(times_.size() + 1);
+  }
 
-  y = y0;
-  record(times.front());
-  // One internal step at a time; the outputs a step passes are interpolated
-  // (CVODE's own CV_NORMAL does the same, with a return per output).
-  std::size_t next = 1;
-  long steps_toward_next = 0;  // CV_NORMAL's mxstep, kept by hand in one-step mode
-  while (next < times.size()) {
-    OdeIntegrator::Step step = integrator.step(times.back());
+  SimulationResult run() && {
+    record(times_.front());
     using Kind = OdeIntegrator::Step::Kind;
-    if (step.kind != Kind::failure && ++steps_toward_next > settings.integrator.max_steps &&
-        times[next] > step.t) {
-      step.kind = Kind::failure;
-      step.failure =
-          "CV_TOO_MUCH_WORK: " + std::to_string(settings.integrator.max_steps) +
-          " steps (max-steps) without reaching the output at t = " + std::to_string(times[next]) +
-          " s";
-    }
-    const double reached = step.kind == Kind::reached ? times.back() : step.t;
-    if (step.kind != Kind::failure) {
-      for (; next < times.size() && times[next] <= reached; ++next) {
-        if (next == times.size() - 1 && step.kind == Kind::reached) {
-          current();  // exactly at the stop time
-        } else {
-          integrator.interpolate(times[next], std::span<double>(y.data(), 10));
-        }
-        record(times[next]);
-        steps_toward_next = 0;
+    while (next_ < times_.size()) {
+      OdeIntegrator::Step step = integrator_->step(times_.back());
+      limit_work(step);
+      if (step.kind != Kind::failure) record_outputs_passed(step);
+      if (step.kind == Kind::failure) {
+        fail(step);
+        break;
       }
+      if (step.kind == Kind::root && record_events(step)) break;
     }
-    if (step.kind == Kind::failure) {
-      result.status = SimulationStatus::integrator_failure;
-      result.message = ode_method_name(settings.integrator.method) +
-                       " stopped at t = " + std::to_string(step.t) + " s: " + step.failure;
-      current();
-      record(step.t);
-      break;
+    if (result_.status == SimulationStatus::completed && settings_.planned_touchdown) {
+      const TrajectorySample& last = result_.trajectory.back();
+      result_.events.push_back({EventKind::touchdown, times_.back(), last.q, last.qd});
     }
-    if (step.kind != Kind::root) continue;
-    // Roots: record each; stop if one of them should end the run.
-    current();
+    result_.stats = integrator_->stats();
+    return std::move(result_);
+  }
+
+ private:
+  void record(double t) {
+    const Vector5 q = y_.head<5>(), qd = y_.tail<5>();
+    const Vector5 T = input_.torque(t);
+    result_.trajectory.push_back({{t, q, qd, forward_dynamics(model_, q, qd, T)}, T});
+  }
+
+  void load_state() {
+    const std::span<const double> s = integrator_->state();
+    std::copy(s.begin(), s.end(), y_.data());
+  }
+
+  // The normal mode's step limit between two outputs, kept by hand in
+  // one-step mode, with its name.
+  void limit_work(OdeIntegrator::Step& step) {
+    using Kind = OdeIntegrator::Step::Kind;
+    if (step.kind != Kind::failure && ++steps_toward_next_ > settings_.integrator.max_steps &&
+        times_[next_] > step.t) {
+      step.kind = Kind::failure;
+      step.failure = "CV_TOO_MUCH_WORK: " + std::to_string(settings_.integrator.max_steps) +
+                     " steps (max-steps) without reaching the output at t = " +
+                     std::to_string(times_[next_]) + " s";
+    }
+  }
+
+  void record_outputs_passed(const OdeIntegrator::Step& step) {
+    using Kind = OdeIntegrator::Step::Kind;
+    const double reached = step.kind == Kind::reached ? times_.back() : step.t;
+    for (; next_ < times_.size() && times_[next_] <= reached; ++next_) {
+      if (next_ == times_.size() - 1 && step.kind == Kind::reached) {
+        load_state();  // exactly at the stop time
+      } else {
+        integrator_->interpolate(times_[next_], std::span<double>(y_.data(), 10));
+      }
+      record(times_[next_]);
+      steps_toward_next_ = 0;
+    }
+  }
+
+  void fail(const OdeIntegrator::Step& step) {
+    result_.status = SimulationStatus::integrator_failure;
+    result_.message = ode_method_name(settings_.integrator.method) +
+                      " stopped at t = " + std::to_string(step.t) + " s: " + step.failure;
+    load_state();
+    record(step.t);
+  }
+
+  // Records each root's event; true when one of them ends the run.
+  bool record_events(const OdeIntegrator::Step& step) {
+    load_state();
+    const std::vector<EventKind>& stop_on = settings_.events.stop_on;
     bool stop = false;
     for (std::size_t r = 0; r < step.roots.size(); ++r) {
       if (step.roots[r] == 0) continue;
-      const EventKind kind = ode.root_kind(static_cast<int>(r));
-      if (result.events.size() < kMaxEvents) {
-        result.events.push_back({kind, step.t, y.head<5>(), y.tail<5>()});
+      const EventKind kind = ode_.root_kind(static_cast<int>(r));
+      if (result_.events.size() < kMaxEvents) {
+        result_.events.push_back({kind, step.t, y_.head<5>(), y_.tail<5>()});
       }
-      if (stops(kind) && !stop) {
+      if (!stop && std::find(stop_on.begin(), stop_on.end(), kind) != stop_on.end()) {
         stop = true;
-        result.message = event_name(kind) + " at t = " + std::to_string(step.t) + " s";
+        result_.message = event_name(kind) + " at t = " + std::to_string(step.t) + " s";
       }
     }
     if (stop) {
-      result.status = SimulationStatus::stopped_by_event;
-      if (result.trajectory.back().t < step.t) record(step.t);
-      break;
+      result_.status = SimulationStatus::stopped_by_event;
+      if (result_.trajectory.back().t < step.t) record(step.t);
     }
+    return stop;
   }
-  if (result.status == SimulationStatus::completed && settings.planned_touchdown) {
-    const TrajectorySample& last = result.trajectory.back();
-    result.events.push_back({EventKind::touchdown, times.back(), last.q, last.qd});
-  }
-  result.stats = integrator.stats();
+
+  const FiveLinkModel& model_;
+  const TorqueInput& input_;
+  const SimulationSettings& settings_;
+  const std::vector<double>& times_;
+  WalkerOde ode_;
+  Eigen::Matrix<double, 10, 1> y_;
+  std::unique_ptr<OdeIntegrator> integrator_;
+  SimulationResult result_;
+  std::size_t next_ = 1;        // the next output time to record
+  long steps_toward_next_ = 0;  // steps since the last output
+};
+
+}  // namespace
+
+SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, const Vector5& q0,
+                          const Vector5& qd0, const SimulationSettings& settings) {
+  check_output_times(settings.output_times, input);
+  const auto began = std::chrono::steady_clock::now();
+  SimulationResult result = Run(model, input, q0, qd0, settings).run();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return result;
 }

@@ -17,6 +17,7 @@
 #include "model/kinematics.hpp"
 #include "model/units.hpp"
 #include "report/result_tables.hpp"
+#include "report/study_summary.hpp"
 
 namespace gaitlab {
 namespace {
@@ -257,195 +258,227 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
 
 // --- study: bands, rates, errors ---------------------------------------------
 
-std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
-  const Json record = read_json_file(dir / "study.json");
-  const ResultRecord provenance = read_record(record, (dir / "study.json").string());
-  const Json& study = provenance.settings.at("study");
-  const std::vector<double> levels = study.at("levels").get<std::vector<double>>();
-  const double tf = record.at("plan_tf").get<double>();
-  const int points = study.at("output_points").get<int>();
-  const std::string tag = "study_" + dir.filename().string();
+// What every figure of one study shares.
+struct StudyFigures {
+  const StudySummary& s;
+  const fs::path& out;
+  std::string tag;         // "study_DIR"
+  double tf;               // s
+  int points;              // output samples of a replay
+  std::string level_tics;  // gnuplot: the levels as x tics
   std::vector<Figure> figures;
+};
 
-  std::vector<std::string> direct, inverse;
-  for (const Json& arm : study.at("arms")) {
-    (arm.at("side") == "direct" ? direct : inverse).push_back(arm.at("name").get<std::string>());
-  }
-  std::string level_tics = "set xtics (";
-  for (std::size_t l = 0; l < levels.size(); ++l) {
-    level_tics +=
-        (l ? ", " : "") + std::string("'") + format_double(levels[l]) + "' " + std::to_string(l);
-  }
-  level_tics += ")\nset xrange [-0.3:" + std::to_string(levels.size() - 0.7) +
-                "]\nset xlabel 'noise level'\n";
-
-  const TextTable summary = read_text_csv(dir / "summary.csv");
-  const auto value = [&](const std::string& arm, double level, const std::string& metric,
-                         const std::string& field) -> std::string {
-    const std::size_t a = summary.column("arm"), lv = summary.column("level"),
-                      m = summary.column("metric"), f = summary.column(field);
-    for (const auto& row : summary.rows) {
-      if (row[a] == arm && std::stod(row[lv]) == level && row[m] == metric)
-        return row[f].empty() ? "NaN" : row[f];
-    }
-    return "NaN";
-  };
-
-  if (!direct.empty()) {
-    // Deviation bands: at each output time, over the trials still running,
-    // while at least half of them are.
-    const TextTable curves = read_text_csv(dir / "deviation_curves.csv");
-    const std::size_t arm_col = curves.column("arm"), level_col = curves.column("level_index");
-    for (const std::string& arm : direct) {
-      std::ostringstream data;
-      data << "# t, then per level: median p5 p95 of the largest joint-angle deviation (deg)\n";
-      for (int i = 0; i < points; ++i) {
-        data << num(tf * i / (points - 1));
-        for (std::size_t l = 0; l < levels.size(); ++l) {
-          std::vector<double> v;
-          std::size_t trials = 0;
-          for (const auto& row : curves.rows) {
-            if (row[arm_col] != arm || std::stoul(row[level_col]) != l) continue;
-            ++trials;
-            const std::string& c = row[3 + i];
-            if (!c.empty()) v.push_back(std::max(std::stod(c), 1e-12));
-          }
-          if (trials > 0 && v.size() * 2 >= trials) {
-            std::sort(v.begin(), v.end());
-            const auto q = [&](double p) {
-              const double h = (v.size() - 1) * p;
-              const std::size_t lo = static_cast<std::size_t>(h),
-                                hi = std::min(lo + 1, v.size() - 1);
-              return v[lo] + (h - lo) * (v[hi] - v[lo]);
-            };
-            data << ' ' << num(q(0.5)) << ' ' << num(q(0.05)) << ' ' << num(q(0.95));
-          } else {
-            data << " NaN NaN NaN";
-          }
-        }
-        data << '\n';
-      }
-      const std::string id = tag + "_" + arm + "_deviation_bands";
-      write_text(out / (id + ".dat"), data.str());
-      std::ostringstream s;
-      s << "set title 'Deviation from the plan: " << label(arm) << "'\n"
-        << "set xlabel 't (s)'\nset ylabel 'deviation (deg)'\nset logscale y\n"
-        << "set format y '10^{%L}'\nset yrange [1e-6:1000]\nset xrange [0:" << num(tf)
-        << "]\nset grid\n"
-        << "set key outside right top title 'level' box\n"
-        << "set label 1 'median, 5-95 % band' at graph 0.45, graph 0.08 font ',18'\n"
-        << "set style fill transparent solid 0.2 noborder\nplot ";
-      for (std::size_t l = 0; l < levels.size(); ++l) {
-        const int c = 2 + 3 * static_cast<int>(l);
-        s << (l ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c + 1 << ":" << c + 2
-          << " w filledcurves lc " << l + 1 << " notitle, '" << id << ".dat' u 1:" << c
-          << " w l lw 2 lc " << l + 1 << " t '" << format_double(levels[l]) << "'";
-      }
-      if (record.contains("floors") && record["floors"].contains("integration")) {
-        s << ", \\\n     "
-          << num(std::max(record["floors"]["integration"]["at_settings"]["final_deg"].get<double>(),
-                          1e-12))
-          << " w l dt 3 lw 2 lc rgb 'dark-red' t 'floor'";
-      }
-      s << "\n";
-      figures.push_back(make_figure(out, id, "Deviation bands over time", s.str()));
-    }
-    // Violation rates and times against level, one panel each.
-    for (const std::string& arm : direct) {
-      const std::string kinds[] = {
-          "any_violation", "ankle_scuff", "stance_knee_hyperextension", "swing_knee_hyperextension",
-          "trunk_tilt",    "fall"};
-      std::ostringstream data;
-      data << "# level index, then per event: rate low high; then median t > 1 deg, median t to "
-              "violation\n";
-      for (std::size_t l = 0; l < levels.size(); ++l) {
-        data << l;
-        for (const std::string& k : kinds) {
-          data << ' ' << value(arm, levels[l], k, "rate") << ' '
-               << value(arm, levels[l], k, "rate_low") << ' '
-               << value(arm, levels[l], k, "rate_high");
-        }
-        data << ' ' << value(arm, levels[l], "exceeds_1deg", "median") << ' '
-             << value(arm, levels[l], "any_violation", "median") << '\n';
-      }
-      const std::string id = tag + "_" + arm + "_violations";
-      write_text(out / (id + ".dat"), data.str());
-      std::ostringstream s;
-      s << "set multiplot layout 2,1 title 'Violations: " << label(arm) << "'\n"
-        << level_tics
-        << "set lmargin at screen 0.17\nset rmargin at screen 0.62\nset key outside right center "
-           "font ',17'\n"
-        << "unset xlabel\nset ylabel 'rate (95 % CI)'\nset yrange [-0.05:1.05]\nset grid\n"
-        << "array K[6] = ['any', 'ankle scuff', 'stance knee hyperext.', 'swing knee hyperext.', "
-           "'trunk tilt', 'fall']\n"
-        << "plot for [k=1:6] '" << id
-        << ".dat' u ($1 + 0.04*(k-3.5)):(column(3*k-1)):(column(3*k)):(column(3*k+1)) "
-        << "w yerrorlines lw 2 t K[k]\n"
-        << "set xlabel 'noise level'\nset ylabel 'median t (s)'\nset yrange [0:*]\n"
-        << "plot '" << id
-        << ".dat' u 1:20 w lp lw 2 pt 7 t 'to 1 deg', '' u 1:21 w lp lw 2 pt 5 t 'to first "
-           "violation'\n"
-        << "unset multiplot\n";
-      figures.push_back(
-          make_figure(out, id, "Violation rate against noise level", s.str(), false, true));
-    }
-  }
-  if (!inverse.empty()) {
+// Deviation bands: at each output time, over the trials still running,
+// while at least half of them are; one figure per direct arm.
+void deviation_band_figures(StudyFigures& f, const fs::path& dir) {
+  const StudySummary& summary = f.s;
+  const std::vector<double>& levels = summary.levels;
+  const double tf = f.tf;
+  const int points = f.points;
+  const std::string& tag = f.tag;
+  const fs::path& out = f.out;
+  const Json& record = summary.record;
+  std::vector<Figure>& figures = f.figures;
+  const std::vector<std::string> direct = summary.arms_on("direct");
+  // Deviation bands: at each output time, over the trials still running,
+  // while at least half of them are.
+  const TextTable curves = read_text_csv(dir / "deviation_curves.csv");
+  const std::size_t arm_col = curves.column("arm"), level_col = curves.column("level_index");
+  for (const std::string& arm : direct) {
     std::ostringstream data;
-    data << "# level index, then per method: median and p95 of the relative RMS torque error "
-            "over the step, median over its interior\n";
-    for (std::size_t l = 0; l < levels.size(); ++l) {
-      data << l;
-      for (const std::string& arm : inverse) {
-        data << ' ' << value(arm, levels[l], "relative_rms_error", "median") << ' '
-             << value(arm, levels[l], "relative_rms_error", "p95") << ' '
-             << value(arm, levels[l], "interior_relative_rms_error", "median");
+    data << "# t, then per level: median p5 p95 of the largest joint-angle deviation (deg)\n";
+    for (int i = 0; i < points; ++i) {
+      data << num(tf * i / (points - 1));
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        std::vector<double> v;
+        std::size_t trials = 0;
+        for (const auto& row : curves.rows) {
+          if (row[arm_col] != arm || std::stoul(row[level_col]) != l) continue;
+          ++trials;
+          const std::string& c = row[3 + i];
+          if (!c.empty()) v.push_back(std::max(std::stod(c), 1e-12));
+        }
+        if (trials > 0 && v.size() * 2 >= trials) {
+          std::sort(v.begin(), v.end());
+          const auto q = [&](double p) {
+            const double h = (v.size() - 1) * p;
+            const std::size_t lo = static_cast<std::size_t>(h), hi = std::min(lo + 1, v.size() - 1);
+            return v[lo] + (h - lo) * (v[hi] - v[lo]);
+          };
+          data << ' ' << num(q(0.5)) << ' ' << num(q(0.05)) << ' ' << num(q(0.95));
+        } else {
+          data << " NaN NaN NaN";
+        }
       }
       data << '\n';
     }
-    const std::string id = tag + "_inverse_errors";
+    const std::string id = tag + "_" + arm + "_deviation_bands";
     write_text(out / (id + ".dat"), data.str());
     std::ostringstream s;
-    s << "set title \"Torque error from noisy kinematics\\n{/*0.7 median solid, p95 dashed, "
-         "interior (0.1-0.9 tf) dotted}\"\n"
-      << level_tics << "set ylabel 'largest joint RMS / plan peak |T|'\nset logscale y\n"
-      << "set format y '10^{%L}'\nset grid\n"
-      << "set key outside bottom center horizontal maxrows 2 font ',15'\nplot ";
-    for (std::size_t a = 0; a < inverse.size(); ++a) {
-      const int c = 2 + 3 * static_cast<int>(a);
-      s << (a ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c << " w lp lw 2 pt 7 lc "
-        << a + 1 << " t '" << label(inverse[a]) << "', '' u 1:" << c + 1 << " w l lw 1 dt 2 lc "
-        << a + 1 << " notitle, '' u 1:" << c + 2 << " w l lw 2 dt 3 lc " << a + 1 << " notitle";
+    s << "set title 'Deviation from the plan: " << label(arm) << "'\n"
+      << "set xlabel 't (s)'\nset ylabel 'deviation (deg)'\nset logscale y\n"
+      << "set format y '10^{%L}'\nset yrange [1e-6:1000]\nset xrange [0:" << num(tf)
+      << "]\nset grid\n"
+      << "set key outside right top title 'level' box\n"
+      << "set label 1 'median, 5-95 % band' at graph 0.45, graph 0.08 font ',18'\n"
+      << "set style fill transparent solid 0.2 noborder\nplot ";
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      const int c = 2 + 3 * static_cast<int>(l);
+      s << (l ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c + 1 << ":" << c + 2
+        << " w filledcurves lc " << l + 1 << " notitle, '" << id << ".dat' u 1:" << c
+        << " w l lw 2 lc " << l + 1 << " t '" << format_double(levels[l]) << "'";
+    }
+    if (record.contains("floors") && record["floors"].contains("integration")) {
+      s << ", \\\n     "
+        << num(std::max(record["floors"]["integration"]["at_settings"]["final_deg"].get<double>(),
+                        1e-12))
+        << " w l dt 3 lw 2 lc rgb 'dark-red' t 'floor'";
     }
     s << "\n";
-    figures.push_back(make_figure(out, id, "Inverse torque error against noise level", s.str()));
-    // Each joint against its own peak |T|, one figure per method.
-    for (const std::string& arm : inverse) {
-      std::ostringstream joints;
-      joints << "# level index, then per joint (T1 T2 T3 T4 T6): median RMS error / that "
-                "joint's peak |T|\n";
-      for (std::size_t l = 0; l < levels.size(); ++l) {
-        joints << l;
-        for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
-          joints << ' '
-                 << value(arm, levels[l], std::string("own_relative_rms_error_") + j, "median");
-        }
-        joints << '\n';
-      }
-      const std::string joint_id = tag + "_" + arm + "_joint_errors";
-      write_text(out / (joint_id + ".dat"), joints.str());
-      std::ostringstream g;
-      g << "set title 'Torque error per joint: " << label(arm) << "'\n"
-        << level_tics << "set ylabel 'RMS error / the joint''s own peak |T|'\nset logscale y\n"
-        << "set format y '10^{%L}'\nset grid\nset key outside right top box\n"
-        << "array J[5] = ['T1 ankle', 'T2 stance knee', 'T3 swing hip', 'T4 swing knee', "
-           "'T6 stance hip']\n"
-        << "plot for [j=1:5] '" << joint_id << ".dat' u 1:(column(j+1)) w lp lw 2 pt 7 t J[j]\n";
-      figures.push_back(make_figure(out, joint_id,
-                                    "Inverse torque error per joint against noise level", g.str()));
-    }
+    figures.push_back(make_figure(out, id, "Deviation bands over time", s.str()));
   }
-  return figures;
+}
+
+// Violation rates and times against level, one figure (two panels) per
+// direct arm.
+void violation_figures(StudyFigures& f) {
+  const StudySummary& summary = f.s;
+  const std::vector<double>& levels = summary.levels;
+  const std::string& tag = f.tag;
+  const fs::path& out = f.out;
+  const std::string& level_tics = f.level_tics;
+  std::vector<Figure>& figures = f.figures;
+  const std::vector<std::string> direct = summary.arms_on("direct");
+  // Violation rates and times against level, one panel each.
+  for (const std::string& arm : direct) {
+    const std::string kinds[] = {
+        "any_violation", "ankle_scuff", "stance_knee_hyperextension", "swing_knee_hyperextension",
+        "trunk_tilt",    "fall"};
+    std::ostringstream data;
+    data << "# level index, then per event: rate low high; then median t > 1 deg, median t to "
+            "violation\n";
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      data << l;
+      for (const std::string& k : kinds) {
+        data << ' ' << summary.cell(arm, levels[l], k, "rate") << ' '
+             << summary.cell(arm, levels[l], k, "rate_low") << ' '
+             << summary.cell(arm, levels[l], k, "rate_high");
+      }
+      data << ' ' << summary.cell(arm, levels[l], "exceeds_1deg", "median") << ' '
+           << summary.cell(arm, levels[l], "any_violation", "median") << '\n';
+    }
+    const std::string id = tag + "_" + arm + "_violations";
+    write_text(out / (id + ".dat"), data.str());
+    std::ostringstream s;
+    s << "set multiplot layout 2,1 title 'Violations: " << label(arm) << "'\n"
+      << level_tics
+      << "set lmargin at screen 0.17\nset rmargin at screen 0.62\nset key outside right center "
+         "font ',17'\n"
+      << "unset xlabel\nset ylabel 'rate (95 % CI)'\nset yrange [-0.05:1.05]\nset grid\n"
+      << "array K[6] = ['any', 'ankle scuff', 'stance knee hyperext.', 'swing knee hyperext.', "
+         "'trunk tilt', 'fall']\n"
+      << "plot for [k=1:6] '" << id
+      << ".dat' u ($1 + 0.04*(k-3.5)):(column(3*k-1)):(column(3*k)):(column(3*k+1)) "
+      << "w yerrorlines lw 2 t K[k]\n"
+      << "set xlabel 'noise level'\nset ylabel 'median t (s)'\nset yrange [0:*]\n"
+      << "plot '" << id
+      << ".dat' u 1:20 w lp lw 2 pt 7 t 'to 1 deg', '' u 1:21 w lp lw 2 pt 5 t 'to first "
+         "violation'\n"
+      << "unset multiplot\n";
+    figures.push_back(
+        make_figure(out, id, "Violation rate against noise level", s.str(), false, true));
+  }
+}
+
+// The inverse side's errors against level: the aggregate over the step and
+// its interior for every method, then each joint against its own peak.
+void inverse_error_figures(StudyFigures& f) {
+  const StudySummary& summary = f.s;
+  const std::vector<double>& levels = summary.levels;
+  const std::string& tag = f.tag;
+  const fs::path& out = f.out;
+  const std::string& level_tics = f.level_tics;
+  std::vector<Figure>& figures = f.figures;
+  const std::vector<std::string> inverse = summary.arms_on("inverse");
+  if (inverse.empty()) return;
+  std::ostringstream data;
+  data << "# level index, then per method: median and p95 of the relative RMS torque error "
+          "over the step, median over its interior\n";
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    data << l;
+    for (const std::string& arm : inverse) {
+      data << ' ' << summary.cell(arm, levels[l], "relative_rms_error", "median") << ' '
+           << summary.cell(arm, levels[l], "relative_rms_error", "p95") << ' '
+           << summary.cell(arm, levels[l], "interior_relative_rms_error", "median");
+    }
+    data << '\n';
+  }
+  const std::string id = tag + "_inverse_errors";
+  write_text(out / (id + ".dat"), data.str());
+  std::ostringstream s;
+  s << "set title \"Torque error from noisy kinematics\\n{/*0.7 median solid, p95 dashed, "
+       "interior (0.1-0.9 tf) dotted}\"\n"
+    << level_tics << "set ylabel 'largest joint RMS / plan peak |T|'\nset logscale y\n"
+    << "set format y '10^{%L}'\nset grid\n"
+    << "set key outside bottom center horizontal maxrows 2 font ',15'\nplot ";
+  for (std::size_t a = 0; a < inverse.size(); ++a) {
+    const int c = 2 + 3 * static_cast<int>(a);
+    s << (a ? ", \\\n     " : "") << "'" << id << ".dat' u 1:" << c << " w lp lw 2 pt 7 lc "
+      << a + 1 << " t '" << label(inverse[a]) << "', '' u 1:" << c + 1 << " w l lw 1 dt 2 lc "
+      << a + 1 << " notitle, '' u 1:" << c + 2 << " w l lw 2 dt 3 lc " << a + 1 << " notitle";
+  }
+  s << "\n";
+  figures.push_back(make_figure(out, id, "Inverse torque error against noise level", s.str()));
+  // Each joint against its own peak |T|, one figure per method.
+  for (const std::string& arm : inverse) {
+    std::ostringstream joints;
+    joints << "# level index, then per joint (T1 T2 T3 T4 T6): median RMS error / that "
+              "joint's peak |T|\n";
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      joints << l;
+      for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
+        joints << ' '
+               << summary.cell(arm, levels[l], std::string("own_relative_rms_error_") + j, "median");
+      }
+      joints << '\n';
+    }
+    const std::string joint_id = tag + "_" + arm + "_joint_errors";
+    write_text(out / (joint_id + ".dat"), joints.str());
+    std::ostringstream g;
+    g << "set title 'Torque error per joint: " << label(arm) << "'\n"
+      << level_tics << "set ylabel 'RMS error / the joint''s own peak |T|'\nset logscale y\n"
+      << "set format y '10^{%L}'\nset grid\nset key outside right top box\n"
+      << "array J[5] = ['T1 ankle', 'T2 stance knee', 'T3 swing hip', 'T4 swing knee', "
+         "'T6 stance hip']\n"
+      << "plot for [j=1:5] '" << joint_id << ".dat' u 1:(column(j+1)) w lp lw 2 pt 7 t J[j]\n";
+    figures.push_back(
+        make_figure(out, joint_id, "Inverse torque error per joint against noise level", g.str()));
+  }
+}
+
+std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
+  const StudySummary s(dir);
+  std::string level_tics = "set xtics (";
+  for (std::size_t l = 0; l < s.levels.size(); ++l) {
+    level_tics +=
+        (l ? ", " : "") + std::string("'") + format_double(s.levels[l]) + "' " + std::to_string(l);
+  }
+  level_tics += ")\nset xrange [-0.3:" + std::to_string(s.levels.size() - 0.7) +
+                "]\nset xlabel 'noise level'\n";
+  StudyFigures f{s,
+                 out,
+                 "study_" + dir.filename().string(),
+                 s.record.at("plan_tf").get<double>(),
+                 s.study().at("output_points").get<int>(),
+                 level_tics,
+                 {}};
+  if (!s.arms_on("direct").empty()) {
+    deviation_band_figures(f, dir);
+    violation_figures(f);
+  }
+  inverse_error_figures(f);
+  return std::move(f.figures);
 }
 
 // --- reproduce: what the paper's duration costs ------------------------------

@@ -10,6 +10,7 @@
 #include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "model/types.hpp"
+#include "report/study_summary.hpp"
 
 namespace gaitlab {
 namespace {
@@ -21,66 +22,12 @@ std::optional<double> number(const Json& j) {
   return std::nullopt;
 }
 
-std::optional<double> cell_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  return std::stod(s);
-}
-
 // A result file's JSON and its record, read once (the record's one reader).
 struct ResultFile {
   Json json;
   ResultRecord record;
   explicit ResultFile(const fs::path& file)
       : json(read_json_file(file)), record(read_record(json, file.string())) {}
-};
-
-// summary.csv of a study, indexed by (arm, level, metric).
-struct StudySummary {
-  Json record;  // study.json
-  ResultRecord provenance;
-  std::vector<std::string> arms;  // in the study's order
-  std::map<std::string, std::string> side;
-  std::vector<double> levels;
-  std::map<std::tuple<std::string, double, std::string>, std::vector<std::string>> rows;
-  std::map<std::string, std::size_t> column;
-
-  explicit StudySummary(const fs::path& dir) {
-    const ResultFile file(dir / "study.json");
-    record = file.json;
-    provenance = file.record;
-    const TextTable t = read_text_csv(dir / "summary.csv");
-    for (std::size_t i = 0; i < t.columns.size(); ++i) column[t.columns[i]] = i;
-    for (const Json& arm : study().at("arms")) {
-      arms.push_back(arm.at("name").get<std::string>());
-      side[arms.back()] = arm.at("side").get<std::string>();
-    }
-    levels = study().at("levels").get<std::vector<double>>();
-    for (const auto& row : t.rows) {
-      rows[{row[column.at("arm")], std::stod(row[column.at("level")]), row[column.at("metric")]}] =
-          row;
-    }
-  }
-  std::optional<double> get(const std::string& arm, double level, const std::string& metric,
-                            const std::string& field) const {
-    const auto it = rows.find({arm, level, metric});
-    if (it == rows.end()) return std::nullopt;
-    return cell_number(it->second[column.at(field)]);
-  }
-  std::vector<std::string> arms_on(const std::string& s) const {
-    std::vector<std::string> out;
-    for (const std::string& a : arms) {
-      if (side.at(a) == s) out.push_back(a);
-    }
-    return out;
-  }
-  // The study as resolved (its record's settings).
-  const Json& study() const { return provenance.settings.at("study"); }
-  std::string note(const std::string& units) const {
-    return "Units: " + units + ". " + std::to_string(study().at("trials").get<int>()) +
-           " trials per arm and level, seed " +
-           std::to_string(study().at("seed").get<std::uint64_t>()) + ". " +
-           provenance_text(provenance, "From gaitlab study");
-  }
 };
 
 // The floors study.json records, in deg: the exact-input replay at the
