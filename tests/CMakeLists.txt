@@ -28,9 +28,15 @@ add_executable(gaitlab_tests
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
   experiments/study_test.cpp
+  experiments/study_file_test.cpp
+  results/study_files_test.cpp
   experiments/reproduction_test.cpp
   report/report_test.cpp
   io/atomic_file_test.cpp
+  io/result_record_test.cpp
+  io/number_lists_test.cpp
+  util/named_values_test.cpp
+  options/option_values_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp
   io/parameter_file_test.cpp

@@ -125,6 +125,9 @@ int run_main(int argc, char** argv) {
     std::cerr << "gaitlab " << name << ": " << safe_what(e) << " (see gaitlab " << name
               << " --help)\n";
     return kExitUsage;
+  } catch (const FileError& e) {
+    std::cerr << "gaitlab " << name << ": " << e.what() << " (see gaitlab " << name << " --help)\n";
+    return kExitFailure;
   }
   try {
     return command->run(vm, context);

@@ -105,7 +105,7 @@ int run(const po::variables_map& vm, const Context& context) {
 }  // namespace
 
 Command simulate_command() {
-  return {"simulate", "direct dynamics: the model driven by a torque file (CVODE)", options, run};
+  return {"simulate", "direct dynamics: the model driven by a torque file", options, run};
 }
 
 }  // namespace gaitlab::cli

@@ -26,8 +26,8 @@ void store_config_section(const std::filesystem::path& file, const std::string& 
       if (o.string_key.rfind(prefix, 0) != 0) continue;
       o.string_key.erase(0, prefix.size());
       if (!options.find_nothrow(o.string_key, /*approx=*/false)) {
-        throw FileError("[" + section + "] " + o.string_key + ": not an option of '" + section +
-                        "' (see gaitlab " + section + " --help)");
+        throw FileError("[" + section + "] " + o.string_key + ": not an option of [" + section +
+                        "]");
       }
       o.unregistered = false;
       mine.options.push_back(std::move(o));

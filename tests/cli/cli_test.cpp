@@ -8,8 +8,8 @@
 #include <string>
 
 #include "io/json_file.hpp"
-#include "io/result_record.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/dynamics.hpp"
@@ -145,7 +145,7 @@ TEST(Cli, UnknownConfigKeyIsNamed) {
   const CommandResult r = gaitlab(dir, "--config " + (dir / "exp.ini").string() + " sample");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("[sample] rat: not an option of 'sample'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[sample] rat: not an option of [sample]"), std::string::npos) << r.err;
 }
 
 TEST(Cli, InvalidParameterFileIsNamedWithTheKey) {
@@ -225,14 +225,14 @@ TEST(Cli, ABadValueIsUsageOnTheCommandLineAndTheFilesErrorInAConfig) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "gaitlab optimize: --starts must be at least 1\n");
   write_text(dir / "c.ini", "[optimize]\nstarts = 0\n");
-  r = gaitlab(dir, "--config " + (dir / "c.ini").string() + " optimize --out " +
-                       dir.path().string());
+  r = gaitlab(dir,
+              "--config " + (dir / "c.ini").string() + " optimize --out " + dir.path().string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "gaitlab optimize: " + (dir / "c.ini").string() +
                        ": [optimize] starts must be at least 1\n");
   // The command line wins over the file, and a good value there is no error.
-  r = gaitlab(dir, "--config " + (dir / "c.ini").string() + " replay --plan " +
-                       (dir / "none").string());
+  r = gaitlab(dir,
+              "--config " + (dir / "c.ini").string() + " replay --plan " + (dir / "none").string());
   EXPECT_EQ(r.status, 1) << r.err;  // [replay] has no entries; the plan is missing
   write_text(dir / "c.ini", "[optimize]\nsolver = bfgs\n");
   r = gaitlab(dir, "--config " + (dir / "c.ini").string() + " optimize");

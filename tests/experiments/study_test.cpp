@@ -89,36 +89,6 @@ TEST(Study, OneAndTwoThreadsGiveIdenticalTrials) {
   EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
 }
 
-TEST(Study, MergedShardsGiveTheUnshardedFilesBitForBit) {
-  TempDir dir;
-  const StudyDefinition study = small_study();
-  const StudyContext context(FiveLinkModel(), rough_plan(), study);
-  const std::vector<TrialRecord> whole = run_trials(context, RunSettings{});
-  write_trials_csv(dir / "whole.csv", whole);
-  write_summary_csv(dir / "whole_summary.csv", summarize(whole));
-  std::vector<TrialRecord> parts;
-  for (int i = 0; i < 3; ++i) {
-    RunSettings shard;
-    shard.shard = {i, 3};
-    write_trials_csv(dir / ("part" + std::to_string(i) + ".csv"), run_trials(context, shard));
-  }
-  // As gaitlab merge does: read the parts back, sort, summarize.
-  for (int i = 2; i >= 0; --i) {
-    const std::vector<TrialRecord> p = read_trials_csv(dir / ("part" + std::to_string(i) + ".csv"));
-    parts.insert(parts.end(), p.begin(), p.end());
-  }
-  sort_trials(parts, study);
-  write_trials_csv(dir / "merged.csv", parts);
-  write_summary_csv(dir / "merged_summary.csv", summarize(parts));
-  EXPECT_EQ(read_text(dir / "merged.csv"), read_text(dir / "whole.csv"));
-  EXPECT_EQ(read_text(dir / "merged_summary.csv"), read_text(dir / "whole_summary.csv"));
-  // A part given twice is refused.
-  std::vector<TrialRecord> twice = read_trials_csv(dir / "part0.csv");
-  const std::vector<TrialRecord> again = read_trials_csv(dir / "part0.csv");
-  twice.insert(twice.end(), again.begin(), again.end());
-  EXPECT_THROW(sort_trials(twice, study), std::invalid_argument);
-}
-
 TEST(Study, InverseArmsShareTheirNoiseAcrossMethods) {
   // Common random numbers: at one (level, trial) every inverse arm measures
   // the same noisy angles, so methods differ by the method alone. Two arms
@@ -205,25 +175,6 @@ TEST(Study, SummaryStatisticsAreTheTextbookOnes) {
   EXPECT_NEAR(hi5, 0.76341, 1e-5);
   EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 0.5), 2.5);
   EXPECT_DOUBLE_EQ(percentile({10, 0, 5}, 0.95), 9.5);
-}
-
-TEST(Study, TrialFilesRoundTripExactly) {
-  TempDir dir;
-  const StudyContext context(FiveLinkModel(), rough_plan(), small_study());
-  const std::vector<TrialRecord> records = run_trials(context, RunSettings{});
-  write_trials_csv(dir / "t.csv", records);
-  const std::vector<TrialRecord> back = read_trials_csv(dir / "t.csv");
-  ASSERT_EQ(back.size(), records.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    EXPECT_EQ(back[i].max_deviation, records[i].max_deviation);
-    EXPECT_EQ(back[i].violation_times, records[i].violation_times);
-    EXPECT_EQ(back[i].rms_error, records[i].rms_error);
-    EXPECT_EQ(back[i].interior_rms_error, records[i].interior_rms_error);
-    EXPECT_EQ(back[i].own_relative_rms_error, records[i].own_relative_rms_error);
-    EXPECT_EQ(back[i].worst_joint, records[i].worst_joint);
-    EXPECT_EQ(back[i].worst_joint_relative_rms_error, records[i].worst_joint_relative_rms_error);
-    EXPECT_EQ(back[i].message, records[i].message);
-  }
 }
 
 TEST(Study, TorquePerturbationsNeedSampledTorques) {
