@@ -5,19 +5,16 @@
 #include "experiments/study_runner.hpp"
 #include "optim/first_step_problem.hpp"
 #include "results/study_files.hpp"
-#include "support/default_plan.hpp"
+#include "support/plans.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gaitlab {
 namespace {
 
+using test::rough_plan;
+
 using test::read_text;
 using test::TempDir;
-
-PlannedMotion rough_plan() {
-  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  return problem.motion(problem.nominal_start());
-}
 
 StudyArm direct_arm(const std::string& name, DirectPerturbation p) {
   StudyArm a;

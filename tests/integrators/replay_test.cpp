@@ -5,17 +5,12 @@
 #include <numbers>
 
 #include "optim/first_step_problem.hpp"
-#include "support/default_plan.hpp"
+#include "support/plans.hpp"
 
 namespace gaitlab {
 namespace {
 
-// A plan of the paper's form without solving: the first-step problem's
-// nominal start (a rough step), quick to build.
-PlannedMotion rough_plan() {
-  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  return problem.motion(problem.nominal_start());
-}
+using test::rough_plan;
 
 TEST(Replay, ExactTorquesFollowThePlanAtFirst) {
   // At rtol 1e-10 the state error starts near 1e-10 and grows ~e^(25 t):

@@ -2,19 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include "support/plans.hpp"
+
 #include "optim/first_step_problem.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gaitlab {
 namespace {
 
+using test::rough_plan;
+
 using test::read_text;
 using test::TempDir;
-
-PlannedMotion rough_plan() {
-  const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
-  return problem.motion(problem.nominal_start());
-}
 
 StudyDefinition small_study() {
   StudyDefinition s;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/plans.hpp"
+
 #include <stdexcept>
 
 #include "model/leg_swap.hpp"
@@ -10,12 +12,7 @@
 namespace gaitlab {
 namespace {
 
-PlannedMotion rough_plan(double speed = 2.3) {
-  FirstStepDefinition d;
-  d.speed = speed;
-  const FirstStepProblem problem(FiveLinkModel(), d);
-  return problem.motion(problem.nominal_start());
-}
+using test::rough_plan;
 
 TEST(MeasuredRecord, TheRestSegmentIsExactlyAtRestAndTheStepIsThePlan) {
   const PlannedMotion plan = rough_plan();

@@ -1,5 +1,7 @@
-// The default reading's optimum at 2.3 m/s (what `gaitlab optimize` solves
-// and `make demo` replays), solved once per test binary.
+// Plans the tests run on: a rough one of the paper's form without solving
+// (the first-step problem's nominal start, quick to build), and the default
+// reading's optimum at 2.3 m/s (what `gaitlab optimize` solves and `make
+// demo` replays), solved once per test binary.
 #pragma once
 
 #include "optim/first_step_problem.hpp"
@@ -7,6 +9,13 @@
 #include "optim/problem_presets.hpp"
 
 namespace gaitlab::test {
+
+inline PlannedMotion rough_plan(double speed = 2.3) {
+  FirstStepDefinition d;
+  d.speed = speed;
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  return problem.motion(problem.nominal_start());
+}
 
 inline const PlannedMotion& default_plan() {
   static const PlannedMotion plan = [] {
