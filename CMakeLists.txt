@@ -97,7 +97,8 @@ gaitlab_library(gaitlab_io
   src/io/json_file.cpp
   src/io/plan_file.cpp
   src/io/result_record.cpp
-  src/io/file_error.cpp)
+  src/io/file_error.cpp
+  src/io/result_directory.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory nlohmann_json::nlohmann_json
                       PRIVATE Boost::program_options Boost::headers)
 

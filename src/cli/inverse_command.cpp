@@ -8,7 +8,9 @@
 #include "io/trajectory_csv.hpp"
 #include "model/units.hpp"
 #include "options/differentiation_options.hpp"
+#include "io/result_directory.hpp"
 #include "results/inverse_files.hpp"
+#include "results/simulation_files.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace gaitlab::cli {
@@ -66,8 +68,11 @@ int run(const po::variables_map& vm, const Context& context) {
                               ? differentiation_settings_json(*choice.method, choice.settings)
                               : Json("none (the file's rates and accelerations)")},
       {"noise_deg", noise * kDegPerRad}};
-  write_inverse_result(out, context.record("inverse", {}, inputs), source.model, trajectory,
-                       settings);
+  ResultFiles files;  // written whole or not at all, the record last
+  const auto trajectory_file = files.add(out), record_file = files.add(record_path_of(out));
+  write_inverse_result(trajectory_file, record_file, context.record("inverse", {}, inputs),
+                       source.model, trajectory, settings);
+  files.commit();
 
   std::printf("inverse: %zu samples, t = %g .. %g s\n", trajectory.size(), trajectory.front().t,
               trajectory.back().t);

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cli/command.hpp"
+#include "io/result_directory.hpp"
 #include "results/study_files.hpp"
 
 namespace gaitlab::cli {
@@ -24,7 +25,10 @@ int run(const po::variables_map& vm, const Context& context) {
   for (const std::filesystem::path& part : parts) {
     inputs.push_back(input_file("part", part / "trials.csv"));
   }
-  const MergeSummary merged = merge_study_parts(parts, out, context.record("merge", {}, inputs));
+  ResultDirectory set(out);
+  const MergeSummary merged =
+      merge_study_parts(parts, set.path(), context.record("merge", {}, inputs));
+  set.commit();
   std::printf(
       "merge: %zu parts, %zu of %zu trials%s; wrote %s/{trials.csv, summary.csv, study.json}\n",
       parts.size(), merged.trials, merged.expected,

@@ -6,6 +6,7 @@
 
 #include "cli/command.hpp"
 #include "options/first_step_options.hpp"
+#include "io/result_directory.hpp"
 #include "results/first_step_files.hpp"
 
 namespace gaitlab::cli {
@@ -74,8 +75,10 @@ int run(const po::variables_map& vm, const Context& context) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   const std::span<const double> x = solution.search.best.x;
-  write_first_step_result(out, context.record("optimize", starts.seed, model.inputs), problem,
-                          solution, solver, starts, seconds, samples);
+  ResultDirectory set(out);
+  write_first_step_result(set.path(), context.record("optimize", starts.seed, model.inputs),
+                          problem, solution, solver, starts, seconds, samples);
+  set.commit();
 
   print_summary(problem, solution, seconds);
   std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(),

@@ -7,6 +7,7 @@
 #include "io/plan_file.hpp"
 #include "model/units.hpp"
 #include "options/integrator_options.hpp"
+#include "io/result_directory.hpp"
 #include "results/simulation_files.hpp"
 
 namespace gaitlab::cli {
@@ -66,8 +67,10 @@ int run(const po::variables_map& vm, const Context& context) {
   tight.integrator = tightened(s.integrator, 100);
   const double integration_error = angle_difference(r, replay(model, plan.plan, tight));
   const NumericalFloor floor = numerical_floor(model, plan.plan, s, 100);
-  write_replay_result(out, context.record("replay", {}, {input_file("plan", plan.file)}), model, r,
-                      s, plan.plan.duration(), floor, integration_error);
+  ResultDirectory set(out);
+  write_replay_result(set.path(), context.record("replay", {}, {input_file("plan", plan.file)}),
+                      model, r, s, plan.plan.duration(), floor, integration_error);
+  set.commit();
 
   print_summary(r, s, plan.plan.duration(), floor, integration_error);
   std::printf("  wrote %s/{replay.csv, deviation.csv, events.csv, replay.json}\n", out.c_str());

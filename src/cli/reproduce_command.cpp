@@ -6,6 +6,7 @@
 
 #include "cli/command.hpp"
 #include "experiments/reproduction_options.hpp"
+#include "io/result_directory.hpp"
 #include "results/reproduction_files.hpp"
 
 namespace gaitlab::cli {
@@ -47,8 +48,10 @@ int run(const po::variables_map& vm, const Context& context) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
-  write_reproduction_result(out, context.record("reproduce", s.seed, model.inputs), model.model, s,
-                            rows, seconds);
+  ResultDirectory set(out);
+  write_reproduction_result(set.path(), context.record("reproduce", s.seed, model.inputs),
+                            model.model, s, rows, seconds);
+  set.commit();
   const ReproductionRow* closest = closest_to_paper(rows, ReproductionGroup::variant, std::nullopt);
   const ReproductionRow* physical = closest_to_paper(rows, ReproductionGroup::variant, s.physical);
   std::printf(

@@ -7,6 +7,7 @@
 #include "integrators/simulation.hpp"
 #include "io/trajectory_csv.hpp"
 #include "options/integrator_options.hpp"
+#include "io/result_directory.hpp"
 #include "results/simulation_files.hpp"
 
 namespace gaitlab::cli {
@@ -88,8 +89,12 @@ int run(const po::variables_map& vm, const Context& context) {
                                 {"output_rate_hz", rate},
                                 {"integrator", integrator_settings_json(settings.integrator)},
                                 {"events", event_settings_json(settings.events)}};
-  write_simulation_result(out, events, context.record("simulate", {}, inputs), model, result,
-                          record_settings);
+  ResultFiles files;  // written whole or not at all, the record last
+  const auto trajectory_file = files.add(out), events_file = files.add(events);
+  const auto record_file = files.add(record_path_of(out));
+  write_simulation_result(trajectory_file, events_file, record_file, events.string(),
+                          context.record("simulate", {}, inputs), model, result, record_settings);
+  files.commit();
 
   std::printf("simulate: %s, %zu samples to t = %.4g s, %zu events, %ld steps, %.3g ms\n",
               simulation_status_name(result.status).c_str(), result.trajectory.size(),

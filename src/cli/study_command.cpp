@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "experiments/study_file.hpp"
+#include "io/result_directory.hpp"
 #include "results/study_files.hpp"
 
 namespace gaitlab::cli {
@@ -73,8 +74,11 @@ int run(const po::variables_map& vm, const Context& context) {
   const StudyFile definition = load_study_file(file, overrides);
   const StudyDefinition& study = definition.study;
   ResultRecord record = context.record("study", study.seed, {input_file("study_file", file)});
-  const PlanFile plan = study_plan(definition.plan, out, record);
-  record.inputs.push_back(input_file("plan", plan.file));
+  ResultDirectory set(out);
+  const PlanFile plan = study_plan(definition.plan, set.path(), record);
+  InputFile plan_input = input_file("plan", plan.file);
+  if (!definition.plan.directory) plan_input.path = set.final_path_of(plan.file).string();
+  record.inputs.push_back(plan_input);
 
   const auto began = std::chrono::steady_clock::now();
   const StudyContext context_of_trials(FiveLinkModel(plan.model), plan.plan, study,
@@ -82,7 +86,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::vector<TrialRecord> records = run_trials(context_of_trials, run);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  write_study_result(out, record, context_of_trials, records, run, seconds);
+  write_study_result(set.path(), record, context_of_trials, records, run, seconds);
+  set.commit();
 
   std::printf("study %s: %zu trials (%zu arms x %zu levels x %d, shard %d/%d) in %.2f s, %.0f/s\n",
               study.name.c_str(), records.size(), study.arms.size(), study.levels.size(),

@@ -9,6 +9,7 @@
 #include "io/number_lists.hpp"
 #include "optim/speed_sweep.hpp"
 #include "options/first_step_options.hpp"
+#include "io/result_directory.hpp"
 #include "results/sweep_files.hpp"
 
 namespace gaitlab::cli {
@@ -51,8 +52,10 @@ int run(const po::variables_map& vm, const Context& context) {
   const SpeedSweepResult result = solve_speed_sweep(problems, sweep);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  write_sweep_result(out, context.record("sweep", sweep.starts.seed, model.inputs), problems,
-                     result, sweep, seconds);
+  ResultDirectory set(out);
+  write_sweep_result(set.path(), context.record("sweep", sweep.starts.seed, model.inputs),
+                     problems, result, sweep, seconds);
+  set.commit();
 
   std::printf("sweep: %zu speeds, %s, %d starts each", speeds.size(),
               algorithm_name(sweep.solver.algorithm).c_str(), sweep.starts.starts);

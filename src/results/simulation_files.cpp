@@ -156,18 +156,24 @@ void write_replay_result(const std::filesystem::path& out, ResultRecord record,
   write_json_file(out / "replay.json", summary);
 }
 
-void write_simulation_result(const std::filesystem::path& out, const std::filesystem::path& events,
-                             ResultRecord record, const FiveLinkModel& model,
-                             const SimulationResult& result, Json settings) {
-  write_trajectory_csv(out, result.trajectory, gait_extra_columns(model, result.trajectory));
-  write_events_csv(events, result.events);
-  record.settings = std::move(settings);
+std::filesystem::path record_path_of(const std::filesystem::path& out) {
   std::filesystem::path json = out;
   json.replace_extension(".json");
   if (json == out) json += ".record.json";
-  write_json_file(json, {{"record", record_json(record)},
-                         {"events_file", events.string()},
-                         {"simulation", simulation_json(result)}});
+  return json;
+}
+
+void write_simulation_result(const std::filesystem::path& out, const std::filesystem::path& events,
+                             const std::filesystem::path& record_file,
+                             const std::string& events_name, ResultRecord record,
+                             const FiveLinkModel& model, const SimulationResult& result,
+                             Json settings) {
+  write_trajectory_csv(out, result.trajectory, gait_extra_columns(model, result.trajectory));
+  write_events_csv(events, result.events);
+  record.settings = std::move(settings);
+  write_json_file(record_file, {{"record", record_json(record)},
+                                {"events_file", events_name},
+                                {"simulation", simulation_json(result)}});
 }
 
 }  // namespace gaitlab

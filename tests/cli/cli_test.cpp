@@ -181,19 +181,19 @@ TEST(Cli, ModelSectionOfTheConfigFileIsUsed) {
 
 TEST(CliOptimize, WritesTheTrajectoryAndSummary) {
   TempDir dir;
-  const CommandResult r = gaitlab(dir, "optimize --starts 2 --out " + dir.path().string());
+  const CommandResult r = gaitlab(dir, "optimize --starts 2 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
+  const Trajectory plan = read_trajectory_csv(dir / "out" / "trajectory.csv");
   EXPECT_EQ(plan.size(), 201u);
-  const std::string text = read_text(dir / "trajectory.csv");
+  const std::string text = read_text(dir / "out" / "trajectory.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
             "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe,step,stance_leg,stance_x");
-  const Json summary = Json::parse(read_text(dir / "summary.json"));
+  const Json summary = Json::parse(read_text(dir / "out" / "summary.json"));
   // The record: who made it, how, with what settings.
   const ResultRecord record = read_record(summary, "summary.json");
   EXPECT_EQ(record.command, "optimize");
-  EXPECT_EQ(record.command_line.back(), dir.path().string());
+  EXPECT_EQ(record.command_line.back(), (dir / "out").string());
   EXPECT_EQ(record.seed, 1u);
   EXPECT_EQ(record.settings["problem"]["speed"], 2.3);
   EXPECT_EQ(record.settings["solver"]["name"], "slsqp");
@@ -209,24 +209,24 @@ TEST(CliOptimize, WritesTheTrajectoryAndSummary) {
 TEST(CliOptimize, AnInfeasibleStepExitsThreeWithOneLine) {
   TempDir dir;
   const CommandResult r = gaitlab(
-      dir, "optimize --starts 1 --tf 0.3 --rate-bounds=-0.5:0.5 --out " + dir.path().string());
+      dir, "optimize --starts 1 --tf 0.3 --rate-bounds=-0.5:0.5 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 3);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("infeasible at v = 2.3 m/s: hip vx(tf) - v"), std::string::npos) << r.err;
   // The infeasible result is still written, whole, for diagnosis.
-  EXPECT_EQ(Json::parse(read_text(dir / "summary.json"))["result"]["status"], "infeasible");
+  EXPECT_EQ(Json::parse(read_text(dir / "out" / "summary.json"))["result"]["status"], "infeasible");
 }
 
 TEST(Cli, ABadValueIsUsageOnTheCommandLineAndTheFilesErrorInAConfig) {
   // The rule (README, "Exit status"): typed, a usage error (2); from a file,
   // an error in that file (1), naming it, the section and the key.
   TempDir dir;
-  CommandResult r = gaitlab(dir, "optimize --starts 0 --out " + dir.path().string());
+  CommandResult r = gaitlab(dir, "optimize --starts 0 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "gaitlab optimize: --starts must be at least 1\n");
   write_text(dir / "c.ini", "[optimize]\nstarts = 0\n");
   r = gaitlab(dir,
-              "--config " + (dir / "c.ini").string() + " optimize --out " + dir.path().string());
+              "--config " + (dir / "c.ini").string() + " optimize --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "gaitlab optimize: " + (dir / "c.ini").string() +
                        ": [optimize] starts must be at least 1\n");
@@ -250,7 +250,7 @@ TEST(Cli, ABadValueIsUsageOnTheCommandLineAndTheFilesErrorInAConfig) {
 
 TEST(CliOptimize, BadOptionValuesAreUsageErrors) {
   TempDir dir;
-  CommandResult r = gaitlab(dir, "optimize --intervals 7 --out " + dir.path().string());
+  CommandResult r = gaitlab(dir, "optimize --intervals 7 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "gaitlab optimize: intervals N must be even and at least 2 (Simpson's rule)\n");
   r = gaitlab(dir, "optimize --solver bfgs");
@@ -270,14 +270,14 @@ TEST(CliSweep, WritesOneRowPerSpeed) {
   const CommandResult r = gaitlab(
       // The default reading's nominal start alone is infeasible at some
       // speeds; 8 starts (the default) solve every speed of the sweep.
-      dir, "sweep --speeds 1.5:2.3:0.4 --starts 8 --threads 2 --out " + dir.path().string());
+      dir, "sweep --speeds 1.5:2.3:0.4 --starts 8 --threads 2 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const NumericTable t = read_numeric_csv(dir / "sweep.csv");
+  const NumericTable t = read_numeric_csv(dir / "out" / "sweep.csv");
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(t.columns[0], "speed");
   EXPECT_DOUBLE_EQ(t.rows[2][0], 2.3);
   EXPECT_EQ(t.rows[2][*t.column_index("feasible")], 1.0);
-  EXPECT_EQ(Json::parse(read_text(dir / "sweep.json"))["speeds"].size(), 3u);
+  EXPECT_EQ(Json::parse(read_text(dir / "out" / "sweep.json"))["speeds"].size(), 3u);
 }
 
 TEST(CliSimulate, TorquesOfASampledMotionDriveTheModelAlongIt) {
@@ -343,9 +343,9 @@ TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset
   const CommandResult r = gaitlab(dir,
                                   "optimize --problem periodic1 --steady-steps 3 --starts 1 "
                                   "--intervals 20 --out " +
-                                      dir.path().string());
+                                      (dir / "out").string());
   ASSERT_TRUE(r.status == 0 || r.status == 3) << r.err;
-  const Json summary = Json::parse(read_text(dir / "summary.json"));
+  const Json summary = Json::parse(read_text(dir / "out" / "summary.json"));
   const Json problem = read_record(summary, "summary.json").settings["problem"];
   EXPECT_EQ(problem["steady_steps"], 3);       // the explicit option
   EXPECT_EQ(problem["steady_speed"], "mean");  // the preset's
@@ -355,14 +355,14 @@ TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset
   // Periodic by construction: the steady step's ends are the touchdown state
   // and its swap, to roundoff.
   EXPECT_LT(summary["periodicity_error"].get<double>(), 1e-9);
-  const NumericTable table = read_numeric_csv(dir / "trajectory.csv");
+  const NumericTable table = read_numeric_csv(dir / "out" / "trajectory.csv");
   ASSERT_EQ(table.rows.size(), 201u + 200u);  // the touchdown instant once
   const std::size_t step = *table.column_index("step"), x = *table.column_index("stance_x");
   EXPECT_EQ(table.rows[200][step], 0.0);
   EXPECT_EQ(table.rows[201][step], 1.0);
   EXPECT_EQ(table.rows[201][x], table.rows[200][*table.column_index("X2")]);
   // Readers take the first step of a walking plan.
-  EXPECT_EQ(read_trajectory_csv(dir / "trajectory.csv").size(), 201u);
+  EXPECT_EQ(read_trajectory_csv(dir / "out" / "trajectory.csv").size(), 201u);
   EXPECT_EQ(gaitlab(dir, "optimize --problem nope").status, 2);
 }
 

@@ -1,0 +1,63 @@
+// A result written as one set. ResultDirectory: every file of a command's
+// output directory goes into a fresh temporary directory beside it
+// (".OUT.tmp-PID"), and commit() swaps that in with one atomic rename
+// (renameat2 RENAME_EXCHANGE when OUT exists), so a run killed at any
+// moment leaves the old set or the new one, never a mix. A lock (flock on
+// ".OUT.lock" beside OUT, released by the kernel when a process dies) makes
+// a second writer of the same OUT fail at once instead of mixing its files
+// in. Temporaries a killed run left are removed by the next writer of OUT.
+// ResultFiles does the same for outputs that are files side by side
+// (`simulate`, `inverse`): each is written to a temporary and all are
+// renamed at commit(), the record (the .json) last.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gaitlab {
+
+class ResultDirectory {
+ public:
+  // Throws FileError naming OUT if another run holds its lock, if OUT is a
+  // file or a directory that is neither empty nor an earlier gaitlab result
+  // (the set replaces OUT whole), or if the temporary cannot be made.
+  explicit ResultDirectory(const std::filesystem::path& out);
+  ~ResultDirectory();
+  ResultDirectory(const ResultDirectory&) = delete;
+  ResultDirectory& operator=(const ResultDirectory&) = delete;
+
+  // Where the set is written until commit().
+  const std::filesystem::path& path() const { return temporary_; }
+  // Where it will be.
+  const std::filesystem::path& final_path() const { return out_; }
+  // The final path of a file written at `temporary_file` (below path()).
+  std::filesystem::path final_path_of(const std::filesystem::path& temporary_file) const;
+  // Swaps the set in. Throws FileError if the rename fails (the old set stays).
+  void commit();
+
+ private:
+  std::filesystem::path out_;
+  std::filesystem::path temporary_;
+  int lock_ = -1;
+  bool committed_ = false;
+};
+
+class ResultFiles {
+ public:
+  ResultFiles() = default;
+  ~ResultFiles();
+  ResultFiles(const ResultFiles&) = delete;
+  ResultFiles& operator=(const ResultFiles&) = delete;
+
+  // A temporary to write `final` at; renamed there by commit(), in the
+  // order the files were added.
+  std::filesystem::path add(const std::filesystem::path& final);
+  void commit();
+
+ private:
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // temporary, final
+  bool committed_ = false;
+};
+
+}  // namespace gaitlab
