@@ -14,6 +14,7 @@ endif()
 
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITLAB_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(GAITLAB_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -36,10 +37,22 @@ target_compile_options(gaitlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(gaitlab_warnings INTERFACE -Wno-restrict)
 endif()
+# -fsanitize=undefined leaves out the float checks: a float-to-int cast out
+# of range (a count from a huge duration) is undefined behaviour we test for.
+set(GAITLAB_SANITIZERS address,undefined,float-cast-overflow,float-divide-by-zero)
 if(GAITLAB_SANITIZE)
   target_compile_options(gaitlab_warnings INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(gaitlab_warnings INTERFACE -fsanitize=address,undefined)
+    -fsanitize=${GAITLAB_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(gaitlab_warnings INTERFACE -fsanitize=${GAITLAB_SANITIZERS})
+endif()
+if(GAITLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GAITLAB_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(gaitlab_warnings INTERFACE
+    -fsanitize=fuzzer-no-link,${GAITLAB_SANITIZERS} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  target_link_options(gaitlab_warnings INTERFACE -fsanitize=${GAITLAB_SANITIZERS})
 endif()
 
 # The version header, regenerated at every build from `git describe`.
@@ -203,7 +216,11 @@ target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)
 
 enable_testing()
-add_subdirectory(tests)
-if(GAITLAB_BENCHMARKS)
-  add_subdirectory(bench)
+if(GAITLAB_FUZZ)
+  add_subdirectory(tests/fuzz)  # the fuzzers alone (make fuzz)
+else()
+  add_subdirectory(tests)
+  if(GAITLAB_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
 endif()

@@ -2,11 +2,13 @@
 # any missing Debian package first, so they work on a fresh machine.
 BUILD     ?= build
 ASAN      ?= build-asan
+FUZZ      ?= build-fuzz
+FUZZ_SECONDS ?= 30
 JOBS      ?= $(shell nproc)
 GAITLAB   := $(BUILD)/gaitlab
 RESULTS   ?= results
 
-.PHONY: demo test deps build sanitize bench format clean results-doc reproduction
+.PHONY: demo test deps build sanitize fuzz bench format clean results-doc reproduction
 
 demo: build
 	GAITLAB=$(GAITLAB) RESULTS=$(RESULTS) scripts/demo
@@ -30,6 +32,14 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS)
 
+# The libFuzzer harnesses of tests/fuzz (clang), each for FUZZ_SECONDS on
+# its committed corpus; CI runs them after the sanitizer tests.
+fuzz: deps
+	cmake -S . -B $(FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_FUZZ=ON \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+	cmake --build $(FUZZ) -j $(JOBS) --target gaitlab_fuzzers
+	FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz $(FUZZ)
+
 # The reproduction study (docs/reproduction.md), about 5 minutes on 2 cores,
 # then its table and figure.
 reproduction: build
@@ -48,4 +58,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD) $(ASAN)
+	rm -rf $(BUILD) $(ASAN) $(FUZZ)

@@ -16,9 +16,9 @@ po::options_description reproduction_options() {
       "multi-start starts per solve (>= 2), doubled until the best is stable")(
       "max-starts", po::value<int>()->default_value(d.max_starts), "the doubling's limit")(
       "start-spread", number_with_default(d.spread),
-      "random starts' offset, fraction of each range")(
-      "seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of the random starts")(
-      "threads", po::value<unsigned>()->default_value(d.threads), "threads (0: all cores)")(
+      "random starts' offset, fraction of each range")("seed", seed_with_default(d.seed),
+                                                       "seed of the random starts")(
+      "threads", threads_with_default(d.threads), "threads (0: all cores)")(
       "bounds-variants", po::value<std::string>()->default_value(""),
       "presets re-solved in widened boxes")(
       "bounds-scales", po::value<std::string>()->default_value("1 2 4 8"),
@@ -66,8 +66,8 @@ ReproductionSettings reproduction_settings_from(const po::variables_map& vm) {
   s.starts = vm["starts"].as<int>();
   s.max_starts = vm["max-starts"].as<int>();
   s.spread = vm["start-spread"].as<double>();
-  s.seed = vm["seed"].as<std::uint64_t>();
-  s.threads = vm["threads"].as<unsigned>();
+  s.seed = seed_from(vm, "seed");
+  s.threads = threads_from(vm, "threads");
   s.bounds_variants = words("bounds-variants");
   s.bounds_scales = numbers("bounds-scales");
   s.fixed_tf_variants = words("fixed-tf-variants");

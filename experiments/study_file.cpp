@@ -19,7 +19,7 @@ po::options_description study_section_options() {
       "speed", po::value<double>(), "or: optimize the default problem at this speed first")(
       "levels", po::value<std::string>()->required(), "noise levels, comma-separated")(
       "trials", po::value<int>()->default_value(d.trials), "trials per arm and level")(
-      "seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of every trial's stream")(
+      "seed", seed_with_default(d.seed), "seed of every trial's stream")(
       "margin-before", number_with_default(d.margins.before),
       "s, the inverse side's record before the step (the model at rest)")(
       "margin-after", number_with_default(d.margins.after),
@@ -130,7 +130,7 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
     s.levels = as_option_error(
         "levels", [&] { return parse_number_list(vm["levels"].as<std::string>(), "levels"); });
     s.trials = overrides.trials.value_or(vm["trials"].as<int>());
-    s.seed = vm["seed"].as<std::uint64_t>();
+    s.seed = seed_from(vm, "seed");
     s.margins.before = vm["margin-before"].as<double>();
     s.margins.after = vm["margin-after"].as<double>();
     s.replay = replay_settings_from(vm);
@@ -148,7 +148,8 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
     // validate() names the section as "study: ..." or "arm.NAME: ...".
     std::string message = e.what();
     const auto colon = message.find(": ");
-    if (colon != std::string::npos) message = "[" + message.substr(0, colon) + "]" + message.substr(colon + 1);
+    if (colon != std::string::npos)
+      message = "[" + message.substr(0, colon) + "]" + message.substr(colon + 1);
     throw FileError(file.string() + ": " + message);
   }
   if (overrides.plan) {

@@ -30,10 +30,35 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
+std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& shard) {
+  const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
+  const auto count = static_cast<std::size_t>(shard.count);
+  std::size_t bytes = 0;
+  for (const StudyArm& arm : study.arms) {
+    // Strings (arm, status, message) beyond the struct, and the index list.
+    std::size_t per_trial = sizeof(TrialRecord) + 96 + sizeof(std::size_t);
+    if (arm.side == StudySide::direct) {
+      per_trial +=
+          sizeof(double) * static_cast<std::size_t>(std::max(0, study.replay.output_points));
+    }
+    bytes += (per_arm + count - 1) / count * per_trial;
+  }
+  return bytes;
+}
+
 std::vector<TrialRecord> run_trials(const StudyContext& context, const RunSettings& settings) {
   const StudyDefinition& study = context.study();
   const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
   const std::size_t total = study.arms.size() * per_arm;
+  const std::size_t bytes = trial_memory_estimate(study, settings.shard);
+  if (bytes > kMaxTrialMemoryBytes) {
+    const std::size_t parts = (bytes / kMaxTrialMemoryBytes + 1) * settings.shard.count;
+    throw std::invalid_argument(
+        "study: " + std::to_string(total) + " trials in " + std::to_string(settings.shard.count) +
+        " part(s) need ~" + std::to_string(bytes >> 20) + " MiB of records per part, more than " +
+        "the limit of " + std::to_string(kMaxTrialMemoryBytes >> 20) +
+        " MiB: fewer trials or output points, or --shard I/N with N >= " + std::to_string(parts));
+  }
   std::vector<std::size_t> mine;  // global indices of this shard
   for (std::size_t g = settings.shard.index; g < total; g += settings.shard.count)
     mine.push_back(g);
@@ -160,10 +185,12 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
       }
       add_event(rows, base, "any_violation",
                 collect([](const TrialRecord& r) { return r.first_violation(); }), n);
-      add_event(rows, base, "integrator_failure", collect([](const TrialRecord& r) {
-                  return r.status == "integrator_failure" ? r.end_time : std::nullopt;
-                }),
-                n);
+      for (const char* status : {"integrator_failure", "diverged"}) {
+        add_event(rows, base, status, collect([&](const TrialRecord& r) {
+                    return r.status == status ? r.end_time : std::nullopt;
+                  }),
+                  n);
+      }
     } else {
       for (Eigen::Index j = 0; j < 5; ++j) {
         const std::string T = "T" + std::to_string(kLinkNumber[j]);

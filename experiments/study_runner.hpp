@@ -28,7 +28,16 @@ struct RunSettings {
 
 // Every (arm, level, trial) of the study in this shard, in the study's order
 // (arm, then level, then trial); the records do not depend on the threads.
+// Throws std::invalid_argument, before allocating, when this part's records
+// would need more than kMaxTrialMemoryBytes (trial_memory_estimate).
 std::vector<TrialRecord> run_trials(const StudyContext& context, const RunSettings& settings);
+
+// The records of one part live in memory until they are written: each holds
+// its metrics and, on the direct side, a deviation curve of output-points
+// doubles. 4 GiB is a sixth of these machines; a larger study runs in shards.
+inline constexpr std::size_t kMaxTrialMemoryBytes = std::size_t{4} << 30;
+// Bytes of the records of shard `shard` of `study` (an estimate from above).
+std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& shard);
 
 // Puts records from shards back in the study's order; throws
 // std::invalid_argument on a duplicate (arm, level, trial).

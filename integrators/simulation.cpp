@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "util/format_double.hpp"
 #include "util/named_values.hpp"
 
 namespace gaitlab {
@@ -21,7 +22,8 @@ std::string simulation_status_name(SimulationStatus s) {
   static constexpr Named<SimulationStatus> kStatuses[] = {
       {SimulationStatus::completed, "completed"},
       {SimulationStatus::stopped_by_event, "stopped_by_event"},
-      {SimulationStatus::integrator_failure, "integrator_failure"}};
+      {SimulationStatus::integrator_failure, "integrator_failure"},
+      {SimulationStatus::diverged, "diverged"}};
   return name_of(kStatuses, s);
 }
 
@@ -71,12 +73,17 @@ class Run {
   }
 
   SimulationResult run() && {
-    record(times_.front());
+    if (!record(times_.front())) {
+      throw std::invalid_argument(
+          "the accelerations at the start (t = " + std::to_string(times_.front()) +
+          " s) are not finite: the model's parameters or the torques are out of range");
+    }
     using Kind = OdeIntegrator::Step::Kind;
-    while (next_ < times_.size()) {
+    while (next_ < times_.size() && !diverged()) {
       OdeIntegrator::Step step = integrator_->step(times_.back());
       limit_work(step);
       if (step.kind != Kind::failure) record_outputs_passed(step);
+      if (diverged()) break;
       if (step.kind == Kind::failure) {
         fail(step);
         break;
@@ -92,11 +99,27 @@ class Run {
   }
 
  private:
-  void record(double t) {
+  // Appends the sample at t, or, when its state, torques or accelerations
+  // are not finite, ends the run as diverged (the trajectory keeps the last
+  // finite sample) and returns false.
+  bool record(double t) {
+    if (diverged()) return false;
     const Vector5 q = y_.head<5>(), qd = y_.tail<5>();
     const Vector5 T = input_.torque(t);
-    result_.trajectory.push_back({{t, q, qd, forward_dynamics(model_, q, qd, T)}, T});
+    const Vector5 qdd = forward_dynamics(model_, q, qd, T);
+    if (!(q.allFinite() && qd.allFinite() && T.allFinite() && qdd.allFinite())) {
+      if (result_.trajectory.empty()) return false;
+      result_.status = SimulationStatus::diverged;
+      result_.message = "the state left the doubles (inf or NaN) after t = " +
+                        format_double(result_.trajectory.back().t) +
+                        " s, where the trajectory ends (its last finite sample)";
+      return false;
+    }
+    result_.trajectory.push_back({{t, q, qd, qdd}, T});
+    return true;
   }
+
+  bool diverged() const { return result_.status == SimulationStatus::diverged; }
 
   void load_state() {
     const std::span<const double> s = integrator_->state();
@@ -110,9 +133,10 @@ class Run {
     if (step.kind != Kind::failure && ++steps_toward_next_ > settings_.integrator.max_steps &&
         times_[next_] > step.t) {
       step.kind = Kind::failure;
-      step.failure = "CV_TOO_MUCH_WORK: " + std::to_string(settings_.integrator.max_steps) +
-                     " steps (max-steps) without reaching the output at t = " +
-                     std::to_string(times_[next_]) + " s";
+      step.failure =
+          "CV_TOO_MUCH_WORK: " + std::to_string(settings_.integrator.max_steps) +
+          " steps (max-steps) without reaching the output at t = " + std::to_string(times_[next_]) +
+          " s";
     }
   }
 
@@ -131,16 +155,17 @@ class Run {
   }
 
   void fail(const OdeIntegrator::Step& step) {
+    load_state();
+    if (!record(step.t)) return;  // a failure because the state blew up: diverged
     result_.status = SimulationStatus::integrator_failure;
     result_.message = ode_method_name(settings_.integrator.method) +
                       " stopped at t = " + std::to_string(step.t) + " s: " + step.failure;
-    load_state();
-    record(step.t);
   }
 
   // Records each root's event; true when one of them ends the run.
   bool record_events(const OdeIntegrator::Step& step) {
     load_state();
+    if (!y_.allFinite()) return !record(step.t);  // diverged: no event from a NaN state
     const std::vector<EventKind>& stop_on = settings_.events.stop_on;
     bool stop = false;
     for (std::size_t r = 0; r < step.roots.size(); ++r) {
@@ -156,7 +181,7 @@ class Run {
     }
     if (stop) {
       result_.status = SimulationStatus::stopped_by_event;
-      if (result_.trajectory.back().t < step.t) record(step.t);
+      if (result_.trajectory.back().t < step.t && !record(step.t)) return true;
     }
     return stop;
   }

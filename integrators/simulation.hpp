@@ -35,6 +35,7 @@ enum class SimulationStatus {
   completed,           // reached the last output time
   stopped_by_event,    // an event in stop_on ended it
   integrator_failure,  // CVODE gave up; `message` says why
+  diverged,            // the state or its accelerations left the doubles (inf, NaN)
 };
 std::string simulation_status_name(SimulationStatus s);
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "util/format_double.hpp"
 #include "util/named_values.hpp"
 
 namespace gaitlab {
@@ -90,7 +91,13 @@ SampledTorques sample_torques(const TorqueInput& source, double rate, Interpolat
   if (!(rate > 0) || !std::isfinite(rate))
     throw std::invalid_argument("sample rate must be positive");
   const double t0 = source.start_time(), t1 = source.end_time();
-  const long intervals = static_cast<long>(std::floor((t1 - t0) * rate + 1e-9));
+  const double count = std::floor((t1 - t0) * rate + 1e-9);
+  if (!(count >= 0 && count < kMaxTorqueSamples)) {
+    throw std::invalid_argument("sampling " + format_double(t1 - t0) + " s at " +
+                                format_double(rate) + " Hz gives more than the limit of " +
+                                format_double(kMaxTorqueSamples) + " torque samples");
+  }
+  const long intervals = static_cast<long>(count);
   std::vector<double> times;
   std::vector<Vector5> torques;
   for (long i = 0; i <= intervals; ++i) times.push_back(t0 + i / rate);

@@ -67,7 +67,11 @@ class SampledTorques final : public TorqueInput {
   std::unique_ptr<Splines> splines_;  // one per joint, for cubic
 };
 
-// `source` sampled at t0 + i / fs (a measurement's clock) over its span. When
+// The most samples a torque table may hold (80 bytes each, 0.8 GB).
+inline constexpr long kMaxTorqueSamples = 10'000'000;
+
+// `source` sampled at t0 + i / fs (a measurement's clock) over its span;
+// std::invalid_argument beyond kMaxTorqueSamples. When
 // the span is not a whole number of periods, zoh and linear tables add the
 // end time as a last sample; cubic tables, which need uniform times, add one
 // more period whose sample is the source's value at its end.

@@ -34,13 +34,15 @@ add_executable(gaitlab_tests
   report/report_test.cpp
   io/atomic_file_test.cpp
   io/result_record_test.cpp
+  io/result_directory_test.cpp
   io/number_lists_test.cpp
   util/named_values_test.cpp
   options/option_values_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp
   io/parameter_file_test.cpp
-  cli/cli_test.cpp)
+  cli/cli_test.cpp
+  cli/reliability_test.cpp)
 target_include_directories(gaitlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_core GTest::gtest_main)
 # The CLI tests run the real executable.
@@ -56,3 +58,6 @@ gtest_discover_tests(gaitlab_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME Architecture.IncludesFollowTheLayerRule
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+
+# The fuzz harnesses' corpus and regressions, replayed as tests.
+add_subdirectory(fuzz)

@@ -13,7 +13,9 @@ po::options_description options() {
   po::options_description o("gaitlab merge DIR...: combine the shards of one study");
   o.add_options()("parts", po::value<std::vector<std::string>>()->required()->value_name("DIR"),
                   "output directories of gaitlab study --shard I/N")(
-      "out", po::value<std::string>()->required()->value_name("DIR"), "merged output directory");
+      "out", po::value<std::string>()->required()->value_name("DIR"), "merged output directory")(
+      "allow-incomplete", po::bool_switch(),
+      "merge the parts given even when shards are missing (study.json lists them)");
   return o;
 }
 
@@ -26,13 +28,18 @@ int run(const po::variables_map& vm, const Context& context) {
     inputs.push_back(input_file("part", part / "trials.csv"));
   }
   ResultDirectory set(out);
-  const MergeSummary merged =
-      merge_study_parts(parts, set.path(), context.record("merge", {}, inputs));
+  const MergeSummary merged = merge_study_parts(
+      parts, set.path(), context.record("merge", {}, inputs), vm["allow-incomplete"].as<bool>());
   set.commit();
+  std::string missing;
+  for (int i : merged.missing_shards) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
   std::printf(
-      "merge: %zu parts, %zu of %zu trials%s; wrote %s/{trials.csv, summary.csv, study.json}\n",
+      "merge: %zu parts, %zu of %zu trials%s%s%s; wrote %s/{trials.csv, summary.csv, "
+      "study.json}\n",
       parts.size(), merged.trials, merged.expected,
-      merged.trials == merged.expected ? "" : " (incomplete)", out.c_str());
+      merged.trials == merged.expected ? "" : " (incomplete",
+      missing.empty() ? "" : ": shards missing ",
+      merged.trials == merged.expected ? "" : (missing + ")").c_str(), out.c_str());
   return kExitOk;
 }
 

@@ -5,9 +5,10 @@
 #include <numbers>
 #include "cli/command.hpp"
 #include "integrators/simulation.hpp"
+#include "io/json_file.hpp"
+#include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
 #include "options/integrator_options.hpp"
-#include "io/result_directory.hpp"
 #include "results/simulation_files.hpp"
 
 namespace gaitlab::cli {
@@ -78,7 +79,10 @@ int run(const po::variables_map& vm, const Context& context) {
       settings.output_times.push_back(table.t.back());
     }
   }
-  const SampledTorques input(std::move(table.t), std::move(table.torque), interpolation);
+  // What the table's times break (one row, a repeated time) is the file's error.
+  const SampledTorques input = named_with_file(in, [&] {
+    return SampledTorques(std::move(table.t), std::move(table.torque), interpolation);
+  });
 
   const SimulationResult result = simulate(model, input, q0, qd0, settings);
   const std::filesystem::path events = events_path(vm, out);

@@ -23,7 +23,7 @@ po::options_description options() {
       "plan", po::value<std::string>()->value_name("DIR"),
       "the plan's directory (overrides the file's plan or speed)")(
       "trials", po::value<int>(), "trials per arm and level (overrides the file)")(
-      "threads", po::value<unsigned>()->default_value(0), "threads (0: all cores)")(
+      "threads", threads_with_default(0), "threads (0: all cores)")(
       "shard", po::value<std::string>()->default_value("0/1"),
       "I/N: run the trials whose index % N == I (merge the parts with gaitlab merge)");
   return o;
@@ -66,7 +66,7 @@ int run(const po::variables_map& vm, const Context& context) {
   }
   if (vm.count("plan")) overrides.plan = vm["plan"].as<std::string>();
   RunSettings run;
-  run.threads = vm["threads"].as<unsigned>();
+  run.threads = threads_from(vm, "threads");
   run.shard = as_option_error("shard", [&] { return parse_shard(vm["shard"].as<std::string>()); });
   Progress progress;
   run.progress = [&](std::size_t done, std::size_t total) { progress(done, total); };

@@ -16,12 +16,22 @@ void write_json_file(const std::filesystem::path& path, const Json& json) {
 
 Json read_json_file(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  if (!in || !std::filesystem::is_regular_file(path)) {
+    throw FileError(path.string() + ": cannot open");
+  }
   try {
     return Json::parse(in);
   } catch (const Json::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
+    throw FileError(path.string() + ": " + json_error_text(e));
   }
+}
+
+std::string json_error_text(const Json::exception& e) {
+  const std::string text = e.what();
+  const auto tag_end = text.find("] ");
+  return text.rfind("[json.exception.", 0) == 0 && tag_end != std::string::npos
+             ? text.substr(tag_end + 2)
+             : text;
 }
 
 }  // namespace gaitlab

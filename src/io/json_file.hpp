@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+
+#include "io/file_error.hpp"
 
 namespace gaitlab {
 
@@ -11,8 +14,27 @@ using Json = nlohmann::ordered_json;  // keys in the order they were written: re
 
 void write_json_file(const std::filesystem::path& path, const Json& json);
 
-// The file's JSON; std::runtime_error "PATH: cannot open" or "PATH: <the
-// parser's message>".
+// The file's JSON; FileError "PATH: cannot open" or "PATH: <the parser's
+// message>".
 Json read_json_file(const std::filesystem::path& path);
+
+// nlohmann's message without its "[json.exception.type_error.302] " tag.
+std::string json_error_text(const Json::exception& e);
+
+// f(), with an error in a JSON file's content (a missing key, a wrong type,
+// a value a check refused) named with the file:
+// FileError("PATH: key 'shard' not found").
+template <typename F>
+auto named_with_file(const std::filesystem::path& path, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const FileError&) {
+    throw;
+  } catch (const Json::exception& e) {
+    throw FileError(path.string() + ": " + json_error_text(e));
+  } catch (const std::exception& e) {
+    throw FileError(path.string() + ": " + e.what());
+  }
+}
 
 }  // namespace gaitlab

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_set>
 
 #include "io/atomic_file.hpp"
 
@@ -45,18 +46,22 @@ NumericTable read_numeric_csv(const std::filesystem::path& path) {
   const auto where = [&](std::size_t line) { return path.string() + ":" + std::to_string(line); };
 
   NumericTable table;
+  std::unordered_set<std::string> seen;  // the header's names, for duplicates
   std::string line;
   std::size_t line_number = 0;
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_number;
+    // A UTF-8 byte-order mark (some spreadsheets write one) is no part of
+    // the first column's name.
+    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (trim(line).empty()) continue;
     const std::vector<std::string_view> cells = split_cells(line);
     if (!have_header) {
       for (std::string_view c : cells) {
         if (c.empty())
           throw std::runtime_error(where(line_number) + ": empty column name in header");
-        if (table.column_index(std::string(c))) {
+        if (!seen.insert(std::string(c)).second) {
           throw std::runtime_error(where(line_number) + ": column '" + std::string(c) +
                                    "' appears twice in the header");
         }
@@ -86,12 +91,6 @@ NumericTable read_numeric_csv(const std::filesystem::path& path) {
   if (!have_header)
     throw std::runtime_error(path.string() + ": empty file, expected a header line");
   return table;
-}
-
-std::string format_double(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
 }
 
 void write_numeric_csv(const std::filesystem::path& path, const NumericTable& table) {

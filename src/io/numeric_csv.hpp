@@ -3,6 +3,8 @@
 // is a finite number; anything else is refused with the file and line.
 #pragma once
 
+#include "util/format_double.hpp"
+
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -27,8 +29,5 @@ NumericTable read_numeric_csv(const std::filesystem::path& path);
 // Writes header and rows atomically (refusing a non-finite cell), numbers in their shortest form
 // that reads back to the same double (spec: "full double precision").
 void write_numeric_csv(const std::filesystem::path& path, const NumericTable& table);
-
-// The shortest decimal text that parses back to exactly v.
-std::string format_double(double v);
 
 }  // namespace gaitlab

@@ -1,9 +1,11 @@
 #include "io/parameter_file.hpp"
 
 #include <boost/program_options.hpp>
+
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include "io/file_error.hpp"
 
 namespace gaitlab {
 
@@ -12,7 +14,20 @@ namespace po = boost::program_options;
 ModelParameters read_parameter_file(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(file + ": cannot open parameter file");
+  if (!in || !std::filesystem::is_regular_file(path)) {
+    throw FileError(file + ": cannot open parameter file (not a readable file)");
+  }
+  // The parameters live in [model]; a file without that section (a typo in
+  // its header, another kind of file) would silently give the paper's.
+  {
+    std::ifstream scan(path);
+    bool found = false;
+    for (std::string line; !found && std::getline(scan, line);) {
+      const auto first = line.find_first_not_of(" \t");
+      found = first != std::string::npos && line.compare(first, 7, "[model]") == 0;
+    }
+    if (!found) throw FileError(file + ": no [model] section (the parameters go there)");
+  }
 
   po::options_description description;
   description.add_options()("model.defaults", po::value<std::string>()->default_value("paper"));
@@ -49,8 +64,10 @@ ModelParameters read_parameter_file(const std::filesystem::path& path) {
       }
     }
     validate(p);
-  } catch (const std::exception& e) {  // po::error, or ours: both named with the file
-    throw std::runtime_error(file + ": " + e.what());
+  } catch (const po::error& e) {
+    throw FileError(file + ": " + safe_what(e));
+  } catch (const std::exception& e) {  // ours or validate's: named with the file
+    throw FileError(file + ": " + e.what());
   }
   return p;
 }

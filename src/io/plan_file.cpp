@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "model/types.hpp"
+#include "util/format_double.hpp"
 
 namespace gaitlab {
 namespace {
@@ -19,6 +20,12 @@ BoundaryState state_from(const Json& j) {
 PlannedMotion plan_from(const Json& plan, const char* key) {
   try {
     const double duration = plan.at("duration").get<double>();
+    // A step lasts tenths of a second; anything outside 1 ms .. 100 s is no
+    // plan of this lab (and 1e308 would overflow every sample count).
+    if (!(duration >= 1e-3 && duration <= 100)) {
+      throw std::runtime_error("duration " + format_double(duration) +
+                               " s lies outside 0.001 .. 100 s");
+    }
     const Json& c = plan.at("coordinates");
     if (!c.is_array() || c.size() != 5) throw std::runtime_error("coordinates: expected 5 entries");
     const auto coordinate = [&](std::size_t j) {
@@ -28,6 +35,8 @@ PlannedMotion plan_from(const Json& plan, const char* key) {
     };
     return PlannedMotion(
         {coordinate(0), coordinate(1), coordinate(2), coordinate(3), coordinate(4)});
+  } catch (const Json::exception& e) {
+    throw std::runtime_error(std::string(key) + ": " + json_error_text(e));
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string(key) + ": " + e.what());
   }
@@ -52,10 +61,9 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
   const std::filesystem::path file =
       std::filesystem::is_directory(path) ? path / "summary.json" : path;
   std::ifstream in(file);
-  if (!in)
-    throw std::runtime_error(file.string() +
-                             ": cannot open plan (summary.json of gaitlab optimize)");
-  try {
+  if (!in || !std::filesystem::is_regular_file(file))
+    throw FileError(file.string() + ": cannot open plan (summary.json of gaitlab optimize)");
+  return named_with_file(file, [&] {
     const Json summary = Json::parse(in);
     PlanFile out{file, ModelParameters{}, plan_from(summary.at("plan"), "plan"), std::nullopt};
     if (summary.contains("steady_plan")) {
@@ -66,9 +74,7 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
       out.model.*f.member = model.at(f.key).get<double>();
     validate(out.model);
     return out;
-  } catch (const std::exception& e) {  // nlohmann's errors name the key or the position
-    throw std::runtime_error(file.string() + ": " + e.what());
-  }
+  });
 }
 
 }  // namespace gaitlab

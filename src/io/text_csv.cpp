@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <unordered_set>
 
 #include "io/atomic_file.hpp"
 
@@ -28,12 +30,33 @@ std::size_t TextTable::column(const std::string& name) const {
   throw std::runtime_error("missing column '" + name + "'");
 }
 
+namespace {
+
+// A cell as a message quotes it: its line breaks written as \n, so that the
+// message stays one line.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 TextTable read_text_csv(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  std::string text = buffer.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
 
   TextTable table;
   std::vector<std::string> row;
@@ -45,6 +68,13 @@ TextTable read_text_csv(const std::filesystem::path& path) {
     cell.clear();
     if (!(row.size() == 1 && row[0].empty())) {  // skip blank lines
       if (table.columns.empty()) {
+        std::unordered_set<std::string> seen;  // one pass: a wide header stays linear
+        for (const std::string& name : row) {
+          if (!seen.insert(name).second) {
+            throw std::runtime_error(path.string() + ":" + std::to_string(row_line) + ": column '" +
+                                     one_line(name) + "' appears twice in the header");
+          }
+        }
         table.columns = row;
       } else if (row.size() != table.columns.size()) {
         throw std::runtime_error(path.string() + ":" + std::to_string(row_line) + ": " +

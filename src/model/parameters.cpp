@@ -1,10 +1,11 @@
 #include "model/parameters.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "util/format_double.hpp"
 
 namespace gaitlab {
 namespace {
@@ -35,14 +36,9 @@ constexpr std::array<ParameterField, 22> kFields{{
     {"g", &P::g, "m/s^2", "gravitational acceleration"},
 }};
 
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 [[noreturn]] void reject(const char* key, double value, const std::string& why) {
-  throw std::invalid_argument("model." + std::string(key) + " = " + shortest(value) + ": " + why);
+  throw std::invalid_argument("model." + std::string(key) + " = " + format_double(value) + ": " +
+                              why);
 }
 
 }  // namespace
@@ -74,8 +70,8 @@ void validate(const ModelParameters& p) {
   for (const auto& c : com_on_link) {
     if (c.distance > c.length) {
       reject(c.key, c.distance,
-             std::string("COM distance beyond its link (") + c.link + " = " + shortest(c.length) +
-                 ")");
+             std::string("COM distance beyond its link (") + c.link + " = " +
+                 format_double(c.length) + ")");
     }
   }
 }

@@ -43,12 +43,15 @@ DifferentiationChoice differentiation_from(const po::variables_map& vm) {
   s.spline.order = parsed(vm, "spline-order", parse_spline_order);
   s.spline.criterion = parsed(vm, "spline-criterion", parse_spline_criterion);
   s.spline.lambda = vm["spline-lambda"].as<double>();
-  if (!std::isfinite(s.cutoff)) throw std::invalid_argument("cutoff must be a finite number");
-  if (s.spline.criterion == SplineCriterion::fixed &&
-      (!(s.spline.lambda > 0) || !std::isfinite(s.spline.lambda))) {
-    throw std::invalid_argument(
-        "spline-lambda must be positive and finite with spline-criterion fixed");
-  }
+  require(std::isfinite(s.cutoff), "cutoff", "must be a finite number");
+  require(s.savgol_window >= 3 && s.savgol_window <= 100001, "savgol-window",
+          "must be in 3 .. 100001 samples");
+  require(s.end_extension >= 0 && s.end_extension <= 100000, "end-extension",
+          "must be in 0 .. 100000 samples");
+  require(s.end_fit >= 3 && s.end_fit <= 100000, "end-fit", "must be in 3 .. 100000 samples");
+  require(s.spline.criterion != SplineCriterion::fixed ||
+              (s.spline.lambda > 0 && std::isfinite(s.spline.lambda)),
+          "spline-lambda", "must be positive and finite with spline-criterion fixed");
   return c;
 }
 

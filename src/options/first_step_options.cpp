@@ -104,9 +104,9 @@ po::options_description solver_options() {
       "simplex restarts (neldermead, sbplx)")("starts", po::value<int>()->default_value(m.starts),
                                               "multi-start: the nominal start plus random ones")(
       "start-spread", number_with_default(m.spread),
-      "random starts' offset, fraction of each range")(
-      "seed", po::value<std::uint64_t>()->default_value(m.seed), "seed of the random starts")(
-      "threads", po::value<unsigned>()->default_value(m.threads), "threads (0: all cores)")(
+      "random starts' offset, fraction of each range")("seed", seed_with_default(m.seed),
+                                                       "seed of the random starts")(
+      "threads", threads_with_default(m.threads), "threads (0: all cores)")(
       "max-evals", po::value<int>()->default_value(s.max_evaluations),
       "evaluation limit per start")("max-time", number_with_default(s.max_seconds),
                                     "s per start (0: none)")(
@@ -162,6 +162,15 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
   if (given("rate-bounds")) d.bounds.terminal_rate = range_option(vm, "rate-bounds");
   if (given("accel-bounds")) d.bounds.acceleration = range_option(vm, "accel-bounds");
   if (given("fourier-bounds")) d.bounds.fourier = range_option(vm, "fourier-bounds");
+  require(d.intervals <= 10000, "intervals", "must be at most 10000");
+  require(d.fourier_terms <= 50, "fourier-terms", "must be at most 50");
+  if (d.fixed_duration) {
+    require(*d.fixed_duration >= d.bounds.duration.lower &&
+                *d.fixed_duration <= d.bounds.duration.upper,
+            "tf",
+            "must lie within --tf-bounds " + range_text(d.bounds.duration) + " s, not " +
+                format_double(*d.fixed_duration));
+  }
   return d;
 }
 
@@ -193,8 +202,8 @@ MultiStartSettings multistart_settings_from(const po::variables_map& vm) {
   MultiStartSettings m;
   m.starts = vm["starts"].as<int>();
   m.spread = vm["start-spread"].as<double>();
-  m.seed = vm["seed"].as<std::uint64_t>();
-  m.threads = vm["threads"].as<unsigned>();
+  m.seed = seed_from(vm, "seed");
+  m.threads = threads_from(vm, "threads");
   require(m.starts >= 1, "starts", "must be at least 1");
   require(m.spread >= 0 && m.spread <= 1, "start-spread", "must be in 0..1");
   return m;

@@ -74,6 +74,7 @@ EventSettings event_settings_from(const po::variables_map& vm) {
   require(std::isfinite(e.fall_height), "fall-height", "must be a finite number");
   e.stop_on.clear();
   const std::string list = vm["stop-on"].as<std::string>();
+  require(!list.empty(), "stop-on", "must list events, or say none");
   if (list != "none") {
     std::stringstream items(list);
     for (std::string item; std::getline(items, item, ',');) {
@@ -103,10 +104,13 @@ ReplaySettings replay_settings_from(const po::variables_map& vm) {
   ReplaySettings s;
   s.input = parsed(vm, "input", parse_replay_input);
   s.sample_rate = vm["fs"].as<double>();
-  require(s.sample_rate > 0 && std::isfinite(s.sample_rate), "fs", "must be positive and finite");
+  // 100 kHz: ten times a force plate's rate; over the longest plan (100 s)
+  // 10^7 torque samples, the sampler's limit.
+  require(s.sample_rate > 0 && s.sample_rate <= 1e5, "fs", "must lie in (0, 100000] Hz");
   s.interpolation = parsed(vm, "interp", parse_interpolation);
   s.output_points = vm["points"].as<int>();
-  require(s.output_points >= 2, "points", "must be at least 2");
+  require(s.output_points >= 2 && s.output_points <= 1'000'000, "points",
+          "must be in 2 .. 1000000");
   s.integrator = integrator_settings_from(vm);
   s.events = event_settings_from(vm);
   return s;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -61,6 +62,14 @@ template <typename Parse>
 auto parsed(const po::variables_map& vm, const std::string& option, Parse&& parse) {
   return for_option(option, [&] { return parse(vm[option].as<std::string>()); });
 }
+
+// A seed or a thread count, read from its text: Boost would take "-1" for
+// 2^64 - 1 (or 4294967295 threads). Seeds are decimal digits only, thread
+// counts 0 (all cores) .. 1024.
+po::typed_value<std::string>* seed_with_default(std::uint64_t value);
+std::uint64_t seed_from(const po::variables_map& vm, const std::string& option);
+po::typed_value<std::string>* threads_with_default(unsigned value);
+unsigned threads_from(const po::variables_map& vm, const std::string& option);
 
 // A double option with its default shown in shortest form ("2.3", not
 // Boost's "2.2999999999999998").

@@ -439,7 +439,8 @@ void inverse_error_figures(StudyFigures& f) {
       joints << l;
       for (const char* j : {"T1", "T2", "T3", "T4", "T6"}) {
         joints << ' '
-               << summary.cell(arm, levels[l], std::string("own_relative_rms_error_") + j, "median");
+               << summary.cell(arm, levels[l], std::string("own_relative_rms_error_") + j,
+                               "median");
       }
       joints << '\n';
     }
@@ -589,24 +590,35 @@ std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::p
   for (const fs::path& d : dirs) {
     std::vector<Figure> mine;
     switch (result_kind(d)) {
-      case ResultKind::optimize:
-        mine = step_figures(d, out);
-        break;
-      case ResultKind::replay:
-        mine = replay_figures(d, out);
-        break;
-      case ResultKind::study:
-        mine = study_figures(d, out);
-        break;
       case ResultKind::sweep:
-        break;  // tabulated, not drawn
-      case ResultKind::reproduction:
-        mine = reproduction_figures(d, out);
-        break;
+        throw FileError(d.string() + ": a speed sweep has no figures (gaitlab tables " +
+                        d.string() + " gives its table)");
       case ResultKind::unknown:
-        throw std::runtime_error(d.string() +
-                                 ": no summary.json, replay.json or study.json to plot");
+        throw FileError(d.string() +
+                        ": no summary.json, replay.json, study.json or reproduction.csv to plot");
+      default:
+        break;
     }
+    // A wrong file's content named with the file that marks the directory.
+    named_with_file(result_file(d), [&] {
+      switch (result_kind(d)) {
+        case ResultKind::optimize:
+          mine = step_figures(d, out);
+          break;
+        case ResultKind::replay:
+          mine = replay_figures(d, out);
+          break;
+        case ResultKind::study:
+          mine = study_figures(d, out);
+          break;
+        case ResultKind::reproduction:
+          mine = reproduction_figures(d, out);
+          break;
+        case ResultKind::sweep:
+        case ResultKind::unknown:
+          break;  // refused above
+      }
+    });
     all.insert(all.end(), mine.begin(), mine.end());
   }
   return all;

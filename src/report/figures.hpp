@@ -25,7 +25,8 @@ struct Figure {
 //   study: per direct arm the deviation's median and 5-95 % band over time
 //     at each level, and violation rates against level; the inverse arms'
 //     torque error against level.
-// Throws std::runtime_error naming a directory with no known result.
+// Throws FileError naming a directory with no known result or a speed
+// sweep (tabulated, not drawn), or the file whose content is wrong.
 std::vector<Figure> write_figures(const std::vector<std::filesystem::path>& dirs,
                                   const std::filesystem::path& out);
 

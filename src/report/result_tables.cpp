@@ -106,23 +106,24 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
             {},
             ""};
   std::set<std::string> versions;
-  for (const fs::path& dir : dirs) {
-    const ResultFile file(dir / "summary.json");
-    const Json& s = file.json;
-    const Json& solver = file.record.settings.at("solver");
-    const std::string name = solver.at("name").get<std::string>();
-    const bool simplex = name == "neldermead" || name == "sbplx";
-    std::string constraints = simplex ? solver.at("constraints").get<std::string>() : "native";
-    if (simplex && solver.at("restarts").get<int>() > 0) {
-      constraints += ", " + std::to_string(solver.at("restarts").get<int>()) + " restarts";
-    }
-    const Json& r = s.at("result");
-    out.rows.push_back(
-        {name, constraints, r.at("status").get<std::string>(), significant(number(r.at("cost"))),
-         significant(number(s.at("step").at("tf"))), significant(number(r.at("violation")), 2),
-         significant(number(r.at("evaluations"))), significant(number(r.at("wall_time_s")), 3)});
-    versions.insert(file.record.version);
-  }
+  for (const fs::path& dir : dirs)
+    named_with_file(dir / "summary.json", [&] {
+      const ResultFile file(dir / "summary.json");
+      const Json& s = file.json;
+      const Json& solver = file.record.settings.at("solver");
+      const std::string name = solver.at("name").get<std::string>();
+      const bool simplex = name == "neldermead" || name == "sbplx";
+      std::string constraints = simplex ? solver.at("constraints").get<std::string>() : "native";
+      if (simplex && solver.at("restarts").get<int>() > 0) {
+        constraints += ", " + std::to_string(solver.at("restarts").get<int>()) + " restarts";
+      }
+      const Json& r = s.at("result");
+      out.rows.push_back(
+          {name, constraints, r.at("status").get<std::string>(), significant(number(r.at("cost"))),
+           significant(number(s.at("step").at("tf"))), significant(number(r.at("violation")), 2),
+           significant(number(r.at("evaluations"))), significant(number(r.at("wall_time_s")), 3)});
+      versions.insert(file.record.version);
+    });
   std::string v;
   for (const std::string& x : versions) v += (v.empty() ? "" : ", ") + x;
   out.note =
@@ -142,29 +143,30 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
             ""};
   std::set<std::string> versions;
   std::vector<std::pair<std::pair<std::string, double>, std::vector<std::string>>> keyed;
-  for (const fs::path& dir : dirs) {
-    const ResultFile file(dir / "replay.json");
-    const Json& r = file.json;
-    const Json& integrator = file.record.settings.at("replay").at("integrator");
-    // erk/TABLE, or a CVODE method/iteration (with Newton's Jacobian source).
-    std::string method = integrator.at("method").get<std::string>() + "/" +
-                         integrator.value("table", integrator.value("iteration", "?"));
-    if (integrator.value("iteration", "") == "newton")
-      method += " (" + integrator.at("jacobian").get<std::string>() + ")";
-    const Json& sim = r.at("simulation");
-    const Json& stats = sim.at("stats");
-    const Json& dev = r.at("deviation");
-    keyed.push_back(
-        {{method, -integrator.at("rtol").get<double>()},
-         {method, significant(number(integrator.at("rtol")), 1),
-          significant(number(stats.at("steps"))), significant(number(stats.at("rhs_evaluations"))),
-          significant(number(stats.at("jacobian_evaluations"))),
-          significant(number(sim.at("wall_time_s")).value_or(0) * 1e3, 3),
-          significant(number(dev.at("final_angle_deg")), 3),
-          significant(number(sim.at("end_time"))),
-          significant(number(dev.at("first_exceeds_s").at("1_deg")), 3)}});
-    versions.insert(file.record.version);
-  }
+  for (const fs::path& dir : dirs)
+    named_with_file(dir / "replay.json", [&] {
+      const ResultFile file(dir / "replay.json");
+      const Json& r = file.json;
+      const Json& integrator = file.record.settings.at("replay").at("integrator");
+      // erk/TABLE, or a CVODE method/iteration (with Newton's Jacobian source).
+      std::string method = integrator.at("method").get<std::string>() + "/" +
+                           integrator.value("table", integrator.value("iteration", "?"));
+      if (integrator.value("iteration", "") == "newton")
+        method += " (" + integrator.at("jacobian").get<std::string>() + ")";
+      const Json& sim = r.at("simulation");
+      const Json& stats = sim.at("stats");
+      const Json& dev = r.at("deviation");
+      keyed.push_back({{method, -integrator.at("rtol").get<double>()},
+                       {method, significant(number(integrator.at("rtol")), 1),
+                        significant(number(stats.at("steps"))),
+                        significant(number(stats.at("rhs_evaluations"))),
+                        significant(number(stats.at("jacobian_evaluations"))),
+                        significant(number(sim.at("wall_time_s")).value_or(0) * 1e3, 3),
+                        significant(number(dev.at("final_angle_deg")), 3),
+                        significant(number(sim.at("end_time"))),
+                        significant(number(dev.at("first_exceeds_s").at("1_deg")), 3)}});
+      versions.insert(file.record.version);
+    });
   // By method, then from the loosest tolerance to the tightest.
   std::sort(keyed.begin(), keyed.end());
   for (auto& [key, row] : keyed) out.rows.push_back(std::move(row));
@@ -367,13 +369,31 @@ Table reproduction_table(const fs::path& dir) {
   return out;
 }
 
+namespace {
+
+// Each kind by the file that marks it, in the order of precedence (a
+// reproduction directory also holds optimize results, ...).
+constexpr std::pair<ResultKind, const char*> kResultFiles[] = {
+    {ResultKind::reproduction, "reproduction.csv"},
+    {ResultKind::sweep, "sweep.csv"},
+    {ResultKind::replay, "replay.json"},
+    {ResultKind::study, "study.json"},
+    {ResultKind::optimize, "summary.json"}};
+
+}  // namespace
+
 ResultKind result_kind(const fs::path& dir) {
-  if (fs::exists(dir / "reproduction.csv")) return ResultKind::reproduction;
-  if (fs::exists(dir / "sweep.csv")) return ResultKind::sweep;
-  if (fs::exists(dir / "replay.json")) return ResultKind::replay;
-  if (fs::exists(dir / "study.json")) return ResultKind::study;
-  if (fs::exists(dir / "summary.json")) return ResultKind::optimize;
+  for (const auto& [kind, file] : kResultFiles) {
+    if (fs::exists(dir / file)) return kind;
+  }
   return ResultKind::unknown;
+}
+
+fs::path result_file(const fs::path& dir) {
+  for (const auto& [kind, file] : kResultFiles) {
+    if (fs::exists(dir / file)) return dir / file;
+  }
+  return dir;
 }
 
 std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
@@ -396,16 +416,20 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
         reproductions.push_back(d);
         break;
       case ResultKind::unknown:
-        throw std::runtime_error(d.string() +
-                                 ": no sweep.csv, summary.json, replay.json, study.json or "
-                                 "reproduction.csv");
+        throw FileError(d.string() +
+                        ": no sweep.csv, summary.json, replay.json, study.json or "
+                        "reproduction.csv");
     }
   }
+  // A table of several directories names the one whose content is wrong.
+  const auto each = [](const std::vector<fs::path>& ds, auto&& f) {
+    for (const fs::path& d : ds) named_with_file(result_file(d), [&] { f(d); });
+  };
   std::vector<Table> out;
-  for (const fs::path& d : sweeps) out.push_back(speed_sweep_table(d));
-  if (!optimizations.empty()) out.push_back(optimizer_table(optimizations));
+  each(sweeps, [&](const fs::path& d) { out.push_back(speed_sweep_table(d)); });
+  if (!optimizations.empty()) out.push_back(optimizer_table(optimizations));  // names its files
   if (!replays.empty()) out.push_back(integrator_table(replays));
-  for (const fs::path& d : studies) {
+  each(studies, [&](const fs::path& d) {
     const StudySummary s(d);
     const bool direct = !s.arms_on("direct").empty(), inverse = !s.arms_on("inverse").empty();
     const std::string stem = d.filename().string();
@@ -419,8 +443,8 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
       t.title += " (" + stem + ")";
       out.push_back(std::move(t));
     }
-  }
-  for (const fs::path& d : reproductions) out.push_back(reproduction_table(d));
+  });
+  each(reproductions, [&](const fs::path& d) { out.push_back(reproduction_table(d)); });
   return out;
 }
 

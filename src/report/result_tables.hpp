@@ -29,9 +29,13 @@ Table reproduction_table(const std::filesystem::path& dir);
 enum class ResultKind { sweep, optimize, replay, study, reproduction, unknown };
 // What a result directory holds, by the files in it.
 ResultKind result_kind(const std::filesystem::path& dir);
+// The file that makes it that kind (DIR/study.json, ...): errors in reading
+// the directory's content are named with it.
+std::filesystem::path result_file(const std::filesystem::path& dir);
 
 // Every table the directories support, in the order above. Throws
-// std::runtime_error naming a directory that holds no known result.
+// FileError naming a directory that holds no known result, or the file
+// whose content is wrong (a missing key, a wrong type).
 std::vector<Table> tables_for(const std::vector<std::filesystem::path>& dirs);
 
 }  // namespace gaitlab

@@ -2,10 +2,12 @@
 
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <tuple>
 
+#include "io/file_error.hpp"
 #include "io/numeric_csv.hpp"
 #include "io/text_csv.hpp"
 #include "optim/problem_presets.hpp"
@@ -76,11 +78,38 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
   write_text_csv(path, t);
 }
 
+namespace {
+
+// A cell's number: its whole text, from_chars (no locale, no "0x", no
+// trailing text); "" when the cell is empty.
+std::optional<double> cell_number(const std::string& s, const std::string& where) {
+  if (s.empty()) return std::nullopt;
+  double v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
+    throw FileError(where + ": '" + s + "' is not a finite number");
+  }
+  return v;
+}
+
+// An index cell (level_index, trial): a whole number 0 .. 2^31 - 1, checked
+// before the cast (1e300 or -1 cast to int is undefined).
+int cell_index(const std::string& s, const std::string& where) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 0) {
+    throw FileError(where + ": '" + s + "' is not an index (a whole number 0 .. 2147483647)");
+  }
+  return v;
+}
+
+}  // namespace
+
 std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
   const TextTable t = read_text_csv(path);
   const std::vector<std::string> expected = trial_columns();
   if (t.columns != expected) {
-    throw std::runtime_error(path.string() + ":1: not a gaitlab trials.csv (columns differ)");
+    throw FileError(path.string() + ":1: not a gaitlab trials.csv (columns differ)");
   }
   std::vector<TrialRecord> records;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -91,26 +120,28 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
              expected[column] + "'";
     };
     const auto number = [&]() -> std::optional<double> {
-      const std::string& s = row[c++];
-      if (s.empty()) return std::nullopt;
-      double v = 0;
-      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec != std::errc() || end != s.data() + s.size()) {
-        throw std::runtime_error(where(c - 1) + ": '" + s + "' is not a number");
-      }
-      return v;
+      ++c;
+      return cell_number(row[c - 1], where(c - 1));
     };
     const auto required = [&]() {
       const std::optional<double> v = number();
-      if (!v) throw std::runtime_error(where(c - 1) + ": empty");
+      if (!v) throw FileError(where(c - 1) + ": empty");
       return *v;
+    };
+    const auto index = [&]() {
+      ++c;
+      return cell_index(row[c - 1], where(c - 1));
     };
     TrialRecord x;
     x.arm = row[c++];
-    x.side = parse_study_side(row[c++]);
-    x.level_index = static_cast<int>(required());
+    try {
+      x.side = parse_study_side(row[c++]);
+    } catch (const std::invalid_argument& e) {
+      throw FileError(where(c - 1) + ": " + e.what());
+    }
+    x.level_index = index();
     x.level = required();
-    x.trial = static_cast<int>(required());
+    x.trial = index();
     x.status = row[c++];
     x.end_time = number();
     x.max_deviation = number();
@@ -130,8 +161,7 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
       for (std::size_t j = 0; j < 5; ++j) {
         if (joint == "T" + std::to_string(kLinkNumber[j])) x.worst_joint = static_cast<int>(j);
       }
-      if (!x.worst_joint)
-        throw std::runtime_error(where(c - 1) + ": '" + joint + "' is not a joint");
+      if (!x.worst_joint) throw FileError(where(c - 1) + ": '" + joint + "' is not a joint");
     }
     x.worst_joint_relative_rms_error = number();
     x.message = row[c++];
@@ -160,18 +190,29 @@ void write_deviation_curves_csv(const std::filesystem::path& path,
 void read_deviation_curves_csv(const std::filesystem::path& path,
                                std::vector<TrialRecord>& records) {
   const TextTable t = read_text_csv(path);
-  const std::size_t arm = t.column("arm"), level = t.column("level_index"),
-                    trial = t.column("trial");
-  std::map<std::tuple<std::string, int, int>, const std::vector<std::string>*> rows;
-  for (const std::vector<std::string>& row : t.rows) {
-    rows[{row[arm], std::stoi(row[level]), std::stoi(row[trial])}] = &row;
+  if (t.columns.size() < 3 || t.columns[0] != "arm" || t.columns[1] != "level_index" ||
+      t.columns[2] != "trial") {
+    throw FileError(path.string() +
+                    ":1: not a gaitlab deviation_curves.csv (arm, level_index, "
+                    "trial, d0, d1, ...)");
+  }
+  std::map<std::tuple<std::string, int, int>, std::size_t> rows;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::vector<std::string>& row = t.rows[r];
+    const std::string where = path.string() + ": data row " + std::to_string(r + 1);
+    const auto key = std::tuple(row[0], cell_index(row[1], where + ", column 'level_index'"),
+                                cell_index(row[2], where + ", column 'trial'"));
+    if (!rows.emplace(key, r).second) throw FileError(where + ": a trial's curve twice");
   }
   for (TrialRecord& r : records) {
     const auto it = rows.find({r.arm, r.level_index, r.trial});
     if (it == rows.end()) continue;
+    const std::vector<std::string>& row = t.rows[it->second];
     r.deviation_curve.clear();
-    for (std::size_t c = 3; c < it->second->size() && !(*it->second)[c].empty(); ++c) {
-      r.deviation_curve.push_back(std::stod((*it->second)[c]));
+    for (std::size_t c = 3; c < row.size() && !row[c].empty(); ++c) {
+      r.deviation_curve.push_back(*cell_number(row[c], path.string() + ": data row " +
+                                                           std::to_string(it->second + 1) +
+                                                           ", column '" + t.columns[c] + "'"));
     }
   }
 }
@@ -354,36 +395,145 @@ std::string plan_hash(const ResultRecord& r) {
 
 }  // namespace
 
+namespace {
+
+// One part as merge reads it: its study.json, its record, its shard and
+// its trials.
+struct StudyPart {
+  std::filesystem::path dir;
+  Json result;
+  ResultRecord record;
+  Shard shard;
+  std::vector<TrialRecord> trials;
+};
+
+StudyPart read_study_part(const std::filesystem::path& dir) {
+  StudyPart p;
+  p.dir = dir;
+  const std::filesystem::path json = dir / "study.json";
+  named_with_file(json, [&] {
+    p.result = read_json_file(json);
+    p.record = read_record(p.result, json.string());
+    const std::string shard = p.record.settings.at("run").at("shard").get<std::string>();
+    try {
+      p.shard = parse_shard(shard);
+    } catch (const std::invalid_argument&) {
+      throw FileError(json.string() + ": record.settings.run.shard '" + shard + "' is not I/N");
+    }
+    p.result.at("run").at("wall_time_s").get<double>();
+  });
+  p.trials = read_trials_csv(dir / "trials.csv");
+  if (p.trials.empty()) {
+    throw FileError((dir / "trials.csv").string() +
+                    ": holds no trials (a header alone: an interrupted or empty part)");
+  }
+  read_deviation_curves_csv(dir / "deviation_curves.csv", p.trials);
+  return p;
+}
+
+// Every trial of the part is one of the study's and one of its shard's:
+// a known arm on its side, a level index and trial in range whose level is
+// the study's, and a global index that the part's shard runs.
+void check_part_trials(const StudyPart& part, const StudyDefinition& study) {
+  const std::string file = (part.dir / "trials.csv").string();
+  const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
+  for (std::size_t r = 0; r < part.trials.size(); ++r) {
+    const TrialRecord& t = part.trials[r];
+    const std::string where = file + ": data row " + std::to_string(r + 1) + ": ";
+    std::size_t arm = 0;
+    while (arm < study.arms.size() && study.arms[arm].name != t.arm) ++arm;
+    if (arm == study.arms.size() || study.arms[arm].side != t.side) {
+      throw FileError(where + "arm '" + t.arm + "' (" + study_side_name(t.side) +
+                      ") is not one of the study's");
+    }
+    if (static_cast<std::size_t>(t.level_index) >= study.levels.size() ||
+        t.level != study.levels[t.level_index]) {
+      throw FileError(where + "level_index " + std::to_string(t.level_index) + " (level " +
+                      format_double(t.level) + ") is not one of the study's " +
+                      std::to_string(study.levels.size()) + " levels");
+    }
+    if (t.trial >= study.trials) {
+      throw FileError(where + "trial " + std::to_string(t.trial) + " is beyond the study's " +
+                      std::to_string(study.trials) + " trials per level");
+    }
+    const std::size_t global = arm * per_arm +
+                               static_cast<std::size_t>(t.level_index) * study.trials +
+                               static_cast<std::size_t>(t.trial);
+    if (global % part.shard.count != static_cast<std::size_t>(part.shard.index)) {
+      throw FileError(where + "a trial of another shard than the part's " +
+                      std::to_string(part.shard.index) + "/" + std::to_string(part.shard.count));
+    }
+  }
+}
+
+// The parts are the shards 0 .. N-1 of one N, each once: a duplicate or a
+// different N is an error; a missing shard is one unless allowed.
+std::vector<int> check_shards(const std::vector<StudyPart>& parts, bool allow_incomplete) {
+  const int count = parts.front().shard.count;
+  std::vector<const StudyPart*> seen(static_cast<std::size_t>(count), nullptr);
+  for (const StudyPart& p : parts) {
+    const std::string shard = std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count);
+    if (p.shard.count != count) {
+      throw FileError((p.dir / "study.json").string() + ": shard " + shard + ", but " +
+                      (parts.front().dir / "study.json").string() + " is of " +
+                      std::to_string(count) + " shards");
+    }
+    const StudyPart*& slot = seen[static_cast<std::size_t>(p.shard.index)];
+    if (slot) {
+      throw FileError((p.dir / "study.json").string() + ": shard " + shard + " again (also " +
+                      slot->dir.string() + ")");
+    }
+    slot = &p;
+  }
+  std::vector<int> missing;
+  for (int i = 0; i < count; ++i) {
+    if (!seen[static_cast<std::size_t>(i)]) missing.push_back(i);
+  }
+  if (!missing.empty() && !allow_incomplete) {
+    std::string list;
+    for (int i : missing)
+      list += (list.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(count);
+    throw FileError("merge: shard(s) " + list + " missing (merge all " + std::to_string(count) +
+                    " parts, or pass --allow-incomplete for a partial study)");
+  }
+  return missing;
+}
+
+}  // namespace
+
 MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
-                               const std::filesystem::path& out, ResultRecord record) {
+                               const std::filesystem::path& out, ResultRecord record,
+                               bool allow_incomplete) {
   if (parts.empty()) throw std::invalid_argument("merge: no parts");
-  Json first;
-  ResultRecord first_record;
+  std::vector<StudyPart> read;
+  for (const std::filesystem::path& dir : parts) read.push_back(read_study_part(dir));
+  const StudyPart& first = read.front();
+  for (const StudyPart& p : read) {
+    if (p.record.settings.at("study") != first.record.settings.at("study")) {
+      throw FileError((p.dir / "study.json").string() + ": a different study from " +
+                      (first.dir / "study.json").string());
+    }
+    if (plan_hash(p.record) != plan_hash(first.record)) {
+      throw FileError((p.dir / "study.json").string() + ": a different plan (by content) from " +
+                      (first.dir / "study.json").string());
+    }
+  }
+  const Json& study_settings = first.record.settings.at("study");
+  const StudyDefinition study =
+      named_with_file(first.dir / "study.json", [&] { return definition_from(study_settings); });
+  MergeSummary summary;
+  summary.missing_shards = check_shards(read, allow_incomplete);
   std::vector<TrialRecord> records;
   Json shards = Json::array();
   double seconds = 0;
-  for (const std::filesystem::path& part : parts) {
-    const Json result = read_json_file(part / "study.json");
-    const ResultRecord r = read_record(result, (part / "study.json").string());
-    if (first.is_null()) {
-      first = result;
-      first_record = r;
-    } else if (r.settings.at("study") != first_record.settings.at("study") ||
-               plan_hash(r) != plan_hash(first_record)) {
-      throw std::runtime_error(part.string() + ": a different study (or plan) from " +
-                               parts.front().string());
-    }
-    shards.push_back(r.settings.at("run").at("shard"));
-    seconds += result.at("run").at("wall_time_s").get<double>();
-    std::vector<TrialRecord> mine = read_trials_csv(part / "trials.csv");
-    read_deviation_curves_csv(part / "deviation_curves.csv", mine);
-    records.insert(records.end(), std::make_move_iterator(mine.begin()),
-                   std::make_move_iterator(mine.end()));
+  for (StudyPart& p : read) {
+    check_part_trials(p, study);
+    shards.push_back(p.record.settings.at("run").at("shard"));
+    seconds += p.result.at("run").at("wall_time_s").get<double>();
+    records.insert(records.end(), std::make_move_iterator(p.trials.begin()),
+                   std::make_move_iterator(p.trials.end()));
   }
-  const Json& study_settings = first_record.settings.at("study");
-  const StudyDefinition study = definition_from(study_settings);
-  sort_trials(records, study);
-  MergeSummary summary;
+  sort_trials(records, study);  // each trial is in its shard: no duplicates left
   summary.trials = records.size();
   summary.expected = study.arms.size() * study.levels.size() * study.trials;
   write_trials_csv(out / "trials.csv", records);
@@ -391,13 +541,14 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
                              study_settings.at("output_points").get<int>());
   write_summary_csv(out / "summary.csv", summarize(records));
   // The parts' own record (their study and plan), as the merge's settings.
-  record.settings = first_record.settings;
-  record.inputs.insert(record.inputs.begin(), first_record.inputs.begin(),
-                       first_record.inputs.end());
-  Json merged = first;
+  record.settings = first.record.settings;
+  record.inputs.insert(record.inputs.begin(), first.record.inputs.begin(),
+                       first.record.inputs.end());
+  Json merged = first.result;
   merged["record"] = record_json(record);
   merged["run"] = {{"parts", Json::array()},
                    {"shards", shards},
+                   {"missing_shards", summary.missing_shards},
                    {"trials", records.size()},
                    {"complete", summary.trials == summary.expected},
                    {"wall_time_s_summed", seconds}};

@@ -17,7 +17,9 @@
 namespace gaitlab {
 
 void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
-// Throws std::runtime_error naming the file, the row and the column.
+// Throws FileError naming the file, the row and the column: a cell that is
+// not a finite number, an index (level_index, trial) that is not a whole
+// number 0 .. 2^31 - 1, an unknown side or joint.
 std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path);
 
 // arm,level_index,trial,d0..d(P-1): each direct trial's deviation curve (deg)
@@ -54,12 +56,18 @@ void write_study_result(const std::filesystem::path& out, ResultRecord record,
                         const RunSettings& run, double seconds);
 
 // The shards of one study (the same study and the same plan by content)
-// merged into `out`, in the study's order.
+// merged into `out`, in the study's order. Each part is checked whole
+// before anything is written: its study.json and trials.csv readable
+// (FileError naming the file, row and column), at least one trial, every
+// trial one of the study's and of the part's shard; the shards 0 .. N-1
+// each once (a missing one is a FileError too, unless allow_incomplete).
 struct MergeSummary {
   std::size_t trials = 0;
-  std::size_t expected = 0;  // arms x levels x trials
+  std::size_t expected = 0;         // arms x levels x trials
+  std::vector<int> missing_shards;  // only with allow_incomplete
 };
 MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
-                               const std::filesystem::path& out, ResultRecord record);
+                               const std::filesystem::path& out, ResultRecord record,
+                               bool allow_incomplete = false);
 
 }  // namespace gaitlab

@@ -7,13 +7,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "util/format_double.hpp"
+
 namespace gaitlab {
 
 Biquad butterworth_lowpass(double cutoff, double rate) {
   if (!(cutoff > 0) || !(rate > 0) || !(cutoff < rate / 2)) {
-    throw std::invalid_argument("Butterworth cutoff " + std::to_string(cutoff) +
+    throw std::invalid_argument("Butterworth cutoff " + format_double(cutoff) +
                                 " Hz must lie between 0 and half the sampling rate (" +
-                                std::to_string(rate / 2) + " Hz)");
+                                format_double(rate / 2) + " Hz)");
   }
   // Analog prototype s^2 + sqrt2 s + 1 at the prewarped frequency, then the
   // bilinear transform s = (1 - z^-1)/(1 + z^-1) * 2 rate.

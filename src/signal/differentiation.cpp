@@ -9,6 +9,8 @@
 #include "signal/butterworth.hpp"
 #include "util/named_values.hpp"
 
+#include "util/format_double.hpp"
+
 namespace gaitlab {
 
 namespace {
@@ -103,6 +105,12 @@ Differentiator::Differentiator(int n, double h, Differentiation method,
   if (n < 4) throw std::invalid_argument("differentiation needs at least 4 samples");
   if (!(h > 0)) throw std::invalid_argument("sample spacing must be positive");
   if (method == Differentiation::butterworth) {
+    // The user's cutoff, before the double-pass correction moves it.
+    if (!(settings.cutoff > 0) || !(settings.cutoff < 0.5 / h)) {
+      throw std::invalid_argument("Butterworth cutoff " + format_double(settings.cutoff) +
+                                  " Hz must lie between 0 and half the sampling rate (" +
+                                  format_double(0.5 / h) + " Hz)");
+    }
     butterworth_lowpass(double_pass_cutoff(settings.cutoff, 1 / h), 1 / h);  // validates
   }
   if (method == Differentiation::savitzky_golay) {

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "util/format_double.hpp"
+
 namespace gaitlab {
 
 KinematicSample sample_motion_at(const SampleMotion& m, double t) {
@@ -29,8 +31,15 @@ Kinematics sample_motion(const SampleMotion& m) {
   require_positive(m.duration, "sample duration");
   require_positive(m.rate, "sample rate");
   require_positive(m.period, "sample period");
-  const long intervals = std::lround(m.duration * m.rate);
-  if (intervals < 1) throw std::invalid_argument("sample duration * rate must be at least 1");
+  // Bounded before the count is cast: 1e9 s at 100 Hz would be 1e11 rows.
+  const double count = std::round(m.duration * m.rate);
+  if (!(count >= 1)) throw std::invalid_argument("sample duration * rate must be at least 1");
+  if (count > kMaxSampleMotionSamples) {
+    throw std::invalid_argument("sample duration * rate = " + format_double(count) +
+                                " samples, more than the limit of " +
+                                format_double(kMaxSampleMotionSamples));
+  }
+  const long intervals = static_cast<long>(count);
   Kinematics out;
   out.reserve(static_cast<std::size_t>(intervals) + 1);
   // t from the index, not by accumulation, so the last time is exact.

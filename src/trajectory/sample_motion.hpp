@@ -29,9 +29,12 @@ struct SampleMotion {
 // The motion at time t (any t, not only sample times).
 KinematicSample sample_motion_at(const SampleMotion& motion, double t);
 
+// The most rows sample_motion writes (10 million: ~1.6 GB of CSV).
+inline constexpr double kMaxSampleMotionSamples = 1e7;
+
 // The motion sampled at t = i / rate, i = 0 .. round(duration * rate).
 // Throws std::invalid_argument when duration, rate or period is not positive
-// and finite.
+// and finite, or when duration * rate exceeds kMaxSampleMotionSamples.
 Kinematics sample_motion(const SampleMotion& motion);
 
 }  // namespace gaitlab

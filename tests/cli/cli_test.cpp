@@ -1,7 +1,6 @@
 // The gaitlab executable as a user meets it: exit statuses, one-line errors,
 // help, config files, and files written whole or not at all.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <regex>
@@ -13,6 +12,7 @@
 #include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/dynamics.hpp"
+#include "support/gaitlab_command.hpp"
 #include "support/temp_dir.hpp"
 #include "trajectory/sample_motion.hpp"
 
@@ -23,25 +23,9 @@ using test::read_text;
 using test::TempDir;
 using test::write_text;
 
-struct CommandResult {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-CommandResult gaitlab(const TempDir& dir, const std::string& args) {
-  const std::string command = std::string(GAITLAB_EXECUTABLE) + " " + args + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(dir / "stdout"),
-          read_text(dir / "stderr")};
-}
-
-int lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
+using test::CommandResult;
+using test::gaitlab;
+using test::lines;
 
 TEST(Cli, HelpListsTheCommands) {
   TempDir dir;
@@ -158,7 +142,7 @@ TEST(Cli, InvalidParameterFileIsNamedWithTheKey) {
                        " --params " + (dir / "p.ini").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err,
-            "gaitlab: error: " + (dir / "p.ini").string() + ": model.M4 = -3: must be positive\n");
+            "gaitlab inverse: " + (dir / "p.ini").string() + ": model.M4 = -3: must be positive\n");
 }
 
 TEST(Cli, ModelSectionOfTheConfigFileIsUsed) {

@@ -67,7 +67,23 @@ TEST(ParameterFile, DefaultsNoneRequiresEveryKey) {
 TEST(ParameterFile, MissingFileIsReported) {
   TempDir dir;
   EXPECT_EQ(error_of([&] { read_parameter_file(dir / "none.ini"); }),
-            (dir / "none.ini").string() + ": cannot open parameter file");
+            (dir / "none.ini").string() + ": cannot open parameter file (not a readable file)");
+}
+
+// Defect 7 of the reliability issue: a directory, a misspelt section and a
+// binary file each passed as an empty file and gave the paper's values.
+TEST(ParameterFile, Defect7BadFilesDoNotPassAsEmpty) {
+  TempDir dir;
+  EXPECT_EQ(error_of([&] { read_parameter_file(dir.path()); }),
+            dir.path().string() + ": cannot open parameter file (not a readable file)");
+  write_text(dir / "typo.ini", "[modle]\nM1 = 9\n");
+  EXPECT_EQ(error_of([&] { read_parameter_file(dir / "typo.ini"); }),
+            (dir / "typo.ini").string() + ": no [model] section (the parameters go there)");
+  write_text(dir / "bin.ini", std::string("\x7f"
+                                          "ELF\x02\x01\x01\0\0\0",
+                                          10));
+  EXPECT_EQ(error_of([&] { read_parameter_file(dir / "bin.ini"); }),
+            (dir / "bin.ini").string() + ": no [model] section (the parameters go there)");
 }
 
 }  // namespace

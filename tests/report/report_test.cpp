@@ -58,7 +58,9 @@ TEST(Report, NumbersAreFormattedToTheirSignificance) {
 
 TEST(Report, PlotWritesAScriptPerFigureAndGnuplotDrawsThem) {
   TempDir dir;
-  const std::vector<Figure> figures = write_figures(fixture_dirs(), dir.path());
+  std::vector<fs::path> dirs = fixture_dirs();
+  dirs.erase(dirs.begin());  // the sweep: tabulated, not drawn (refused below)
+  const std::vector<Figure> figures = write_figures(dirs, dir.path());
   // plan: Figures 2-4 and the animation; cobyla: the same; two replays: two
   // each; the paired study: bands and violations for its direct arm, the
   // inverse errors, and the errors per joint for each of its two inverse
@@ -83,6 +85,9 @@ TEST(Report, UnknownDirectoriesAreNamed) {
   TempDir dir;
   EXPECT_THROW(tables_for({dir.path()}), std::runtime_error);
   EXPECT_THROW(write_figures({dir.path()}, dir.path()), std::runtime_error);
+  EXPECT_EQ(test::error_of([&] { write_figures({kFixtures / "sweep"}, dir.path()); }),
+            (kFixtures / "sweep").string() + ": a speed sweep has no figures (gaitlab tables " +
+                (kFixtures / "sweep").string() + " gives its table)");
   EXPECT_THROW(parse_table_format("html"), std::invalid_argument);
 }
 
