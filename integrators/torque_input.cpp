@@ -92,10 +92,10 @@ SampledTorques sample_torques(const TorqueInput& source, double rate, Interpolat
     throw std::invalid_argument("sample rate must be positive");
   const double t0 = source.start_time(), t1 = source.end_time();
   const double count = std::floor((t1 - t0) * rate + 1e-9);
-  if (!(count >= 0 && count < kMaxTorqueSamples)) {
+  if (!(count >= 0 && count <= kMaxTorqueSamples)) {
     throw std::invalid_argument("sampling " + format_double(t1 - t0) + " s at " +
                                 format_double(rate) + " Hz gives more than the limit of " +
-                                format_double(kMaxTorqueSamples) + " torque samples");
+                                std::to_string(kMaxTorqueSamples) + " torque samples");
   }
   const long intervals = static_cast<long>(count);
   std::vector<double> times;

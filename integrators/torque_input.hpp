@@ -67,7 +67,8 @@ class SampledTorques final : public TorqueInput {
   std::unique_ptr<Splines> splines_;  // one per joint, for cubic
 };
 
-// The most samples a torque table may hold (80 bytes each, 0.8 GB).
+// The most sampling intervals of a torque table (48 bytes a sample, 0.5 GB):
+// the longest plan (100 s) at the highest fs (100 kHz).
 inline constexpr long kMaxTorqueSamples = 10'000'000;
 
 // `source` sampled at t0 + i / fs (a measurement's clock) over its span;

@@ -34,10 +34,10 @@ Kinematics sample_motion(const SampleMotion& m) {
   // Bounded before the count is cast: 1e9 s at 100 Hz would be 1e11 rows.
   const double count = std::round(m.duration * m.rate);
   if (!(count >= 1)) throw std::invalid_argument("sample duration * rate must be at least 1");
-  if (count > kMaxSampleMotionSamples) {
+  if (count > static_cast<double>(kMaxSampleMotionSamples)) {
     throw std::invalid_argument("sample duration * rate = " + format_double(count) +
                                 " samples, more than the limit of " +
-                                format_double(kMaxSampleMotionSamples));
+                                std::to_string(kMaxSampleMotionSamples));
   }
   const long intervals = static_cast<long>(count);
   Kinematics out;

@@ -30,7 +30,7 @@ struct SampleMotion {
 KinematicSample sample_motion_at(const SampleMotion& motion, double t);
 
 // The most rows sample_motion writes (10 million: ~1.6 GB of CSV).
-inline constexpr double kMaxSampleMotionSamples = 1e7;
+inline constexpr long kMaxSampleMotionSamples = 10'000'000;
 
 // The motion sampled at t = i / rate, i = 0 .. round(duration * rate).
 // Throws std::invalid_argument when duration, rate or period is not positive

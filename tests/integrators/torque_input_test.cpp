@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "support/compare.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitlab {
 namespace {
@@ -66,6 +67,20 @@ TEST(TorqueInput, SamplingAPlanHitsTheClockAndKeepsTheEnd) {
   const SampledTorques odd = sample_torques(source, 7.5, Interpolation::linear);
   EXPECT_EQ(odd.times().back(), 1.0);  // 0, 1/7.5, ..., 7/7.5, then the end
   EXPECT_EQ(odd.times().size(), 9u);
+}
+
+// Reliability defect 1: floor(tf fs) of a huge span was cast to long (UB
+// for 1e308 s, a negative count, then back() of an empty vector) or grew
+// memory without bound (1e10 s). The count is now checked as a double first.
+TEST(TorqueInput, Defect1SamplingAHugeSpanIsRefusedBeforeAllocating) {
+  for (double end : {1e308, 1e10}) {
+    const SampledTorques source({0.0, end}, {Vector5::Zero(), Vector5::Ones()},
+                                Interpolation::linear);
+    const std::string message =
+        test::error_of([&] { sample_torques(source, 100.0, Interpolation::linear); });
+    EXPECT_NE(message.find("more than the limit of 10000000 torque samples"), std::string::npos)
+        << message;
+  }
 }
 
 TEST(TorqueInput, RefusesBadTables) {
