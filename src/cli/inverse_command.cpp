@@ -5,10 +5,10 @@
 
 #include "cli/command.hpp"
 #include "io/file_error.hpp"
+#include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/units.hpp"
 #include "options/differentiation_options.hpp"
-#include "io/result_directory.hpp"
 #include "results/inverse_files.hpp"
 #include "results/simulation_files.hpp"
 #include "trajectory/trajectory.hpp"

@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "options/first_step_options.hpp"
 #include "io/result_directory.hpp"
+#include "options/first_step_options.hpp"
 #include "results/first_step_files.hpp"
 
 namespace gaitlab::cli {

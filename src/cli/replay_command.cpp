@@ -5,9 +5,9 @@
 #include "cli/command.hpp"
 #include "integrators/replay.hpp"
 #include "io/plan_file.hpp"
+#include "io/result_directory.hpp"
 #include "model/units.hpp"
 #include "options/integrator_options.hpp"
-#include "io/result_directory.hpp"
 #include "results/simulation_files.hpp"
 
 namespace gaitlab::cli {

@@ -7,9 +7,9 @@
 
 #include "cli/command.hpp"
 #include "io/number_lists.hpp"
+#include "io/result_directory.hpp"
 #include "optim/speed_sweep.hpp"
 #include "options/first_step_options.hpp"
-#include "io/result_directory.hpp"
 #include "results/sweep_files.hpp"
 
 namespace gaitlab::cli {
@@ -38,8 +38,8 @@ int run(const po::variables_map& vm, const Context& context) {
   sweep.starts = multistart_settings_from(vm);
   sweep.threads = sweep.starts.threads;
   sweep.seed_from_neighbours = vm["neighbour-starts"].as<bool>();
-  const std::vector<double> speeds =
-      as_option_error("speeds", [&] { return parse_steps(vm["speeds"].as<std::string>(), "--speeds"); });
+  const std::vector<double> speeds = as_option_error(
+      "speeds", [&] { return parse_steps(vm["speeds"].as<std::string>(), "--speeds"); });
   const std::filesystem::path out = vm["out"].as<std::string>();
 
   // Problems are built (and validated) before any solving starts.
@@ -53,8 +53,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   ResultDirectory set(out);
-  write_sweep_result(set.path(), context.record("sweep", sweep.starts.seed, model.inputs),
-                     problems, result, sweep, seconds);
+  write_sweep_result(set.path(), context.record("sweep", sweep.starts.seed, model.inputs), problems,
+                     result, sweep, seconds);
   set.commit();
 
   std::printf("sweep: %zu speeds, %s, %d starts each", speeds.size(),

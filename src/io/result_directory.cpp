@@ -40,8 +40,8 @@ ResultDirectory::ResultDirectory(const fs::path& out) : out_(normal(out)) {
   // result: never a directory of other files.
   if (fs::is_directory(out_) && !fs::is_empty(out_, ec)) {
     bool result = false;
-    for (const char* record : {"summary.json", "sweep.json", "replay.json", "study.json",
-                               "reproduction.json"}) {
+    for (const char* record :
+         {"summary.json", "sweep.json", "replay.json", "study.json", "reproduction.json"}) {
       result = result || fs::exists(out_ / record);
     }
     if (!result) {

@@ -20,8 +20,8 @@ Json differentiation_settings_json(Differentiation method, const Differentiation
 
 // The trajectory at `out` and its record at `record_file` (either may be a
 // temporary of a ResultFiles set).
-void write_inverse_result(const std::filesystem::path& out, const std::filesystem::path& record_file,
-                          ResultRecord record, const FiveLinkModel& model,
-                          const Trajectory& trajectory, Json settings);
+void write_inverse_result(const std::filesystem::path& out,
+                          const std::filesystem::path& record_file, ResultRecord record,
+                          const FiveLinkModel& model, const Trajectory& trajectory, Json settings);
 
 }  // namespace gaitlab

@@ -278,7 +278,8 @@ TEST(Reliability, Defect8SizesAreBoundedWithTheLimitInTheMessage) {
       {"optimize --samples 100000000 --out " + (dir / "o").string(),
        "--samples must be in 2..1000000"},
       {"inverse --end-extension 1000000000" + in, "--end-extension must be in 0 .. 100000"},
-      {"sample --duration 1e9 --out " + (dir / "x.csv").string(), "more than the limit of 10000000"},
+      {"sample --duration 1e9 --out " + (dir / "x.csv").string(),
+       "more than the limit of 10000000"},
   };
   for (const auto& [args, limit] : cases) {
     const CommandResult r = gaitlab_within(dir, 20, args);
