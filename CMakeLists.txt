@@ -85,7 +85,8 @@ gaitlab_library(gaitlab_model
   src/model/link_trig.cpp
   src/model/kinematics.cpp
   src/model/dynamics.cpp
-  src/model/leg_swap.cpp)
+  src/model/leg_swap.cpp
+  src/model/joint_angles.cpp)
 target_link_libraries(gaitlab_model PUBLIC Eigen3::Eigen)
 
 # Motions: sampled trajectories, quintic + Fourier plans, quadrature, records.
@@ -111,7 +112,9 @@ gaitlab_library(gaitlab_io
   src/io/plan_file.cpp
   src/io/result_record.cpp
   src/io/file_error.cpp
-  src/io/result_directory.cpp)
+  src/io/result_directory.cpp
+  src/io/opensim_table.cpp
+  src/io/opensim_files.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory nlohmann_json::nlohmann_json
                       PRIVATE Boost::program_options Boost::headers)
 
@@ -182,7 +185,8 @@ gaitlab_library(gaitlab_results
   src/results/simulation_files.cpp
   src/results/inverse_files.cpp
   src/results/study_files.cpp
-  src/results/reproduction_files.cpp)
+  src/results/reproduction_files.cpp
+  src/results/opensim_export.cpp)
 target_link_libraries(gaitlab_results PUBLIC gaitlab_experiments gaitlab_io)
 
 # Tables and figures from result files: reads files only.
@@ -210,7 +214,8 @@ add_executable(gaitlab
   src/cli/study_command.cpp
   src/cli/merge_command.cpp
   src/cli/tables_command.cpp
-  src/cli/plot_command.cpp)
+  src/cli/plot_command.cpp
+  src/cli/export_opensim_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

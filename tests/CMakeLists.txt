@@ -7,6 +7,7 @@ add_executable(gaitlab_tests
   model/kinematics_test.cpp
   model/dynamics_test.cpp
   model/leg_swap_test.cpp
+  model/joint_angles_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/sample_motion_test.cpp
   trajectory/quintic_fourier_test.cpp
@@ -41,8 +42,10 @@ add_executable(gaitlab_tests
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp
   io/parameter_file_test.cpp
+  io/opensim_files_test.cpp
   cli/cli_test.cpp
-  cli/reliability_test.cpp)
+  cli/reliability_test.cpp
+  cli/opensim_cli_test.cpp)
 target_include_directories(gaitlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_core GTest::gtest_main)
 # The CLI tests run the real executable.

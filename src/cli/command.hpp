@@ -59,6 +59,7 @@ struct ModelSource {
 ModelSource model_from(const po::variables_map& options, const Context& context);
 
 // Declared here, defined in one file per command.
+Command export_opensim_command();
 Command inverse_command();
 Command optimize_command();
 Command replay_command();

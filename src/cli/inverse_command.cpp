@@ -5,6 +5,7 @@
 
 #include "cli/command.hpp"
 #include "io/file_error.hpp"
+#include "io/opensim_files.hpp"
 #include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
 #include "model/units.hpp"
@@ -18,9 +19,14 @@ namespace {
 
 po::options_description options() {
   po::options_description o("gaitlab inverse: joint torques from kinematics");
-  o.add_options()("in", po::value<std::string>()->required()->value_name("KIN.csv"),
-                  "kinematics file: columns t, th*, thd*, thdd* of the trajectory schema, "
-                  "read by header name (only t, th* with --differentiate)")(
+  o.add_options()(
+      "in", po::value<std::string>()->required()->value_name("KIN.csv"),
+      "kinematics file: columns t, th*, thd*, thdd* of the trajectory schema, "
+      "read by header name (only t, th* with --differentiate); or an OpenSim .mot or .sto "
+      "of the joint-angle coordinates (docs/opensim.md), with --differentiate")(
+      "format", po::value<std::string>()->default_value("auto"),
+      "the kinematics file's format: auto (by extension: .mot and .sto are OpenSim's), csv, "
+      "opensim")(
       "out", po::value<std::string>()->required()->value_name("OUT.csv"),
       "output: the full trajectory schema with T1..T6, then X1, X2, Y1, Ytoe (th* are the "
       "smoothed angles when differentiating); OUT with .json gets the record")(
@@ -58,9 +64,20 @@ int run(const po::variables_map& vm, const Context& context) {
   const double noise = radians(vm["noise-deg"].as<double>());
   require(noise >= 0 && std::isfinite(noise), "noise-deg", "must be finite and not negative");
 
+  const TableFormat format =
+      for_option("format", [&] { return table_format_of(in, vm["format"].as<std::string>()); });
+  // An OpenSim motion holds angles only: their rates come from differentiation.
+  if (format == TableFormat::opensim && !choice.method) {
+    throw OptionError("differentiate",
+                      "--differentiate: an OpenSim motion holds angles only; choose a method "
+                      "(e.g. --differentiate spline)");
+  }
+  const auto angles = [&] {
+    return format == TableFormat::opensim ? read_opensim_angles(in) : read_angles_csv(in);
+  };
   const Trajectory trajectory = with_inverse_dynamics_torques(
-      source.model, choice.method ? differentiated(read_angles_csv(in), choice, noise, in)
-                                  : read_kinematics_csv(in));
+      source.model,
+      choice.method ? differentiated(angles(), choice, noise, in) : read_kinematics_csv(in));
   std::vector<InputFile> inputs = source.inputs;
   inputs.push_back(input_file("kinematics", in));
   const Json settings = {

@@ -6,6 +6,7 @@
 #include "cli/command.hpp"
 #include "integrators/simulation.hpp"
 #include "io/json_file.hpp"
+#include "io/opensim_files.hpp"
 #include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
 #include "options/integrator_options.hpp"
@@ -16,8 +17,12 @@ namespace {
 
 po::options_description options() {
   po::options_description o("gaitlab simulate: direct dynamics driven by a torque file");
-  o.add_options()("torques", po::value<std::string>()->required()->value_name("T.csv"),
-                  "torque history: columns t, T1, T2, T3, T4, T6 by name (any trajectory file)")(
+  o.add_options()(
+      "torques", po::value<std::string>()->required()->value_name("T.csv"),
+      "torque history: columns t, T1, T2, T3, T4, T6 by name (any trajectory file), or an "
+      "OpenSim .sto of <coordinate>_moment columns (docs/opensim.md)")(
+      "format", po::value<std::string>()->default_value("auto"),
+      "the torque file's format: auto (by extension: .sto and .mot are OpenSim's), csv, opensim")(
       "initial", po::value<std::string>()->default_value("first-row"),
       "initial state: first-row (the file's th*, thd* at its first time) or rest (upright, at "
       "rest)")("interp", po::value<std::string>()->default_value("linear"),
@@ -57,7 +62,14 @@ int run(const po::variables_map& vm, const Context& context) {
   // the whole schema.
   TorqueTable table;
   Vector5 q0 = Vector5::Constant(std::numbers::pi / 2), qd0 = Vector5::Zero();
-  if (initial == "first-row") {
+  const TableFormat format =
+      for_option("format", [&] { return table_format_of(in, vm["format"].as<std::string>()); });
+  if (format == TableFormat::opensim) {
+    require(initial == "rest", "initial",
+            "first-row needs the state at the first time, which an OpenSim moment file does not "
+            "hold: use --initial rest");
+    table = read_opensim_moments(in);
+  } else if (initial == "first-row") {
     const Trajectory file = read_trajectory_csv(in);
     q0 = file.front().q;
     qd0 = file.front().qd;

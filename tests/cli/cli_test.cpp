@@ -54,7 +54,10 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   CommandResult r = gaitlab(dir, "frobnicate");
   EXPECT_EQ(r.status, 2);
   // One line naming the input and listing the commands.
-  EXPECT_EQ(r.err.rfind("gaitlab: unknown command 'frobnicate' (commands: inverse, merge, ", 0), 0u)
+  EXPECT_EQ(
+      r.err.rfind(
+          "gaitlab: unknown command 'frobnicate' (commands: export-opensim, inverse, merge, ", 0),
+      0u)
       << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   for (const char* c :

@@ -1,0 +1,103 @@
+// gaitlab export-opensim, and inverse and simulate reading OpenSim's files.
+#include <gtest/gtest.h>
+
+#include "io/json_file.hpp"
+#include "io/opensim_files.hpp"
+#include "io/opensim_table.hpp"
+#include "io/trajectory_csv.hpp"
+#include "support/gaitlab_command.hpp"
+
+namespace gaitlab {
+namespace {
+
+using test::CommandResult;
+using test::gaitlab;
+using test::lines;
+using test::read_text;
+using test::TempDir;
+
+// A plan without solving: optimize stopped after a few evaluations writes a
+// plan file all the same (infeasible, exit 3), which is all these tests need.
+std::string rough_plan_dir(const TempDir& dir) {
+  const std::string out = (dir / "plan").string();
+  const CommandResult r = gaitlab(dir, "optimize --starts 1 --max-evals 5 --out " + out);
+  EXPECT_TRUE(r.status == 0 || r.status == 3) << r.err;
+  return out;
+}
+
+TEST(CliExportOpenSim, WritesTheModelMotionAndMomentsOfAPlan) {
+  TempDir dir;
+  const std::string plan = rough_plan_dir(dir);
+  const std::string out = (dir / "osim").string();
+  const CommandResult r =
+      gaitlab(dir, "export-opensim --plan " + plan + " --samples 101 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"model.osim", "motion.mot", "inverse_dynamics.sto", "export.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "osim" / f)) << f;
+  }
+  EXPECT_EQ(read_opensim_table(dir / "osim" / "motion.mot").data.rows.size(), 101u);
+  const Json e = Json::parse(read_text(dir / "osim" / "export.json"));
+  EXPECT_EQ(e["record"]["command"], "export-opensim");
+  EXPECT_EQ(e["coordinates"][2]["torque"], "T6");
+
+  // Exactly one source.
+  CommandResult both = gaitlab(
+      dir, "export-opensim --plan " + plan + " --trajectory x.csv --out " + (dir / "o2").string());
+  EXPECT_EQ(both.status, 2);
+  EXPECT_EQ(lines(both.err), 1) << both.err;
+}
+
+TEST(CliExportOpenSim, SimulateDrivenByTheStoEqualsTheSameTorquesFromCsv) {
+  // The .sto's moments are the plan's torques bit for bit, so the direct
+  // dynamics they drive is the same run, file for file.
+  TempDir dir;
+  const std::string plan = rough_plan_dir(dir);
+  ASSERT_EQ(
+      gaitlab(dir, "export-opensim --plan " + plan + " --out " + (dir / "osim").string()).status,
+      0);
+  const std::string common = " --initial rest --interp cubic --rtol 1e-6 --atol 1e-8 --out ";
+  CommandResult a =
+      gaitlab(dir, "simulate --torques " + (dir / "osim/inverse_dynamics.sto").string() + common +
+                       (dir / "a.csv").string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  CommandResult b = gaitlab(
+      dir, "simulate --torques " + plan + "/trajectory.csv" + common + (dir / "b.csv").string());
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(read_text(dir / "a.csv"), read_text(dir / "b.csv"));
+  EXPECT_EQ(read_text(dir / "a_events.csv"), read_text(dir / "b_events.csv"));
+
+  // An OpenSim moment file has no state to start from.
+  CommandResult c =
+      gaitlab(dir, "simulate --torques " + (dir / "osim/inverse_dynamics.sto").string() +
+                       " --out " + (dir / "c.csv").string());
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("use --initial rest"), std::string::npos) << c.err;
+}
+
+TEST(CliExportOpenSim, InverseReadsTheMotionWithDifferentiation) {
+  TempDir dir;
+  const std::string plan = rough_plan_dir(dir);
+  ASSERT_EQ(
+      gaitlab(dir, "export-opensim --plan " + plan + " --out " + (dir / "osim").string()).status,
+      0);
+  const std::string mot = (dir / "osim/motion.mot").string();
+  CommandResult r = gaitlab(dir, "inverse --in " + mot + " --out " + (dir / "t.csv").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("an OpenSim motion holds angles only"), std::string::npos) << r.err;
+  r = gaitlab(dir,
+              "inverse --in " + mot + " --differentiate spline --out " + (dir / "t.csv").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The angles come back as the plan's absolute angles (to the rounding of
+  // the degree scaling, docs/opensim.md), then smoothed: the file has the
+  // schema and the motion's 201 samples.
+  const Trajectory t = read_trajectory_csv(dir / "t.csv");
+  EXPECT_EQ(t.size(), 201u);
+  // Forcing CSV on a .mot file reads it as CSV, which fails naming the file.
+  r = gaitlab(dir, "inverse --format csv --in " + mot + " --differentiate spline --out " +
+                       (dir / "u.csv").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(mot), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace gaitlab
