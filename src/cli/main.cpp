@@ -4,6 +4,7 @@
 // command or option, a bad value typed on the command line), 1 for input
 // (a file, or a bad value that came from the --config file, named with its
 // section and key), 1 for anything else that fails.
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <exception>
@@ -43,8 +44,11 @@ void print_usage(std::ostream& out) {
   out << "gaitlab " << kVersion
       << ": inverse and direct dynamics of a five-link walking model\n\n"
          "usage: gaitlab [--config FILE] COMMAND [options]\n\ncommands:\n";
+  std::size_t width = 0;
+  for (const Command& c : commands()) width = std::max(width, std::string(c.name).size());
   for (const Command& c : commands()) {
-    out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary << '\n';
+    out << "  " << c.name << std::string(width + 2 - std::string(c.name).size(), ' ') << c.summary
+        << '\n';
   }
   out << '\n' << global_options() << "\nRun 'gaitlab COMMAND --help' for a command's options.\n";
 }
