@@ -15,6 +15,7 @@ endif()
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITLAB_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(GAITLAB_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+option(GAITLAB_PYTHON "Build the Python module (src/python, pybind11) when pybind11 is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -22,6 +23,25 @@ find_package(SUNDIALS 6.4 REQUIRED CONFIG
   COMPONENTS cvode arkode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED)
+# The Python module links the same static libraries into a shared object, so
+# they are built position-independent. Debian's interpreter, whose numpy and
+# pytest scripts/install-deps installs, unless told otherwise.
+if(GAITLAB_PYTHON AND NOT GAITLAB_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "gaitlab: no pybind11 or Python headers; the Python module is not built")
+    set(GAITLAB_PYTHON OFF)
+  endif()
+else()
+  set(GAITLAB_PYTHON OFF)
+endif()
 # Debian ships two NLoptConfig.cmake files (toolchain notes); take whichever
 # target was found, never both.
 if(TARGET NLopt::nlopt)
@@ -219,6 +239,10 @@ add_executable(gaitlab
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)
+
+if(GAITLAB_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 enable_testing()
 if(GAITLAB_FUZZ)

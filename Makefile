@@ -25,9 +25,12 @@ $(BUILD)/build.ninja: | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-# AddressSanitizer + UndefinedBehaviorSanitizer build of everything, then the tests.
+# AddressSanitizer + UndefinedBehaviorSanitizer build of everything, then the tests
+# (not the Python module: an instrumented extension needs libasan preloaded
+# into the interpreter).
 sanitize: deps
-	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGAITLAB_SANITIZE=ON -DGAITLAB_BENCHMARKS=OFF
+	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGAITLAB_SANITIZE=ON -DGAITLAB_BENCHMARKS=OFF \
+	  -DGAITLAB_PYTHON=OFF
 	cmake --build $(ASAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS)

@@ -65,6 +65,7 @@ std::vector<TrialRecord> run_trials(const StudyContext& context, const RunSettin
   std::vector<TrialRecord> records(mine.size());
   std::atomic<std::size_t> done{0};
   parallel_for(mine.size(), settings.threads, [&](std::size_t i) {
+    if (settings.cancel && settings.cancel->load()) throw StudyCancelled();
     const std::size_t g = mine[i];
     const std::size_t arm = g / per_arm, level = (g % per_arm) / study.trials;
     const int trial = static_cast<int>(g % study.trials);

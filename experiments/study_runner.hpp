@@ -4,8 +4,10 @@
 // interval, and the median time to it.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,14 @@ struct RunSettings {
   Shard shard;
   // Called from worker threads as trials finish (done, total); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
+  // When set and it becomes true, run_trials starts no further trial and
+  // throws StudyCancelled (an interrupt from the Python module, say).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+class StudyCancelled : public std::runtime_error {
+ public:
+  StudyCancelled() : std::runtime_error("study: interrupted") {}
 };
 
 // Every (arm, level, trial) of the study in this shard, in the study's order

@@ -64,3 +64,12 @@ add_test(NAME Architecture.IncludesFollowTheLayerRule
 
 # The fuzz harnesses' corpus and regressions, replayed as tests.
 add_subdirectory(fuzz)
+
+# The Python module's pytest suite (tests/python), against the executable.
+if(GAITLAB_PYTHON)
+  add_test(NAME Python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAITLAB_EXECUTABLE=$<TARGET_FILE:gaitlab>;GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};MPLBACKEND=Agg"
+    TIMEOUT 600)
+endif()

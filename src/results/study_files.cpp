@@ -47,8 +47,18 @@ std::vector<std::string> trial_columns() {
 
 }  // namespace
 
-void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records) {
-  TextTable t{trial_columns(), {}};
+ColumnKind trial_column_kind(const std::string& column) {
+  if (column == "level_index" || column == "trial") return ColumnKind::integer;
+  for (const char* text : {"arm", "side", "status", "first_violation", "worst_joint", "message"}) {
+    if (column == text) return ColumnKind::text;
+  }
+  return ColumnKind::number;
+}
+
+StudyTable trials_table(const std::vector<TrialRecord>& records) {
+  StudyTable out{{trial_columns(), {}}, {}};
+  for (const std::string& c : out.table.columns) out.kinds.push_back(trial_column_kind(c));
+  TextTable& t = out.table;
   for (const TrialRecord& r : records) {
     std::vector<std::string> row{r.arm,
                                  study_side_name(r.side),
@@ -75,7 +85,11 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
                            cell(r.worst_joint_relative_rms_error), r.message});
     t.rows.push_back(std::move(row));
   }
-  write_text_csv(path, t);
+  return out;
+}
+
+void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records) {
+  write_text_csv(path, trials_table(records).table);
 }
 
 namespace {
@@ -217,16 +231,23 @@ void read_deviation_curves_csv(const std::filesystem::path& path,
   }
 }
 
-void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows) {
-  TextTable t{{"arm", "side", "level", "metric", "n", "mean", "median", "p95", "rate", "rate_low",
-               "rate_high"},
-              {}};
+StudyTable summary_table(const std::vector<SummaryRow>& rows) {
+  using enum ColumnKind;
+  StudyTable out{
+      {{"arm", "side", "level", "metric", "n", "mean", "median", "p95", "rate", "rate_low",
+        "rate_high"},
+       {}},
+      {text, text, number, text, integer, number, number, number, number, number, number}};
   for (const SummaryRow& r : rows) {
-    t.rows.push_back({r.arm, study_side_name(r.side), format_double(r.level), r.metric,
-                      std::to_string(r.n), cell(r.mean), cell(r.median), cell(r.p95), cell(r.rate),
-                      cell(r.rate_low), cell(r.rate_high)});
+    out.table.rows.push_back({r.arm, study_side_name(r.side), format_double(r.level), r.metric,
+                              std::to_string(r.n), cell(r.mean), cell(r.median), cell(r.p95),
+                              cell(r.rate), cell(r.rate_low), cell(r.rate_high)});
   }
-  write_text_csv(path, t);
+  return out;
+}
+
+void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows) {
+  write_text_csv(path, summary_table(rows).table);
 }
 
 Json study_floors_json(const StudyContext& context) {

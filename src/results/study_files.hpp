@@ -13,8 +13,19 @@
 #include "io/json_file.hpp"
 #include "io/plan_file.hpp"
 #include "io/result_record.hpp"
+#include "io/text_csv.hpp"
 
 namespace gaitlab {
+
+// trials.csv and summary.csv as tables of their cells' exact text, with each
+// column's kind (the writers below, and the Python module's typed arrays).
+enum class ColumnKind { text, integer, number };  // number: "" is a missing value
+struct StudyTable {
+  TextTable table;
+  std::vector<ColumnKind> kinds;  // one per column
+};
+StudyTable trials_table(const std::vector<TrialRecord>& records);
+StudyTable summary_table(const std::vector<SummaryRow>& rows);
 
 void write_trials_csv(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
 // Throws FileError naming the file, the row and the column: a cell that is
