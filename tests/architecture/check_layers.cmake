@@ -18,8 +18,10 @@ set(allowed_experiments "options;optim;integrators;signal;io;trajectory;model;ut
 set(allowed_results "experiments;options;optim;integrators;signal;io;trajectory;model;util")
 set(allowed_report "io;trajectory;model;util")
 set(allowed_cli "results;report;experiments;options;optim;integrators;signal;io;trajectory;model;util;parallel")
+# The Python module sits beside the CLI: the library up to its results.
+set(allowed_python "results;experiments;options;optim;integrators;signal;io;trajectory;model;util;parallel")
 set(layers util parallel model trajectory io signal optim integrators options experiments results
-    report cli)
+    report cli python)
 
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}"
      "${SOURCE_DIR}/src/*.cpp" "${SOURCE_DIR}/src/*.hpp"

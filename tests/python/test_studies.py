@@ -122,3 +122,18 @@ def test_keyboard_interrupt_stops_a_study_and_leaves_no_files(tmp_path, plan_dir
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".out.tmp")] == []
     after = set(os.listdir(tempfile.gettempdir()))
     assert [n for n in after - before if n.startswith("gaitlab-python-")] == []
+
+
+def test_the_example_script_draws_its_figure(tmp_path, plan_dir):
+    import subprocess
+    import sys
+
+    from conftest import SOURCE_DIR
+
+    out = tmp_path / "paired.png"
+    r = subprocess.run([sys.executable, str(SOURCE_DIR / "experiments" / "paired_study.py"),
+                        "--plan", str(plan_dir), "--trials", "3", "--out", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "direct: rate > 1 deg" in r.stdout
