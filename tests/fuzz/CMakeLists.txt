@@ -4,12 +4,13 @@
 #  - in every other build, fuzz_NAME_replay: the harness over corpus/NAME and
 #    regressions/NAME as a CTest, so the seeds and every crash found stay
 #    tests of the GCC and sanitizer builds.
-set(GAITLAB_FUZZ_TARGETS csv ini parameter_file plan_file trials_csv)
+set(GAITLAB_FUZZ_TARGETS csv ini parameter_file plan_file trials_csv opensim)
 set(GAITLAB_FUZZ_LIBRARY_csv gaitlab_io)
 set(GAITLAB_FUZZ_LIBRARY_ini gaitlab_experiments)
 set(GAITLAB_FUZZ_LIBRARY_parameter_file gaitlab_io)
 set(GAITLAB_FUZZ_LIBRARY_plan_file gaitlab_io)
 set(GAITLAB_FUZZ_LIBRARY_trials_csv gaitlab_results)
+set(GAITLAB_FUZZ_LIBRARY_opensim gaitlab_io)
 
 set(fuzzers)
 foreach(name IN LISTS GAITLAB_FUZZ_TARGETS)
