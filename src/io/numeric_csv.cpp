@@ -8,16 +8,10 @@
 #include <unordered_set>
 
 #include "io/atomic_file.hpp"
+#include "util/trim.hpp"
 
 namespace gaitlab {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
 
 std::vector<std::string_view> split_cells(std::string_view line) {
   std::vector<std::string_view> cells;
