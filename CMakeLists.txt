@@ -19,8 +19,10 @@ option(GAITLAB_PYTHON "Build the Python module (src/python, pybind11) when pybin
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# CVODES is CVODE with forward sensitivities (the same solver, a superset of its
+# API); linked instead of CVODE, never beside it: the two define the same symbols.
 find_package(SUNDIALS 6.4 REQUIRED CONFIG
-  COMPONENTS cvode arkode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+  COMPONENTS cvodes arkode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED)
 # The Python module links the same static libraries into a shared object, so
@@ -169,9 +171,10 @@ gaitlab_library(gaitlab_integrators
   integrators/torque_input.cpp
   integrators/walker_ode.cpp
   integrators/simulation.cpp
-  integrators/replay.cpp)
+  integrators/replay.cpp
+  integrators/sensitivity.cpp)
 target_link_libraries(gaitlab_integrators PUBLIC gaitlab_trajectory
-                      PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+                      PRIVATE SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
                               SUNDIALS::sunmatrixdense SUNDIALS::sunnonlinsolfixedpoint
                               Boost::headers)
 
@@ -193,6 +196,7 @@ gaitlab_library(gaitlab_experiments
   experiments/study_file.cpp
   experiments/trial.cpp
   experiments/study_runner.cpp
+  experiments/linear_prediction.cpp
   experiments/reproduction.cpp
   experiments/reproduction_options.cpp)
 target_link_libraries(gaitlab_experiments PUBLIC gaitlab_options gaitlab_optim

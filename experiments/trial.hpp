@@ -92,6 +92,9 @@ class StudyContext {
   double plan_peak_torque() const { return plan_peak_torque_.maxCoeff(); }
   const Vector5& plan_joint_peak_torque() const { return plan_peak_torque_; }
   const MeasuredRecord& record() const { return record_; }
+  // The direct side's torque table before any perturbation (times, T).
+  const std::vector<double>& torque_times() const { return torque_times_; }
+  const std::vector<Vector5>& torque_samples() const { return torque_samples_; }
   // Each arm unperturbed (level 0): the direct replay with the study's
   // input, or the inverse estimate from noise-free samples. Its numbers are
   // the arm's floor: what the instruments alone do.

@@ -1,7 +1,7 @@
 #include "integrators/sundials_handles.hpp"
 
 #include <arkode/arkode.h>
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 
 #include <algorithm>
 #include <utility>

@@ -28,6 +28,7 @@ add_executable(gaitlab_tests
   integrators/torque_input_test.cpp
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
+  integrators/sensitivity_test.cpp
   experiments/study_test.cpp
   experiments/study_file_test.cpp
   results/study_files_test.cpp

@@ -28,6 +28,12 @@ std::vector<double> band_limited_noise(Rng& rng, std::size_t n, double sigma, do
                                        double rate) {
   std::vector<double> v = white_noise(rng, n, 1.0);
   v = zero_lag_lowpass(v, cutoff, rate);
+  const double scale = sigma / band_limited_rms_gain(cutoff, rate);
+  for (double& x : v) x *= scale;
+  return v;
+}
+
+double band_limited_rms_gain(double cutoff, double rate) {
   // RMS gain of the forward-backward filter for unit white noise: the norm
   // of its impulse response, measured on a long, centred impulse.
   const std::size_t length = 20 * static_cast<std::size_t>(std::ceil(rate / cutoff)) + 1;
@@ -35,9 +41,7 @@ std::vector<double> band_limited_noise(Rng& rng, std::size_t n, double sigma, do
   impulse[length / 2] = 1.0;
   double energy = 0;
   for (double x : zero_lag_lowpass(impulse, cutoff, rate)) energy += x * x;
-  const double scale = sigma / std::sqrt(energy);
-  for (double& x : v) x *= scale;
-  return v;
+  return std::sqrt(energy);
 }
 
 }  // namespace gaitlab

@@ -22,5 +22,7 @@ std::vector<double> white_noise(Rng& rng, std::size_t n, double sigma);
 // response, so every draw has the same expected variance.
 std::vector<double> band_limited_noise(Rng& rng, std::size_t n, double sigma, double cutoff,
                                        double rate);
+// The filter's RMS gain for unit white noise (band_limited_noise divides by it).
+double band_limited_rms_gain(double cutoff, double rate);
 
 }  // namespace gaitlab
