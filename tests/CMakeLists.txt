@@ -29,8 +29,10 @@ add_executable(gaitlab_tests
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
   integrators/sensitivity_test.cpp
+  integrators/linear_propagation_test.cpp
   experiments/study_test.cpp
   experiments/study_file_test.cpp
+  experiments/linear_prediction_test.cpp
   results/study_files_test.cpp
   experiments/reproduction_test.cpp
   report/report_test.cpp
