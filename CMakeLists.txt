@@ -185,7 +185,8 @@ gaitlab_library(gaitlab_options
   src/options/ini_sections.cpp
   src/options/first_step_options.cpp
   src/options/integrator_options.cpp
-  src/options/differentiation_options.cpp)
+  src/options/differentiation_options.cpp
+  src/options/linear_options.cpp)
 target_link_libraries(gaitlab_options PUBLIC gaitlab_optim gaitlab_integrators gaitlab_signal
                       gaitlab_io Boost::program_options)
 
@@ -197,6 +198,7 @@ gaitlab_library(gaitlab_experiments
   experiments/trial.cpp
   experiments/study_runner.cpp
   experiments/linear_prediction.cpp
+  experiments/sensitivity_report.cpp
   experiments/reproduction.cpp
   experiments/reproduction_options.cpp)
 target_link_libraries(gaitlab_experiments PUBLIC gaitlab_options gaitlab_optim
@@ -210,7 +212,8 @@ gaitlab_library(gaitlab_results
   src/results/inverse_files.cpp
   src/results/study_files.cpp
   src/results/reproduction_files.cpp
-  src/results/opensim_export.cpp)
+  src/results/opensim_export.cpp
+  src/results/sensitivity_files.cpp)
 target_link_libraries(gaitlab_results PUBLIC gaitlab_experiments gaitlab_io)
 
 # Tables and figures from result files: reads files only.
@@ -239,7 +242,8 @@ add_executable(gaitlab
   src/cli/merge_command.cpp
   src/cli/tables_command.cpp
   src/cli/plot_command.cpp
-  src/cli/export_opensim_command.cpp)
+  src/cli/export_opensim_command.cpp
+  src/cli/sensitivity_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

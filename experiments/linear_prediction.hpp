@@ -26,22 +26,6 @@
 
 namespace gaitlab {
 
-struct LinearSettings {
-  // CVODES for Phi and dx/dp; adams/newton at 1e-8 keeps Phi within ~1e-4
-  // of a 1e-12 run on the default plan (docs/sensitivity.md).
-  IntegratorSettings integrator = [] {
-    IntegratorSettings s;
-    s.method = OdeMethod::adams;
-    s.iteration = NonlinearIteration::newton;
-    s.rtol = 1e-8;
-    s.atol = 1e-10;
-    return s;
-  }();
-  int substeps = 8;  // fine intervals per torque sample, for the noise
-  int draws = 2000;  // of z, for the deviation's quantiles and first passage
-  std::uint64_t seed = 1;
-};
-
 // The covariance of each component, to report which one matters.
 enum class LinearComponent { initial_state, model, bias, gain, noise };
 inline constexpr int kLinearComponents = 5;

@@ -64,6 +64,7 @@ Command inverse_command();
 Command optimize_command();
 Command replay_command();
 Command sample_command();
+Command sensitivity_command();
 Command simulate_command();
 Command sweep_command();
 Command study_command();
