@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "integrators/replay.hpp"
+#include "integrators/sensitivity.hpp"
 #include "signal/differentiation.hpp"
 #include "trajectory/measured_record.hpp"
 
@@ -65,6 +66,10 @@ struct StudyDefinition {
   double sample_rate = 100;  // Hz: the torque table (direct) and the kinematics (inverse)
   RecordMargins margins;     // the inverse side's record before and after the step
   ReplaySettings replay;     // integrator, events, output points, torque interpolation
+  // linear = on: each direct arm also gets the linear theory's prediction
+  // (experiments/linear_prediction.hpp) beside its Monte Carlo.
+  bool linear = false;
+  LinearSettings linear_settings;
   std::vector<StudyArm> arms;
 };
 

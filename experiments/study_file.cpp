@@ -7,6 +7,7 @@
 #include "options/differentiation_options.hpp"
 #include "options/ini_sections.hpp"
 #include "options/integrator_options.hpp"
+#include "options/linear_options.hpp"
 
 namespace gaitlab {
 
@@ -23,8 +24,11 @@ po::options_description study_section_options() {
       "margin-before", number_with_default(d.margins.before),
       "s, the inverse side's record before the step (the model at rest)")(
       "margin-after", number_with_default(d.margins.after),
-      "s, the record after touchdown (when the plan has a periodic continuation)");
+      "s, the record after touchdown (when the plan has a periodic continuation)")(
+      "linear", po::value<std::string>()->default_value("off"),
+      "on: each direct arm also gets the linear prediction (docs/sensitivity.md)");
   o.add(replay_options(d.replay, "Hz, sampling of torques (direct) and kinematics (inverse)"));
+  o.add(linear_options());
   return o;
 }
 
@@ -134,6 +138,10 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
     s.margins.before = vm["margin-before"].as<double>();
     s.margins.after = vm["margin-after"].as<double>();
     s.replay = replay_settings_from(vm);
+    const std::string linear = vm["linear"].as<std::string>();
+    require(linear == "on" || linear == "off", "linear", "must be on or off, not '" + linear + "'");
+    s.linear = linear == "on";
+    s.linear_settings = linear_settings_from(vm);
     s.sample_rate = s.replay.sample_rate;
     return 0;
   });

@@ -64,16 +64,16 @@ int run(const po::variables_map& vm, const Context& context) {
   const double noise = radians(vm["noise-deg"].as<double>());
   require(noise >= 0 && std::isfinite(noise), "noise-deg", "must be finite and not negative");
 
-  const TableFormat format =
-      for_option("format", [&] { return table_format_of(in, vm["format"].as<std::string>()); });
+  const InputFormat format =
+      for_option("format", [&] { return input_format_of(in, vm["format"].as<std::string>()); });
   // An OpenSim motion holds angles only: their rates come from differentiation.
-  if (format == TableFormat::opensim && !choice.method) {
+  if (format == InputFormat::opensim && !choice.method) {
     throw OptionError("differentiate",
                       "--differentiate: an OpenSim motion holds angles only; choose a method "
                       "(e.g. --differentiate spline)");
   }
   const auto angles = [&] {
-    return format == TableFormat::opensim ? read_opensim_angles(in) : read_angles_csv(in);
+    return format == InputFormat::opensim ? read_opensim_angles(in) : read_angles_csv(in);
   };
   const Trajectory trajectory = with_inverse_dynamics_torques(
       source.model,

@@ -62,9 +62,9 @@ int run(const po::variables_map& vm, const Context& context) {
   // the whole schema.
   TorqueTable table;
   Vector5 q0 = Vector5::Constant(std::numbers::pi / 2), qd0 = Vector5::Zero();
-  const TableFormat format =
-      for_option("format", [&] { return table_format_of(in, vm["format"].as<std::string>()); });
-  if (format == TableFormat::opensim) {
+  const InputFormat format =
+      for_option("format", [&] { return input_format_of(in, vm["format"].as<std::string>()); });
+  if (format == InputFormat::opensim) {
     require(initial == "rest", "initial",
             "first-row needs the state at the first time, which an OpenSim moment file does not "
             "hold: use --initial rest");

@@ -239,14 +239,14 @@ TorqueTable read_opensim_moments(const std::filesystem::path& path) {
   return torques;
 }
 
-TableFormat table_format_of(const std::filesystem::path& path, const std::string& format) {
-  if (format == "csv") return TableFormat::csv;
-  if (format == "opensim") return TableFormat::opensim;
+InputFormat input_format_of(const std::filesystem::path& path, const std::string& format) {
+  if (format == "csv") return InputFormat::csv;
+  if (format == "opensim") return InputFormat::opensim;
   if (format != "auto") {
     throw std::invalid_argument("unknown format '" + format + "' (auto, csv, opensim)");
   }
   const std::string ext = path.extension().string();
-  return ext == ".mot" || ext == ".sto" ? TableFormat::opensim : TableFormat::csv;
+  return ext == ".mot" || ext == ".sto" ? InputFormat::opensim : InputFormat::csv;
 }
 
 }  // namespace gaitlab

@@ -42,7 +42,7 @@ TorqueTable read_opensim_moments(const std::filesystem::path& path);
 
 // How a command reads a table: `format` is "csv", "opensim", or "auto" (by
 // the extension: .mot and .sto are OpenSim's, anything else the lab's CSV).
-enum class TableFormat { csv, opensim };
-TableFormat table_format_of(const std::filesystem::path& path, const std::string& format);
+enum class InputFormat { csv, opensim };
+InputFormat input_format_of(const std::filesystem::path& path, const std::string& format);
 
 }  // namespace gaitlab

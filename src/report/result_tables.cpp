@@ -181,15 +181,31 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
 
 Table direct_sensitivity_table(const fs::path& dir) {
   const StudySummary s(dir);
-  Table out{"direct_sensitivity",
-            "Direct dynamics under perturbation",
-            {"perturbation", "level", "any violation (rate [95% CI])", "fall (rate)",
-             "median t to violation (s)", "median t > 1 deg (s)", "max deviation median (deg)",
-             "max deviation p95 (deg)"},
-            {},
-            integration_floor_note(s.record) +
-                s.note("times in s from the start of the step, deviations in deg; rates are "
-                       "fractions of trials")};
+  // A study run with linear = on has the linear theory's rows beside the
+  // Monte Carlo's (docs/sensitivity.md): shown in three more columns.
+  bool linear = false;
+  for (const std::string& arm : s.arms_on("direct")) {
+    for (double level : s.levels)
+      linear = linear || s.get(arm, level, "linear_exceeds_1deg", "rate");
+  }
+  Table out{
+      "direct_sensitivity",
+      "Direct dynamics under perturbation",
+      {"perturbation", "level", "any violation (rate [95% CI])", "fall (rate)",
+       "median t to violation (s)", "median t > 1 deg (s)", "max deviation median (deg)",
+       "max deviation p95 (deg)"},
+      {},
+      integration_floor_note(s.record) +
+          s.note(std::string("times in s from the start of the step, deviations in deg; rates are "
+                             "fractions of trials") +
+                 (linear ? "; linear: the prediction of the linearised dynamics (gaitlab "
+                           "sensitivity), deviation at 25 % of tf as Monte Carlo / linear "
+                           "medians"
+                         : ""))};
+  if (linear) {
+    out.header.insert(out.header.end(),
+                      {"median t > 1 deg, linear (s)", "deviation at 25 % tf, MC / linear (deg)"});
+  }
   if (s.record.contains("floors") && s.record["floors"].contains("integration")) {
     const Json& f = s.record["floors"]["integration"];
     for (const char* which : {"at_settings", "tightened"}) {
@@ -197,6 +213,7 @@ Table direct_sensitivity_table(const fs::path& dir) {
                                 significant(number(f[which]["rtol"]), 1) + ")";
       const std::string deviation = significant(number(f[which]["max_deg"]), 2);
       out.rows.push_back({label, "-", "-", "-", "-", "-", deviation, deviation});
+      if (linear) out.rows.back().insert(out.rows.back().end(), {"-", "-"});
     }
   }
   for (const std::string& arm : s.arms_on("direct")) {
@@ -210,6 +227,13 @@ Table direct_sensitivity_table(const fs::path& dir) {
                           significant(s.get(arm, level, "exceeds_1deg", "median"), 3),
                           significant(s.get(arm, level, "max_deviation_deg", "median"), 3),
                           significant(s.get(arm, level, "max_deviation_deg", "p95"), 3)});
+      if (linear) {
+        out.rows.back().push_back(
+            significant(s.get(arm, level, "linear_exceeds_1deg", "median"), 3));
+        out.rows.back().push_back(
+            significant(s.get(arm, level, "deviation_deg_at_25pct_tf", "median"), 3) + " / " +
+            significant(s.get(arm, level, "linear_deviation_deg_at_25pct_tf", "median"), 3));
+      }
     }
   }
   return out;

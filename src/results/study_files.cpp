@@ -13,6 +13,7 @@
 #include "optim/problem_presets.hpp"
 #include "results/first_step_files.hpp"
 #include "results/inverse_files.hpp"
+#include "results/sensitivity_files.hpp"
 #include "results/simulation_files.hpp"
 
 namespace gaitlab {
@@ -310,18 +311,25 @@ Json study_json(const StudyDefinition& s) {
     }
     arms.push_back(arm);
   }
-  return {{"name", s.name},
-          {"levels", s.levels},
-          {"trials", s.trials},
-          {"seed", s.seed},
-          {"fs", s.sample_rate},
-          {"record_margins_s", {{"before", s.margins.before}, {"after", s.margins.after}}},
-          {"torque_input", replay_input_name(s.replay.input)},
-          {"interpolation", interpolation_name(s.replay.interpolation)},
-          {"output_points", s.replay.output_points},
-          {"integrator", integrator_settings_json(s.replay.integrator)},
-          {"events", event_settings_json(s.replay.events)},
-          {"arms", arms}};
+  Json j = {{"name", s.name},
+            {"levels", s.levels},
+            {"trials", s.trials},
+            {"seed", s.seed},
+            {"fs", s.sample_rate},
+            {"record_margins_s", {{"before", s.margins.before}, {"after", s.margins.after}}},
+            {"torque_input", replay_input_name(s.replay.input)},
+            {"interpolation", interpolation_name(s.replay.interpolation)},
+            {"output_points", s.replay.output_points},
+            {"integrator", integrator_settings_json(s.replay.integrator)},
+            {"events", event_settings_json(s.replay.events)},
+            {"arms", arms}};
+  if (s.linear) {
+    j["linear"] = {{"integrator", integrator_settings_json(s.linear_settings.integrator)},
+                   {"substeps", s.linear_settings.substeps},
+                   {"draws", s.linear_settings.draws},
+                   {"seed", s.linear_settings.seed}};
+  }
+  return j;
 }
 
 namespace {
@@ -360,13 +368,125 @@ PlanFile study_plan(const PlanSource& source, const std::filesystem::path& out,
   return read_plan_file(out / "plan");
 }
 
+namespace {
+
+// The linear theory beside the Monte Carlo (study linear = on): the
+// measured deviation at fixed fractions of the step, and the prediction's.
+constexpr std::array<int, 2> kFixedPercents{25, 50};
+
+std::string at_percent(int percent) {
+  return "deviation_deg_at_" + std::to_string(percent) + "pct_tf";
+}
+
+std::size_t percent_index(int percent, int points) {
+  return static_cast<std::size_t>(std::lround(percent / 100.0 * (points - 1)));
+}
+
+// Per direct arm and level, the trials' deviation (deg) at each fixed
+// time, among the trials still running there (n says how many).
+std::vector<SummaryRow> fixed_time_rows(const std::vector<TrialRecord>& records,
+                                        const StudyDefinition& study) {
+  std::vector<SummaryRow> rows;
+  for (const StudyArm& arm : study.arms) {
+    if (arm.side != StudySide::direct) continue;
+    for (std::size_t l = 0; l < study.levels.size(); ++l) {
+      for (int percent : kFixedPercents) {
+        const std::size_t i = percent_index(percent, study.replay.output_points);
+        std::vector<double> values;
+        for (const TrialRecord& r : records) {
+          if (r.arm == arm.name && r.level_index == static_cast<int>(l) &&
+              r.deviation_curve.size() > i) {
+            values.push_back(r.deviation_curve[i]);
+          }
+        }
+        SummaryRow row{arm.name,
+                       StudySide::direct,
+                       study.levels[l],
+                       at_percent(percent),
+                       values.size(),
+                       {},
+                       {},
+                       {},
+                       {},
+                       {},
+                       {}};
+        if (!values.empty()) {
+          double sum = 0;
+          for (double v : values) sum += v;
+          row.mean = sum / static_cast<double>(values.size());
+          row.median = percentile(values, 0.5);
+          row.p95 = percentile(values, 0.95);
+        }
+        rows.push_back(row);
+      }
+    }
+  }
+  return rows;
+}
+
+// Each direct arm's prediction per level, and its summary rows:
+// linear_exceeds_1deg (rate: the share of draws passing 1 deg; median: the
+// median passage time) and linear_deviation_deg_at_*pct_tf (median, p95).
+std::vector<SummaryRow> linear_rows(const StudyContext& context,
+                                    std::vector<ArmPrediction>& predictions) {
+  const StudyDefinition& study = context.study();
+  std::vector<SummaryRow> rows;
+  const auto draws = static_cast<std::size_t>(study.linear_settings.draws);
+  for (std::size_t a = 0; a < study.arms.size(); ++a) {
+    if (study.arms[a].side != StudySide::direct) continue;
+    ArmPrediction p{study.arms[a].name, linear_response(context, a, study.linear_settings), {}};
+    for (double level : study.levels) {
+      const DeviationPrediction d = predict_deviation(p.response, level, study.linear_settings);
+      rows.push_back({p.arm,
+                      StudySide::direct,
+                      level,
+                      "linear_exceeds_1deg",
+                      draws,
+                      {},
+                      d.median_time_to_1deg,
+                      {},
+                      d.rate_exceeds_1deg,
+                      {},
+                      {}});
+      for (int percent : kFixedPercents) {
+        const std::size_t i = percent_index(percent, study.replay.output_points);
+        SummaryRow row{p.arm, StudySide::direct,
+                       level, "linear_" + at_percent(percent),
+                       draws, {},
+                       {},    {},
+                       {},    {},
+                       {}};
+        if (i < d.t.size()) {
+          row.median = d.median[i];
+          row.p95 = d.p95[i];
+        }
+        rows.push_back(row);
+      }
+      p.levels.push_back(d);
+    }
+    predictions.push_back(std::move(p));
+  }
+  return rows;
+}
+
+}  // namespace
+
 void write_study_result(const std::filesystem::path& out, ResultRecord record,
                         const StudyContext& context, const std::vector<TrialRecord>& records,
                         const RunSettings& run, double seconds) {
   const StudyDefinition& study = context.study();
   write_trials_csv(out / "trials.csv", records);
   write_deviation_curves_csv(out / "deviation_curves.csv", records, study.replay.output_points);
-  write_summary_csv(out / "summary.csv", summarize(records));
+  std::vector<SummaryRow> rows = summarize(records);
+  if (study.linear) {
+    const std::vector<SummaryRow> fixed = fixed_time_rows(records, study);
+    rows.insert(rows.end(), fixed.begin(), fixed.end());
+    std::vector<ArmPrediction> predictions;
+    const std::vector<SummaryRow> linear = linear_rows(context, predictions);
+    rows.insert(rows.end(), linear.begin(), linear.end());
+    write_prediction_csv(out / "linear.csv", predictions);
+  }
+  write_summary_csv(out / "summary.csv", rows);
   record.settings = {
       {"study", study_json(study)},
       {"run",
@@ -560,7 +680,29 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
   write_trials_csv(out / "trials.csv", records);
   write_deviation_curves_csv(out / "deviation_curves.csv", records,
                              study_settings.at("output_points").get<int>());
-  write_summary_csv(out / "summary.csv", summarize(records));
+  std::vector<SummaryRow> rows = summarize(records);
+  if (study_settings.contains("linear")) {
+    // The measured rows again from all trials; the prediction's rows and
+    // linear.csv depend on the study and plan alone, the same in every part.
+    StudyDefinition with_points = study;
+    with_points.replay.output_points = study_settings.at("output_points").get<int>();
+    const std::vector<SummaryRow> fixed = fixed_time_rows(records, with_points);
+    rows.insert(rows.end(), fixed.begin(), fixed.end());
+    const TextTable part = read_text_csv(first.dir / "summary.csv");
+    for (const auto& cells : part.rows) {
+      if (cells.at(part.column("metric")).rfind("linear_", 0) != 0) continue;
+      const std::string where = (first.dir / "summary.csv").string();
+      const auto number = [&](const char* c) {
+        return cell_number(cells.at(part.column(c)), where);
+      };
+      rows.push_back({cells.at(part.column("arm")), StudySide::direct, *number("level"),
+                      cells.at(part.column("metric")), static_cast<std::size_t>(*number("n")),
+                      number("mean"), number("median"), number("p95"), number("rate"),
+                      number("rate_low"), number("rate_high")});
+    }
+    write_text_csv(out / "linear.csv", read_text_csv(first.dir / "linear.csv"));
+  }
+  write_summary_csv(out / "summary.csv", rows);
   // The parts' own record (their study and plan), as the merge's settings.
   record.settings = first.record.settings;
   record.inputs.insert(record.inputs.begin(), first.record.inputs.begin(),

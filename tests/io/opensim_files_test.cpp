@@ -227,13 +227,13 @@ TEST(OpenSimModel, HoldsTheModelsParametersExactly) {
   EXPECT_EQ(xml.find("nan"), std::string::npos);
 }
 
-TEST(TableFormat, FollowsTheExtensionUnlessTold) {
-  EXPECT_EQ(table_format_of("a.mot", "auto"), TableFormat::opensim);
-  EXPECT_EQ(table_format_of("a.sto", "auto"), TableFormat::opensim);
-  EXPECT_EQ(table_format_of("a.csv", "auto"), TableFormat::csv);
-  EXPECT_EQ(table_format_of("a.txt", "opensim"), TableFormat::opensim);
-  EXPECT_EQ(table_format_of("a.mot", "csv"), TableFormat::csv);
-  EXPECT_EQ(error_of([] { table_format_of("a.mot", "xml"); }),
+TEST(InputFormat, FollowsTheExtensionUnlessTold) {
+  EXPECT_EQ(input_format_of("a.mot", "auto"), InputFormat::opensim);
+  EXPECT_EQ(input_format_of("a.sto", "auto"), InputFormat::opensim);
+  EXPECT_EQ(input_format_of("a.csv", "auto"), InputFormat::csv);
+  EXPECT_EQ(input_format_of("a.txt", "opensim"), InputFormat::opensim);
+  EXPECT_EQ(input_format_of("a.mot", "csv"), InputFormat::csv);
+  EXPECT_EQ(error_of([] { input_format_of("a.mot", "xml"); }),
             "unknown format 'xml' (auto, csv, opensim)");
 }
 
