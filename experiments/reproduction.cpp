@@ -1,5 +1,7 @@
 #include "experiments/reproduction.hpp"
 
+#include "integrators/sensitivity.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +59,11 @@ ReproductionRow finished(const FiveLinkModel& model, const FirstStepProblem& pro
   row.lowest_hip = lowest;
   row.lowest_hip_fraction = lowest / (p.L1 + p.L2);
   row.shortest_step_fraction = shortest / (p.L1 + p.L2);
+  if (problem.has_steady_step()) {
+    row.largest_floquet =
+        floquet_multipliers(model, problem.steady_motion(x), LinearSettings{}.integrator)
+            .largest_modulus;
+  }
   return row;
 }
 

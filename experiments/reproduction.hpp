@@ -105,6 +105,9 @@ struct ReproductionRow {
   double lowest_hip = 0;              // m, over every step
   double lowest_hip_fraction = 0;     // the same, of L1 + L2
   double shortest_step_fraction = 0;  // the shortest step's length, of L1 + L2
+  // With a periodic continuation: the largest Floquet multiplier's modulus
+  // of its steady step (integrators/sensitivity.hpp).
+  std::optional<double> largest_floquet;
   // "spec", "spec, box x4", "spec, tf = 0.61 s", "spec, NM 5000 evals from tf 0.6 s",
   // "spec, NM 5000 evals, 20 restarts, from tf 0.6 s"
   std::string label() const;

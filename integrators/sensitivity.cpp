@@ -7,6 +7,8 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <limits>
@@ -17,6 +19,7 @@
 #include "integrators/sundials_handles.hpp"
 #include "integrators/walker_ode.hpp"
 #include "model/dynamics.hpp"
+#include "model/leg_swap.hpp"
 
 namespace gaitlab {
 namespace {
@@ -142,6 +145,30 @@ std::vector<SensitivityParameter> sensitivity_parameters() {
                    "gain_T" + std::to_string(kLinkNumber[j]), "relative", nullptr, j});
   }
   return out;
+}
+
+FloquetResult floquet_multipliers(const FiveLinkModel& model, const PlannedMotion& steady,
+                                  const IntegratorSettings& integrator) {
+  FloquetResult f;
+  f.period = steady.duration();
+  const PlanTorques input(model, steady);
+  const KinematicSample start = steady.at(0.0);
+  SensitivitySettings s;
+  s.integrator = integrator;
+  s.output_times = {0.0, f.period};
+  const SensitivityResult run = forward_sensitivities(model, input, start.q, start.qd, s, {});
+  StateMatrix swap = StateMatrix::Zero();
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    swap(swapped_coordinate(j), j) = 1;
+    swap(5 + swapped_coordinate(j), 5 + j) = 1;
+  }
+  f.monodromy = swap * run.phi.back();
+  const Eigen::EigenSolver<StateMatrix> eigen(f.monodromy, false);
+  for (Eigen::Index k = 0; k < 10; ++k) f.multipliers.push_back(eigen.eigenvalues()[k]);
+  std::sort(f.multipliers.begin(), f.multipliers.end(),
+            [](const auto& a, const auto& b) { return std::abs(a) > std::abs(b); });
+  f.largest_modulus = std::abs(f.multipliers.front());
+  return f;
 }
 
 StateMatrix walker_jacobian(const FiveLinkModel& model, const TorqueInput& input, double t,

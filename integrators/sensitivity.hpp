@@ -13,12 +13,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <complex>
 #include <string>
 #include <vector>
 
 #include "integrators/ode_integrator.hpp"
 #include "integrators/torque_input.hpp"
 #include "model/five_link_model.hpp"
+#include "trajectory/planned_motion.hpp"
 
 namespace gaitlab {
 
@@ -73,6 +75,23 @@ SensitivityResult forward_sensitivities(
 // A = df/dx of the walker at (t, x) (the analytic Jacobian the integrators use).
 StateMatrix walker_jacobian(const FiveLinkModel& model, const TorqueInput& input, double t,
                             const StateVector& x);
+
+// The stability of a periodic gait: the monodromy matrix of one steady step
+// composed with the leg swap, M = S Phi(T, 0), where S relabels the state
+// at touchdown (model/leg_swap.hpp; the continuation lands the swing foot at
+// rest, so the swap is the whole transition), and its eigenvalues, the
+// Floquet multipliers. A multiplier of modulus above 1 grows a deviation
+// step after step; the largest says how fast.
+struct FloquetResult {
+  double period = 0;  // s, the steady step's duration
+  StateMatrix monodromy;
+  std::vector<std::complex<double>> multipliers;  // by modulus, largest first
+  double largest_modulus = 0;
+};
+// Along the exact replay of `steady` (its own inverse-dynamics torques) on
+// `model`; throws what forward_sensitivities throws.
+FloquetResult floquet_multipliers(const FiveLinkModel& model, const PlannedMotion& steady,
+                                  const IntegratorSettings& integrator);
 
 // The settings of the linear theory built on these sensitivities
 // (experiments/linear_prediction.hpp).

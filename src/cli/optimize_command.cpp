@@ -52,6 +52,13 @@ void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, 
         problem.definition().steady_steps, st.duration, st.step_length, st.mean_hip_speed,
         st.hip_speed_rms_error, st.lowest_hip.minimum, r.periodicity_error);
   }
+  if (problem.has_steady_step()) {
+    const Json f = floquet_json(problem.model(), problem.steady_motion(best.x));
+    std::printf(
+        "  Floquet multipliers of the steady step with the leg swap: largest |mu| = %.4g (a "
+        "deviation grows %.3gx per step open loop; docs/sensitivity.md)\n",
+        f["largest_modulus"].get<double>(), f["largest_modulus"].get<double>());
+  }
   std::printf("  active bounds:");
   if (r.active_bounds.empty()) std::printf(" none");
   for (const ActiveBound& b : r.active_bounds) {

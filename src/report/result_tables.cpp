@@ -373,6 +373,13 @@ Table reproduction_table(const fs::path& dir) {
                 " starts)";
     }
     if (cell(r, "physical") == "1") result += ", physical";
+    // The steady step's stability (older files have no such column).
+    const auto floquet = std::find(t.columns.begin(), t.columns.end(), "largest_floquet_modulus");
+    if (floquet != t.columns.end() &&
+        !r[static_cast<std::size_t>(floquet - t.columns.begin())].empty()) {
+      result += ", Floquet |mu| " +
+                significant(std::stod(r[static_cast<std::size_t>(floquet - t.columns.begin())]), 3);
+    }
     row.push_back(result);
     out.rows.push_back(std::move(row));
   }

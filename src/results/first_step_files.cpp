@@ -1,5 +1,8 @@
 #include "results/first_step_files.hpp"
 
+#include "integrators/sensitivity.hpp"
+#include "results/simulation_files.hpp"
+
 #include "io/plan_file.hpp"
 #include "io/trajectory_csv.hpp"
 
@@ -104,6 +107,20 @@ Json first_step_settings_json(const FirstStepDefinition& definition, const Solve
   return {{"problem", problem_json(definition)}, {"solver", solver_json(solver, starts)}};
 }
 
+Json floquet_json(const FiveLinkModel& model, const PlannedMotion& steady) {
+  const LinearSettings linear;
+  const FloquetResult f = floquet_multipliers(model, steady, linear.integrator);
+  Json multipliers = Json::array();
+  for (const std::complex<double>& m : f.multipliers) multipliers.push_back({m.real(), m.imag()});
+  return {{"largest_modulus", f.largest_modulus},
+          {"period_s", f.period},
+          {"multipliers_re_im", multipliers},
+          {"of",
+           "S Phi(T, 0): one steady step's state-transition matrix, then the leg swap "
+           "(docs/sensitivity.md)"},
+          {"integrator", integrator_settings_json(linear.integrator)}};
+}
+
 Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolution& solution,
                             double wall_seconds) {
   const SolveResult& best = solution.search.best;
@@ -166,7 +183,9 @@ Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolu
   summary["steps"] = std::move(steps);
   if (problem.has_steady_step()) {
     summary["periodicity_error"] = r.periodicity_error;
-    summary["steady_plan"] = plan_json(problem.steady_motion(best.x));
+    const PlannedMotion steady = problem.steady_motion(best.x);
+    summary["steady_plan"] = plan_json(steady);
+    summary["floquet"] = floquet_json(problem.model(), steady);
   }
   return summary;
 }

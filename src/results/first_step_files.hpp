@@ -16,6 +16,10 @@ Json model_json(const ModelParameters& parameters);
 Json problem_json(const FirstStepDefinition& definition);
 Json solver_json(const SolverOptions& solver, const MultiStartSettings& starts);
 
+// The Floquet multipliers of a periodic continuation's steady step
+// (integrators/sensitivity.hpp), for summary.json's "floquet".
+Json floquet_json(const FiveLinkModel& model, const PlannedMotion& steady);
+
 // A solve's settings, for its record: {"problem", "solver"}.
 Json first_step_settings_json(const FirstStepDefinition& definition, const SolverOptions& solver,
                               const MultiStartSettings& starts);

@@ -40,7 +40,7 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalSte
   for (const char* c :
        {"straight_stance_knee_fraction", "claim_stance_exceeds_swing", "claim_T1_largest_near_tf",
         "claim_T4_smallest", "claim_straight_stance_knee", "claims_held", "active_bounds", "starts",
-        "steady_tf", "steady_step_length", "evaluations", "seconds"}) {
+        "steady_tf", "steady_step_length", "largest_floquet_modulus", "evaluations", "seconds"}) {
     t.columns.push_back(c);
   }
   for (const ReproductionRow& r : rows) {
@@ -85,7 +85,8 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalSte
          r.claims.straight_stance_knee ? "1" : "0", std::to_string(r.claims.held()),
          std::to_string(p.active_bounds.size()), std::to_string(r.solution.search.runs.size()),
          steady ? number(p.steps[1].duration) : "", steady ? number(p.steps[1].step_length) : "",
-         std::to_string(evaluations), number(seconds)});
+         r.largest_floquet ? number(*r.largest_floquet) : "", std::to_string(evaluations),
+         number(seconds)});
     t.rows.push_back(std::move(row));
   }
   return t;

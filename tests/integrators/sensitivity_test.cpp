@@ -5,7 +5,12 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "model/dynamics.hpp"
+#include "model/leg_swap.hpp"
+#include "optim/first_step_problem.hpp"
+#include "optim/first_step_solution.hpp"
 #include "support/plans.hpp"
 
 namespace gaitlab {
@@ -149,6 +154,60 @@ TEST(Sensitivity, RefusesErkAndBadTimes) {
                std::invalid_argument);
   EXPECT_THROW(forward_sensitivities(c.model, c.input, c.start.q, c.start.qd, tight({0.1, 0.1})),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+TEST(Floquet, MultipliersMatchFiniteDifferencesOfTheReturnMap) {
+  // A periodic1 optimum's steady step: the return map R(x0) = S x(T; x0)
+  // (one step, then the leg swap) by central differences, h = 1e-7, at
+  // rtol 1e-12: its integration error 2 rtol |x| / h ~ 4e-5 and its
+  // truncation (h^2 times the step's third derivative, amplified ~1e4 over
+  // T ~ 0.34 s) stay below 1e-4 of |M|, which is at least the largest
+  // multiplier (>= 1 for this open-loop gait).
+  FirstStepDefinition d;
+  d.steady_steps = 1;
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  MultiStartSettings starts;
+  starts.starts = 2;
+  const FirstStepSolution s = solve_first_step(problem, SolverOptions{}, starts);
+  ASSERT_TRUE(is_feasible(s.search.best.status));
+  const PlannedMotion steady = problem.steady_motion(s.search.best.x);
+  const FiveLinkModel& model = problem.model();
+  const IntegratorSettings integrator = tight({}).integrator;
+  const FloquetResult f = floquet_multipliers(model, steady, integrator);
+  EXPECT_EQ(f.period, steady.duration());
+  EXPECT_GE(f.largest_modulus, 1.0);
+
+  const PlanTorques input(model, steady);
+  const KinematicSample start = steady.at(0.0);
+  const auto swapped_end = [&](const Vector5& q0, const Vector5& qd0) {
+    const StateVector x = state_at(model, input, q0, qd0, steady.duration());
+    StateVector out;
+    out << swap_legs(x.head<5>()), swap_legs(x.tail<5>());
+    return out;
+  };
+  StateMatrix fd;
+  const double h = 1e-7;
+  for (int i = 0; i < 10; ++i) {
+    Vector5 qp = start.q, qm = start.q, dp = start.qd, dm = start.qd;
+    (i < 5 ? qp[i] : dp[i - 5]) += h;
+    (i < 5 ? qm[i] : dm[i - 5]) -= h;
+    fd.col(i) = (swapped_end(qp, dp) - swapped_end(qm, dm)) / (2 * h);
+  }
+  EXPECT_LT((fd - f.monodromy).norm(), 1e-4 * f.monodromy.norm());
+  const Eigen::EigenSolver<StateMatrix> eigen(fd, false);
+  double largest = 0;
+  for (Eigen::Index k = 0; k < 10; ++k)
+    largest = std::max(largest, std::abs(eigen.eigenvalues()[k]));
+  EXPECT_NEAR(largest, f.largest_modulus, 1e-4 * f.largest_modulus);
+  // The swap maps the steady step's end back onto its start (periodicity).
+  const StateVector x0 = (StateVector() << start.q, start.qd).finished();
+  EXPECT_LT((swapped_end(start.q, start.qd) - x0).norm(), 1e-6);
 }
 
 }  // namespace
