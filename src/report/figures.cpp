@@ -335,6 +335,30 @@ void deviation_band_figures(StudyFigures& f, const fs::path& dir) {
                         1e-12))
         << " w l dt 3 lw 2 lc rgb 'dark-red' t 'floor'";
     }
+    // With linear = on: the linear prediction's median per level, dashed
+    // (one gnuplot data block per level).
+    if (fs::exists(dir / "linear.csv")) {
+      const TextTable linear = read_text_csv(dir / "linear.csv");
+      std::ostringstream ld;
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        ld << "# level " << format_double(levels[l]) << ": t median p05 p95 (deg)\n";
+        for (const auto& row : linear.rows) {
+          if (row[linear.column("arm")] != arm ||
+              std::stod(row[linear.column("level")]) != levels[l]) {
+            continue;
+          }
+          ld << row[linear.column("t")] << ' '
+             << num(std::max(std::stod(row[linear.column("median_deg")]), 1e-12)) << ' '
+             << row[linear.column("p05_deg")] << ' ' << row[linear.column("p95_deg")] << '\n';
+        }
+        ld << "\n\n";
+      }
+      write_text(out / (id + "_linear.dat"), ld.str());
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        s << ", \\\n     '" << id << "_linear.dat' index " << l << " u 1:2 w l dt 2 lw 2 lc "
+          << l + 1 << (l == 0 ? " t 'linear (dashed)'" : " notitle");
+      }
+    }
     s << "\n";
     figures.push_back(make_figure(out, id, "Deviation bands over time", s.str()));
   }
@@ -585,6 +609,50 @@ std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& ou
 
 }  // namespace
 
+// --- sensitivity: the amplification and the parameters that matter -------
+
+std::vector<Figure> sensitivity_figures(const fs::path& dir, const fs::path& out) {
+  std::vector<Figure> figures;
+  const std::string tag = "sensitivity_" + dir.filename().string();
+  const NumericTable sv = read_numeric_csv(dir / "singular_values.csv");
+  std::ostringstream d;
+  d << "# t sigma1 ftle_per_s\n";
+  for (const auto& row : sv.rows) {
+    if (row[0] <= 0) continue;
+    d << num(row[0]) << ' ' << num(row[1]) << ' ' << num(row[11]) << '\n';
+  }
+  write_text(out / (tag + "_lyapunov.dat"), d.str());
+  std::ostringstream g;
+  g << "set title 'Amplification along the replay'\nset xlabel 't (s)'\n"
+    << "set ylabel 'sigma_1 of Phi(t, 0)'\nset logscale y\nset format y '10^{%L}'\n"
+    << "set y2label 'Lyapunov exponent ln(sigma_1) / t (1/s)'\nset y2tics\nset ytics nomirror\n"
+    << "set grid\nset key left top\n"
+    << "plot '" << tag << "_lyapunov.dat' u 1:2 w l lw 2 t 'sigma_1', '" << tag
+    << "_lyapunov.dat' u 1:3 axes x1y2 w l lw 2 dt 2 t 'lambda(t)'\n";
+  figures.push_back(
+      make_figure(out, tag + "_lyapunov", "Amplification and Lyapunov exponent", g.str()));
+
+  const TextTable p = read_text_csv(dir / "parameters.csv");
+  std::ostringstream b;
+  b << "# rank parameter largest_deg_per_percent (at the end)\n";
+  int n = 0;
+  for (const auto& row : p.rows) {
+    if (row[p.column("at")] != "end" || n == 15) continue;
+    const double v = std::stod(row[p.column("largest_deg_per_percent")]);
+    if (v <= 0) continue;
+    b << n++ << " \"" << label(row[p.column("parameter")]) << "\" " << num(v) << '\n';
+  }
+  write_text(out / (tag + "_parameters.dat"), b.str());
+  std::ostringstream h;
+  h << "set title 'Angle change at the end per 1 % of each parameter (first order)'\n"
+    << "set ylabel 'largest joint-angle change (deg)'\nset logscale y\nset format y '10^{%L}'\n"
+    << "set style fill solid 0.6\nset boxwidth 0.7\nset xtics rotate by -45\nset grid y\n"
+    << "plot '" << tag << "_parameters.dat' u 1:3:xtic(2) w boxes lc rgb 'steelblue' notitle\n";
+  figures.push_back(
+      make_figure(out, tag + "_parameters", "Ranked parameter sensitivities", h.str()));
+  return figures;
+}
+
 std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::path& out) {
   std::vector<Figure> all;
   for (const fs::path& d : dirs) {
@@ -595,7 +663,8 @@ std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::p
                         d.string() + " gives its table)");
       case ResultKind::unknown:
         throw FileError(d.string() +
-                        ": no summary.json, replay.json, study.json or reproduction.csv to plot");
+                        ": no summary.json, replay.json, study.json, sensitivity.json or "
+                        "reproduction.csv to plot");
       default:
         break;
     }
@@ -613,6 +682,9 @@ std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::p
           break;
         case ResultKind::reproduction:
           mine = reproduction_figures(d, out);
+          break;
+        case ResultKind::sensitivity:
+          mine = sensitivity_figures(d, out);
           break;
         case ResultKind::sweep:
         case ResultKind::unknown:

@@ -331,6 +331,39 @@ Table paired_table(const fs::path& dir) {
   return out;
 }
 
+Table parameter_sensitivity_table(const fs::path& dir) {
+  const TextTable t = read_text_csv(dir / "parameters.csv");
+  const ResultFile file(dir / "sensitivity.json");
+  const Json& a = file.json.at("amplification");
+  Table out{"parameter_sensitivity_" + dir.filename().string(),
+            "Which 1 % error moves the step most (" + dir.filename().string() + ")",
+            {"rank", "parameter", "per 1 % of", "largest (deg)", "joint", "dth1", "dth2", "dth3",
+             "dth4", "dth6"},
+            {},
+            ""};
+  for (const std::vector<std::string>& r : t.rows) {
+    if (r[t.column("at")] != "end" || out.rows.size() == 10) continue;
+    std::vector<std::string> row{
+        r[t.column("rank")], r[t.column("parameter")],
+        r[t.column("unit")] == "1 % of the parameter" ? "the parameter" : "its RMS torque",
+        significant(std::stod(r[t.column("largest_deg_per_percent")]), 3), r[t.column("joint")]};
+    for (const char* c : {"dth1_deg_per_percent", "dth2_deg_per_percent", "dth3_deg_per_percent",
+                          "dth4_deg_per_percent", "dth6_deg_per_percent"}) {
+      row.push_back(significant(std::stod(r[t.column(c)]), 3));
+    }
+    out.rows.push_back(std::move(row));
+  }
+  out.note = "The linearised replay's angle change at its end (t = " +
+             significant(number(file.json.at("end_s")), 3) +
+             " s) per 1 % of each parameter (a torque bias: per 1 % of that joint's RMS torque), "
+             "deg; first order, so it holds while the change stays small (docs/sensitivity.md). "
+             "Amplification sigma_1(Phi) = " +
+             significant(number(a.at("sigma1_at_end")), 3) + ", Lyapunov exponent " +
+             significant(number(a.at("ftle_at_end_per_s")), 3) + " /s. " +
+             provenance_text(file.record, "From gaitlab sensitivity");
+  return out;
+}
+
 Table reproduction_table(const fs::path& dir) {
   const TextTable t = read_text_csv(dir / "reproduction.csv");
   const ResultFile file(dir / "reproduction.json");
@@ -409,6 +442,7 @@ constexpr std::pair<ResultKind, const char*> kResultFiles[] = {
     {ResultKind::sweep, "sweep.csv"},
     {ResultKind::replay, "replay.json"},
     {ResultKind::study, "study.json"},
+    {ResultKind::sensitivity, "sensitivity.json"},
     {ResultKind::optimize, "summary.json"}};
 
 }  // namespace
@@ -428,7 +462,7 @@ fs::path result_file(const fs::path& dir) {
 }
 
 std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
-  std::vector<fs::path> sweeps, optimizations, replays, studies, reproductions;
+  std::vector<fs::path> sweeps, optimizations, replays, studies, reproductions, sensitivities;
   for (const fs::path& d : dirs) {
     switch (result_kind(d)) {
       case ResultKind::sweep:
@@ -446,10 +480,13 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
       case ResultKind::reproduction:
         reproductions.push_back(d);
         break;
+      case ResultKind::sensitivity:
+        sensitivities.push_back(d);
+        break;
       case ResultKind::unknown:
         throw FileError(d.string() +
-                        ": no sweep.csv, summary.json, replay.json, study.json or "
-                        "reproduction.csv");
+                        ": no sweep.csv, summary.json, replay.json, study.json, "
+                        "sensitivity.json or reproduction.csv");
     }
   }
   // A table of several directories names the one whose content is wrong.
@@ -476,6 +513,7 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
     }
   });
   each(reproductions, [&](const fs::path& d) { out.push_back(reproduction_table(d)); });
+  each(sensitivities, [&](const fs::path& d) { out.push_back(parameter_sensitivity_table(d)); });
   return out;
 }
 

@@ -25,8 +25,10 @@ Table paired_table(const std::filesystem::path& dir);
 
 // From DIR/reproduction.csv and DIR/reproduction.json (gaitlab reproduce).
 Table reproduction_table(const std::filesystem::path& dir);
+// gaitlab sensitivity: the ten parameters whose 1 % error moves the step most.
+Table parameter_sensitivity_table(const std::filesystem::path& dir);
 
-enum class ResultKind { sweep, optimize, replay, study, reproduction, unknown };
+enum class ResultKind { sweep, optimize, replay, study, reproduction, sensitivity, unknown };
 // What a result directory holds, by the files in it.
 ResultKind result_kind(const std::filesystem::path& dir);
 // The file that makes it that kind (DIR/study.json, ...): errors in reading
