@@ -5,6 +5,7 @@
 #pragma once
 
 #include "optim/first_step_solution.hpp"
+#include "optim/problem_presets.hpp"
 
 namespace gaitlab::bench {
 
@@ -12,6 +13,23 @@ inline const PlannedMotion& spec_plan() {
   static const FirstStepProblem problem(FiveLinkModel(), FirstStepDefinition{});
   static const PlannedMotion motion = problem.motion(
       solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
+  return motion;
+}
+
+}  // namespace gaitlab::bench
+
+namespace gaitlab::bench {
+
+// The default reading's 2.3 m/s optimum (what `make demo` and the studies
+// run on), for the linear theory's rows.
+inline const PlannedMotion& default_plan() {
+  static const PlannedMotion motion = [] {
+    FirstStepDefinition d = problem_preset(kDefaultProblem);
+    d.speed = 2.3;
+    const FirstStepProblem problem(FiveLinkModel(), d);
+    return problem.motion(
+        solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
+  }();
   return motion;
 }
 
