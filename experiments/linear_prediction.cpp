@@ -93,6 +93,31 @@ Eigen::MatrixXd sample_responses(const StudyDefinition& study, const DirectPertu
   return F.transpose() * C;
 }
 
+// Only the parameters the arm perturbs: each sensitivity costs CVODES about
+// as much as a state (noise and initial error need Phi alone).
+std::vector<SensitivityParameter> parameters_of(const DirectPerturbation& p) {
+  std::vector<SensitivityParameter> out;
+  for (SensitivityParameter& sp : sensitivity_parameters()) {
+    const bool wanted = (sp.kind == SensitivityParameter::Kind::model && p.model_error > 0) ||
+                        (sp.kind == SensitivityParameter::Kind::torque_bias && p.torque_bias > 0) ||
+                        (sp.kind == SensitivityParameter::Kind::torque_gain && p.torque_gain > 0);
+    if (wanted) out.push_back(std::move(sp));
+  }
+  return out;
+}
+
+// The q-quantile of v, linear between order statistics (as a full sort
+// would give it), by selection: v is reordered.
+double quantile(std::vector<double>& v, double q) {
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::ptrdiff_t>(std::floor(at));
+  std::nth_element(v.begin(), v.begin() + lo, v.end());
+  const double below = v[static_cast<std::size_t>(lo)];
+  if (lo + 1 >= static_cast<std::ptrdiff_t>(v.size())) return below;
+  const double above = *std::min_element(v.begin() + lo + 1, v.end());
+  return below + (at - static_cast<double>(lo)) * (above - below);
+}
+
 }  // namespace
 
 const char* linear_component_name(LinearComponent c) {
@@ -150,7 +175,8 @@ LinearResponse linear_response(const StudyContext& context, std::size_t arm_inde
   SensitivitySettings ss;
   ss.integrator = settings.integrator;
   ss.output_times = merged(out.t, half);
-  const SensitivityResult run = forward_sensitivities(model, input, start.q, start.qd, ss);
+  const SensitivityResult run =
+      forward_sensitivities(model, input, start.q, start.qd, ss, parameters_of(p));
 
   const Vector5 scale = p.torque_absolute ? Vector5::Ones() : context.torque_rms();
   std::vector<Matrix5> noise_p;
@@ -239,17 +265,10 @@ DeviationPrediction predict_deviation(const LinearResponse& response, double lev
       }
       previous[n] = d[n];
     }
-    std::vector<double> sorted = d;
-    std::sort(sorted.begin(), sorted.end());
-    const auto quantile = [&](double q) {
-      const double at = q * static_cast<double>(draws - 1);
-      const auto lo = static_cast<std::size_t>(std::floor(at));
-      const std::size_t hi = std::min(lo + 1, draws - 1);
-      return sorted[lo] + (at - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-    };
-    out.median.push_back(quantile(0.5));
-    out.p05.push_back(quantile(0.05));
-    out.p95.push_back(quantile(0.95));
+    std::vector<double> order = d;
+    out.median.push_back(quantile(order, 0.5));
+    out.p05.push_back(quantile(order, 0.05));
+    out.p95.push_back(quantile(order, 0.95));
   }
   const auto passed = static_cast<std::size_t>(
       std::count_if(passage.begin(), passage.end(), [](double t) { return t != inf; }));

@@ -331,6 +331,15 @@ Table paired_table(const fs::path& dir) {
   return out;
 }
 
+namespace {
+// parameters.csv's unit as the table's "per 1 % of" column.
+std::string per_percent_of(const std::string& unit) {
+  if (unit == "1 % of the joint's RMS torque") return "its RMS torque";
+  if (unit == "1 % of the joint's torque") return "its torque";
+  return "the parameter";
+}
+}  // namespace
+
 Table parameter_sensitivity_table(const fs::path& dir) {
   const TextTable t = read_text_csv(dir / "parameters.csv");
   const ResultFile file(dir / "sensitivity.json");
@@ -345,7 +354,7 @@ Table parameter_sensitivity_table(const fs::path& dir) {
     if (r[t.column("at")] != "end" || out.rows.size() == 10) continue;
     std::vector<std::string> row{
         r[t.column("rank")], r[t.column("parameter")],
-        r[t.column("unit")] == "1 % of the parameter" ? "the parameter" : "its RMS torque",
+        per_percent_of(r[t.column("unit")]),
         significant(std::stod(r[t.column("largest_deg_per_percent")]), 3), r[t.column("joint")]};
     for (const char* c : {"dth1_deg_per_percent", "dth2_deg_per_percent", "dth3_deg_per_percent",
                           "dth4_deg_per_percent", "dth6_deg_per_percent"}) {
@@ -355,7 +364,8 @@ Table parameter_sensitivity_table(const fs::path& dir) {
   }
   out.note = "The linearised replay's angle change at its end (t = " +
              significant(number(file.json.at("end_s")), 3) +
-             " s) per 1 % of each parameter (a torque bias: per 1 % of that joint's RMS torque), "
+             " s) per 1 % of each parameter (a torque bias: per 1 % of that joint's RMS torque; a "
+             "gain: per 1 % of its torque at each instant), "
              "deg; first order, so it holds while the change stays small (docs/sensitivity.md). "
              "Amplification sigma_1(Phi) = " +
              significant(number(a.at("sigma1_at_end")), 3) + ", Lyapunov exponent " +

@@ -66,9 +66,9 @@ void write_sensitivity_result(const std::filesystem::path& out, ResultRecord rec
     at = e.at;
     std::string unit = "1 % of the parameter";
     for (const SensitivityParameter& p : r.run.parameters) {
-      if (p.name == e.parameter && p.kind == SensitivityParameter::Kind::torque_bias) {
-        unit = "1 % of the joint's RMS torque";
-      }
+      if (p.name != e.parameter) continue;
+      if (p.kind == SensitivityParameter::Kind::torque_bias) unit = "1 % of the joint's RMS torque";
+      if (p.kind == SensitivityParameter::Kind::torque_gain) unit = "1 % of the joint's torque";
     }
     std::vector<std::string> row{std::to_string(rank), e.parameter, unit, e.at, format_double(e.t)};
     for (Eigen::Index j = 0; j < 5; ++j) row.push_back(format_double(e.deg_per_percent[j]));

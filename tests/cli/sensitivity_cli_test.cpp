@@ -49,6 +49,17 @@ TEST(CliSensitivity, WritesTheAmplificationParametersAndPredictions) {
   }
   const TextTable p = read_text_csv(dir / "sens" / "parameters.csv");
   EXPECT_EQ(p.rows.front()[p.column("rank")], "1");
+  // Each row says what its 1 % is of: a model parameter, a bias's RMS
+  // torque, a gain's torque at each instant.
+  const auto unit_of = [&](const std::string& name) {
+    for (const auto& row : p.rows) {
+      if (row[p.column("parameter")] == name) return row[p.column("unit")];
+    }
+    return std::string("(absent)");
+  };
+  EXPECT_EQ(unit_of("M1"), "1 % of the parameter");
+  EXPECT_EQ(unit_of("bias_T2"), "1 % of the joint's RMS torque");
+  EXPECT_EQ(unit_of("gain_T2"), "1 % of the joint's torque");
   const Json j = Json::parse(read_text(dir / "sens" / "sensitivity.json"));
   EXPECT_GT(j["amplification"]["sigma1_at_end"].get<double>(), 1.0);
   EXPECT_EQ(j["predictions"].size(), 1u);  // the direct arm only
