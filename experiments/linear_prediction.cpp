@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -248,35 +247,30 @@ DeviationPrediction predict_deviation(const LinearResponse& response, double lev
   for (Vector5& v : z) {
     for (Eigen::Index j = 0; j < 5; ++j) v[j] = normal(rng);
   }
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> passage(draws, inf), previous(draws, 0.0), d(draws);
+  std::vector<double> d(draws);
   for (std::size_t i = 0; i < response.t.size(); ++i) {
     // L = V sqrt(max(lambda, 0)): P is positive semidefinite up to rounding.
+    // Only the marginal at each time is drawn (no path through time).
     const Eigen::SelfAdjointEigenSolver<Matrix5> eigen(response.covariance[i]);
     const Matrix5 L =
         eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    std::size_t above = 0;
     for (std::size_t n = 0; n < draws; ++n) {
       d[n] = (response.mean[i] + level * (L * z[n])).cwiseAbs().maxCoeff() * kDegPerRad;
-      if (passage[n] == inf && d[n] >= 1.0) {
-        // Linear between this output time and the last.
-        passage[n] = i == 0 ? response.t[0]
-                            : response.t[i - 1] + (1.0 - previous[n]) / (d[n] - previous[n]) *
-                                                      (response.t[i] - response.t[i - 1]);
-      }
-      previous[n] = d[n];
+      if (d[n] >= 1.0) ++above;
     }
-    std::vector<double> order = d;
-    out.median.push_back(quantile(order, 0.5));
-    out.p05.push_back(quantile(order, 0.05));
-    out.p95.push_back(quantile(order, 0.95));
-  }
-  const auto passed = static_cast<std::size_t>(
-      std::count_if(passage.begin(), passage.end(), [](double t) { return t != inf; }));
-  out.rate_exceeds_1deg = static_cast<double>(passed) / static_cast<double>(draws);
-  if (2 * passed > draws) {
-    std::nth_element(passage.begin(), passage.begin() + static_cast<std::ptrdiff_t>(draws / 2),
-                     passage.end());
-    out.median_time_to_1deg = passage[draws / 2];
+    out.rate_exceeds_1deg =
+        std::max(out.rate_exceeds_1deg, static_cast<double>(above) / static_cast<double>(draws));
+    out.median.push_back(quantile(d, 0.5));
+    out.p05.push_back(quantile(d, 0.05));
+    out.p95.push_back(quantile(d, 0.95));
+    // The median's first crossing, linear between this output time and the last.
+    if (!out.median_time_to_1deg && out.median.back() >= 1.0) {
+      const double m0 = i == 0 ? 0.0 : out.median[i - 1], m1 = out.median.back();
+      out.median_time_to_1deg =
+          i == 0 ? response.t[0]
+                 : response.t[i - 1] + (1.0 - m0) / (m1 - m0) * (response.t[i] - response.t[i - 1]);
+    }
   }
   return out;
 }

@@ -14,8 +14,8 @@
 //                   (and its low-pass, when band-limited), propagated on a
 //                   fine grid by the interval transition matrices.
 // The deviation the studies report, max_j |dq_j| in deg, is then predicted by
-// drawing z: its median and 5-95 % band over time, and its first passage of
-// 1 deg.
+// drawing z at each time: its median and 5-95 % band over time, and from
+// them its first passage of 1 deg.
 #pragma once
 
 #include <optional>
@@ -47,9 +47,13 @@ struct DeviationPrediction {
   double level = 0;
   std::vector<double> t;
   std::vector<double> median, p05, p95;  // deg, of max_j |dq_j| at each time
-  // First passage of 1 deg by the drawn paths d_z(t) = max_j |mu + level L z|:
-  // the share that pass it before the end, and the median passage time
-  // among all draws (empty when fewer than half pass).
+  // First passage of 1 deg, from the marginals: the largest share of draws
+  // at or above 1 deg at one time, and the first time the median reaches it
+  // (empty if it never does). For deviations that grow monotonically, as
+  // they do here after the first tens of ms, these are the passage
+  // probability and the median passage time; otherwise the share is a lower
+  // bound. (Drawing paths would need the covariance across times; one z
+  // through per-time factors L(t) is not a path: docs/sensitivity.md.)
   double rate_exceeds_1deg = 0;
   std::optional<double> median_time_to_1deg;
 };

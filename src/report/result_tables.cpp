@@ -353,8 +353,7 @@ Table parameter_sensitivity_table(const fs::path& dir) {
   for (const std::vector<std::string>& r : t.rows) {
     if (r[t.column("at")] != "end" || out.rows.size() == 10) continue;
     std::vector<std::string> row{
-        r[t.column("rank")], r[t.column("parameter")],
-        per_percent_of(r[t.column("unit")]),
+        r[t.column("rank")], r[t.column("parameter")], per_percent_of(r[t.column("unit")]),
         significant(std::stod(r[t.column("largest_deg_per_percent")]), 3), r[t.column("joint")]};
     for (const char* c : {"dth1_deg_per_percent", "dth2_deg_per_percent", "dth3_deg_per_percent",
                           "dth4_deg_per_percent", "dth6_deg_per_percent"}) {

@@ -59,6 +59,35 @@ TEST(LinearPrediction, MedianTimeTo1DegIsInsideTheMonteCarlosInterval) {
   }
 }
 
+TEST(LinearPrediction, FirstPassageOfALargeInitialErrorIsInsideTheMonteCarlosInterval) {
+  // Initial-angle error at 0.01 rad (0.57 deg per joint, exact input, as in
+  // model_error.ini): a fifth of the trials start above 1 deg, the rest pass
+  // it within tens of ms while the early amplification is steepest. The
+  // passage from the marginals' median must sit inside the Monte Carlo's 95 %
+  // interval (measured: 0.032 .. 0.045 s around 0.041, prediction 0.037); a
+  // z drawn through per-time factors of P, taken as a path, put it at 0.011.
+  const int n = 400;
+  StudyDefinition study;
+  study.levels = {0.01};
+  study.trials = n;
+  study.seed = 1;
+  StudyArm initial{"initial_angles", StudySide::direct, {}, {}};
+  initial.direct.initial_angle = 1;
+  study.arms = {initial};
+  const StudyContext context(FiveLinkModel(), test::default_plan(), study);
+  std::vector<double> t;
+  for (const TrialRecord& r : run_trials(context, RunSettings{})) {
+    t.push_back(r.exceeds[0].value_or(HUGE_VAL));
+  }
+  std::sort(t.begin(), t.end());
+  const auto lo = static_cast<std::size_t>(std::floor(n / 2.0 - 1.96 * std::sqrt(n) / 2));
+  const auto hi = static_cast<std::size_t>(std::ceil(n / 2.0 + 1.96 * std::sqrt(n) / 2));
+  const DeviationPrediction p = predict_deviation(linear_response(context, 0), 0.01);
+  ASSERT_TRUE(p.median_time_to_1deg);
+  EXPECT_GE(*p.median_time_to_1deg, t[lo - 1]);
+  EXPECT_LE(*p.median_time_to_1deg, t[hi - 1]);
+}
+
 TEST(LinearPrediction, LevelZeroIsTheUnperturbedRun) {
   const StudyDefinition study = small_torque_study(1);
   const StudyContext context(FiveLinkModel(), test::default_plan(), study);
