@@ -425,8 +425,9 @@ std::vector<SummaryRow> fixed_time_rows(const std::vector<TrialRecord>& records,
 }
 
 // Each direct arm's prediction per level, and its summary rows:
-// linear_exceeds_1deg (rate: the share of draws passing 1 deg; median: the
-// median passage time) and linear_deviation_deg_at_*pct_tf (median, p95).
+// linear_exceeds_1deg (rate: the largest share of draws at or above 1 deg;
+// median: the predicted median's first crossing of 1 deg) and
+// linear_deviation_deg_at_*pct_tf (median, p95).
 std::vector<SummaryRow> linear_rows(const StudyContext& context,
                                     std::vector<ArmPrediction>& predictions) {
   const StudyDefinition& study = context.study();
