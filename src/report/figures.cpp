@@ -644,7 +644,7 @@ std::vector<Figure> sensitivity_figures(const fs::path& dir, const fs::path& out
   }
   write_text(out / (tag + "_parameters.dat"), b.str());
   std::ostringstream h;
-  h << "set title 'Angle change at the end per 1 % of each parameter (first order)'\n"
+  h << "set title 'Angle change at the end per 1 % error (first order)'\n"
     << "set ylabel 'largest joint-angle change (deg)'\nset logscale y\nset format y '10^{%L}'\n"
     << "set style fill solid 0.6\nset boxwidth 0.7\nset xtics rotate by -45\nset grid y\n"
     << "plot '" << tag << "_parameters.dat' u 1:3:xtic(2) w boxes lc rgb 'steelblue' notitle\n";
