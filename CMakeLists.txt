@@ -169,6 +169,7 @@ gaitlab_library(gaitlab_integrators
   integrators/cvode_integrator.cpp
   integrators/erk_integrator.cpp
   integrators/torque_input.cpp
+  integrators/feedback.cpp
   integrators/walker_ode.cpp
   integrators/simulation.cpp
   integrators/replay.cpp

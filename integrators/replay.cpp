@@ -1,6 +1,7 @@
 #include "integrators/replay.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -14,6 +15,35 @@ namespace gaitlab {
 namespace {
 constexpr Named<ReplayInput> kInputs[] = {{ReplayInput::exact, "exact"},
                                           {ReplayInput::sampled, "sampled"}};
+
+// The trapezoid rule's weights on the samples' times.
+std::vector<double> trapezoid_weights(const Trajectory& samples) {
+  std::vector<double> w(samples.size(), 0.0);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double h = samples[i].t - samples[i - 1].t;
+    w[i - 1] += h / 2;
+    w[i] += h / 2;
+  }
+  return w;
+}
+
+// Against the plan's own torques (on the planned model), whatever the input.
+FeedbackSummary summarize_feedback(const SimulationResult& run, const TorqueInput& plan_torques) {
+  FeedbackSummary f;
+  const Trajectory& s = run.trajectory;
+  const std::vector<double> w = trapezoid_weights(s);
+  double fb = 0, plan = 0;
+  for (std::size_t i = 0; i < s.size() && i < run.feedback_torque.size(); ++i) {
+    fb += w[i] * run.feedback_torque[i].squaredNorm();
+    plan += w[i] * plan_torques.torque(s[i].t).squaredNorm();
+    f.peak_feedback = std::max(f.peak_feedback, run.feedback_torque[i].cwiseAbs().maxCoeff());
+    for (std::size_t j = 0; j < 5; ++j) f.saturated_share[j] += run.saturated[i][j] ? 1.0 : 0.0;
+  }
+  f.torque_share = plan > 0 ? std::sqrt(fb / plan) : 0.0;
+  for (double& v : f.saturated_share) v /= static_cast<double>(std::max<std::size_t>(1, s.size()));
+  return f;
+}
+
 }  // namespace
 
 ReplayInput parse_replay_input(const std::string& name) {
@@ -55,9 +85,23 @@ ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
   sim.events = settings.events;
   sim.output_times = equally_spaced(0.0, plan.duration(), settings.output_points);
   sim.planned_touchdown = true;
+  std::unique_ptr<FeedbackLoop> loop;
+  if (settings.feedback.active()) {
+    if (settings.integrator.iteration == NonlinearIteration::newton &&
+        settings.integrator.method != OdeMethod::erk &&
+        settings.integrator.jacobian == JacobianSource::analytic) {
+      throw std::invalid_argument(
+          "feedback: the analytic Jacobian is the open loop's; use --jacobian dq with newton");
+    }
+    loop = std::make_unique<FeedbackLoop>(
+        settings.feedback.controller_knows_simulated_model ? c.simulated : c.planned, plan, c.input,
+        settings.feedback);
+    sim.feedback = loop.get();
+  }
 
   ReplayResult r;
   r.simulation = simulate(c.simulated, c.input, c.q0, c.qd0, sim);
+  if (loop) r.feedback = summarize_feedback(r.simulation, PlanTorques(c.planned, plan));
   r.deviation = deviation_from_plan(c.planned, c.simulated, plan, r.simulation.trajectory);
 
   const ReplayDeviation& d = r.deviation;

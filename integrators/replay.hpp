@@ -26,7 +26,8 @@ struct ReplaySettings {
   Interpolation interpolation = Interpolation::cubic;
   int output_points = 201;  // equally spaced over [0, tf]
   IntegratorSettings integrator;
-  EventSettings events;  // stop_on gets touchdown's end regardless
+  EventSettings events;       // stop_on gets touchdown's end regardless
+  FeedbackSettings feedback;  // none: open loop
 };
 
 // The simulation minus the plan at each output sample.
@@ -45,8 +46,9 @@ struct ReplayResult {
   // When the largest joint-angle deviation first exceeds 1, 5, 10 deg
   // (interpolated between samples); empty if it never does.
   std::array<std::optional<double>, 3> first_exceeds;
-  double max_angle_deviation = 0;    // rad, over joints and samples
-  double final_angle_deviation = 0;  // rad, at the last sample reached
+  double max_angle_deviation = 0;           // rad, over joints and samples
+  double final_angle_deviation = 0;         // rad, at the last sample reached
+  std::optional<FeedbackSummary> feedback;  // closed loop only
 };
 
 // Replays `plan` on `model`: the torques of settings.input drive the model

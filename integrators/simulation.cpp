@@ -64,10 +64,19 @@ class Run {
         input_(input),
         settings_(settings),
         times_(settings.output_times),
-        ode_(model, input, settings.events) {
+        ode_(model, input, settings.events, settings.feedback) {
     y_ << q0, qd0;
-    integrator_ = make_integrator(ode_, times_.front(), std::span<const double>(y_.data(), 10),
-                                  settings.integrator);
+    IntegratorSettings integrator = settings.integrator;
+    if (FeedbackLoop* loop = settings.feedback) {
+      const double delay = loop->settings().delay;
+      if (delay > 0) {
+        integrator.max_step =
+            integrator.max_step > 0 ? std::min(integrator.max_step, delay) : delay;
+      }
+      accept(times_.front(), y_);
+    }
+    integrator_ =
+        make_integrator(ode_, times_.front(), std::span<const double>(y_.data(), 10), integrator);
     integrator_->set_stop_time(times_.back());
     result_.trajectory.reserve(times_.size() + 1);
   }
@@ -81,6 +90,9 @@ class Run {
     using Kind = OdeIntegrator::Step::Kind;
     while (next_ < times_.size() && !diverged()) {
       OdeIntegrator::Step step = integrator_->step(times_.back());
+      if (settings_.feedback && step.kind != OdeIntegrator::Step::Kind::failure) {
+        accept_step(step.t);
+      }
       limit_work(step);
       if (step.kind != Kind::failure) record_outputs_passed(step);
       if (diverged()) break;
@@ -105,7 +117,14 @@ class Run {
   bool record(double t) {
     if (diverged()) return false;
     const Vector5 q = y_.head<5>(), qd = y_.tail<5>();
-    const Vector5 T = input_.torque(t);
+    Vector5 T;
+    AppliedTorque applied;
+    if (settings_.feedback) {
+      applied = settings_.feedback->torque(t, y_.data());
+      T = applied.total;
+    } else {
+      T = input_.torque(t);
+    }
     const Vector5 qdd = forward_dynamics(model_, q, qd, T);
     if (!(q.allFinite() && qd.allFinite() && T.allFinite() && qdd.allFinite())) {
       if (result_.trajectory.empty()) return false;
@@ -116,7 +135,39 @@ class Run {
       return false;
     }
     result_.trajectory.push_back({{t, q, qd, qdd}, T});
+    if (settings_.feedback) {
+      result_.feedback_torque.push_back(applied.feedback);
+      result_.saturated.push_back(applied.saturated);
+    }
     return true;
+  }
+
+  // Tells the loop an accepted state (its derivative from the right-hand side).
+  void accept(double t, const Eigen::Matrix<double, 10, 1>& y) {
+    Eigen::Matrix<double, 10, 1> ydot;
+    ode_.rhs(t, y.data(), ydot.data());
+    settings_.feedback->accept(t, y.data(), ydot.data());
+    last_accepted_ = t;
+  }
+
+  // The step that just ended at t. A delayed loop reads its history by
+  // cubic Hermite interpolation; the method's own dense output at three
+  // interior points cuts that error 256-fold (from ~1e-5 to ~1e-7 of the
+  // correction at 10 ms steps), below the integrator's.
+  void accept_step(double t) {
+    Eigen::Matrix<double, 10, 1> y;
+    const double t0 = last_accepted_;
+    // Outputs inside this step and the steps after it read from t0 - delay on.
+    settings_.feedback->forget_before(t0);
+    if (settings_.feedback->settings().delay > 0 && t > t0) {
+      for (int k = 1; k < 4; ++k) {
+        const double tk = t0 + (t - t0) * k / 4;
+        integrator_->interpolate(tk, std::span<double>(y.data(), 10));
+        accept(tk, y);
+      }
+    }
+    integrator_->interpolate(t, std::span<double>(y.data(), 10));
+    accept(t, y);
   }
 
   bool diverged() const { return result_.status == SimulationStatus::diverged; }
@@ -194,6 +245,7 @@ class Run {
   Eigen::Matrix<double, 10, 1> y_;
   std::unique_ptr<OdeIntegrator> integrator_;
   SimulationResult result_;
+  double last_accepted_ = 0;    // the feedback loop's last history time
   std::size_t next_ = 1;        // the next output time to record
   long steps_toward_next_ = 0;  // steps since the last output
 };

@@ -4,6 +4,7 @@
 // it is a result, never an exception.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct SimulationSettings {
   // When set, reaching the last output time records a touchdown event there
   // (a plan's planned touchdown).
   bool planned_touchdown = false;
+  // A closed loop around the input (integrators/feedback.hpp), or none. With
+  // a delay, steps are kept no longer than the delay, so that the delayed
+  // state is always in the run's history.
+  FeedbackLoop* feedback = nullptr;
 };
 
 struct Event {
@@ -45,6 +50,10 @@ struct SimulationResult {
   // One sample per output time reached, plus the stopping event's state when
   // one ended the run. Torques are the applied ones, accelerations computed.
   Trajectory trajectory;
+  // With feedback, per sample: the controller's correction (before
+  // saturation) and which joints the torque limit held.
+  std::vector<Vector5> feedback_torque;
+  std::vector<std::array<bool, 5>> saturated;
   std::vector<Event> events;
   IntegratorStats stats;
   double seconds = 0;  // wall time

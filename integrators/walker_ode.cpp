@@ -29,8 +29,8 @@ std::string event_name(EventKind kind) { return name_of(kEvents, kind); }
 EventKind parse_event_kind(const std::string& name) { return parse_named(kEvents, name, "event"); }
 
 WalkerOde::WalkerOde(const FiveLinkModel& model, const TorqueInput& input,
-                     const EventSettings& events)
-    : model_(model), input_(input), events_(events) {
+                     const EventSettings& events, const FeedbackLoop* feedback)
+    : model_(model), input_(input), events_(events), feedback_(feedback) {
   // Every root function falls through zero when its violation begins.
   root_kinds_ = {EventKind::ankle_scuff};
   if (events_.toe) root_kinds_.push_back(EventKind::toe_scuff);
@@ -42,7 +42,7 @@ WalkerOde::WalkerOde(const FiveLinkModel& model, const TorqueInput& input,
 
 bool WalkerOde::rhs(double t, const double* y, double* ydot) {
   const Vector5 qd = rates(y);
-  const Vector5 qdd = forward_dynamics(model_, angles(y), qd, input_.torque(t));
+  const Vector5 qdd = forward_dynamics(model_, angles(y), qd, torque(t, y));
   Eigen::Map<Vector5> velocity(ydot), acceleration(ydot + 5);
   velocity = qd;
   acceleration = qdd;

@@ -8,6 +8,7 @@
 #include <vector>
 #include "model/units.hpp"
 
+#include "integrators/feedback.hpp"
 #include "integrators/ode_system.hpp"
 #include "integrators/torque_input.hpp"
 #include "model/five_link_model.hpp"
@@ -41,13 +42,20 @@ struct EventSettings {
 // The walker's ODE. y = (q, qd) in q order; 10 states.
 class WalkerOde final : public OdeSystem {
  public:
-  WalkerOde(const FiveLinkModel& model, const TorqueInput& input, const EventSettings& events);
+  // With `feedback`, the torque is the loop's (input plus correction), which
+  // depends on the state: the analytic Jacobian then does not hold.
+  WalkerOde(const FiveLinkModel& model, const TorqueInput& input, const EventSettings& events,
+            const FeedbackLoop* feedback = nullptr);
 
   int size() const override { return 10; }
   bool rhs(double t, const double* y, double* ydot) override;
-  bool has_jacobian() const override { return true; }
+  bool has_jacobian() const override { return feedback_ == nullptr; }
+  // The torque applied at (t, y).
+  Vector5 torque(double t, const double* y) const {
+    return feedback_ ? feedback_->torque(t, y).total : input_.torque(t);
+  }
   // dqdd/dq = -M^-1 dQ/dq and dqdd/dqd = -M^-1 dQ/dqd at the current qdd, from
-  // the inverse dynamics' derivatives (T does not depend on y).
+  // the inverse dynamics' derivatives (open loop: T does not depend on y).
   void jacobian(double t, const double* y, double* column_major) override;
   int root_count() const override { return static_cast<int>(root_kinds_.size()); }
   void roots(double t, const double* y, double* g) override;
@@ -59,6 +67,7 @@ class WalkerOde final : public OdeSystem {
   const FiveLinkModel& model_;
   const TorqueInput& input_;
   EventSettings events_;
+  const FeedbackLoop* feedback_;
   std::vector<EventKind> root_kinds_;  // trunk tilt has two roots (forward and back)
   std::vector<int> directions_;
 };

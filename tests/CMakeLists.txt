@@ -30,6 +30,7 @@ add_executable(gaitlab_tests
   integrators/replay_test.cpp
   integrators/sensitivity_test.cpp
   integrators/linear_propagation_test.cpp
+  integrators/feedback_test.cpp
   experiments/study_test.cpp
   experiments/study_file_test.cpp
   experiments/linear_prediction_test.cpp

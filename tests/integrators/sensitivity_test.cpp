@@ -68,7 +68,9 @@ TEST(Sensitivity, PhiStartsAtTheIdentityAndParametersAtZero) {
   // massless: their sensitivities vanish identically.
   for (std::size_t k = 0; k < r.parameters.size(); ++k) {
     const std::string& n = r.parameters[k].name;
-    if (n == "L0" || n == "L4" || n == "L5") EXPECT_EQ(r.dxdp.back().col(k).norm(), 0.0) << n;
+    if (n == "L0" || n == "L4" || n == "L5") {
+      EXPECT_EQ(r.dxdp.back().col(k).norm(), 0.0) << n;
+    }
   }
 }
 

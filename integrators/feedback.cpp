@@ -1,0 +1,149 @@
+#include "integrators/feedback.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "model/dynamics.hpp"
+#include "util/named_values.hpp"
+
+namespace gaitlab {
+namespace {
+
+constexpr Named<FeedbackLaw> kLaws[] = {{FeedbackLaw::none, "none"},
+                                        {FeedbackLaw::pd, "pd"},
+                                        {FeedbackLaw::computed_torque, "computed_torque"}};
+
+// Independent N(0, sigma^2) samples per channel at `rate` over [0, end],
+// cubic between them: a band-limited sensor noise.
+std::unique_ptr<SampledTorques> sensor_noise(double sigma, double rate, double end,
+                                             std::mt19937_64& rng) {
+  const auto intervals = static_cast<std::size_t>(std::max(3.0, std::ceil(end * rate)));
+  std::normal_distribution<double> normal(0.0, sigma);
+  std::vector<double> t(intervals + 1);
+  std::vector<Vector5> v(intervals + 1);
+  for (std::size_t i = 0; i <= intervals; ++i) {
+    t[i] = end * static_cast<double>(i) / static_cast<double>(intervals);
+    for (Eigen::Index j = 0; j < 5; ++j) v[i][j] = normal(rng);
+  }
+  return std::make_unique<SampledTorques>(std::move(t), std::move(v), Interpolation::cubic);
+}
+
+}  // namespace
+
+FeedbackLaw parse_feedback_law(const std::string& name) {
+  return parse_named(kLaws, name, "feedback law");
+}
+std::string feedback_law_name(FeedbackLaw law) { return name_of(kLaws, law); }
+
+void validate(const FeedbackSettings& s) {
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  require(std::isfinite(s.omega) && s.omega >= 0, "feedback: omega must be finite, not negative");
+  require(std::isfinite(s.zeta) && s.zeta >= 0, "feedback: zeta must be finite, not negative");
+  // 1 s: ten times the longest neural delay the lab studies.
+  require(std::isfinite(s.delay) && s.delay >= 0 && s.delay <= 1,
+          "feedback: delay must lie in [0, 1] s");
+  require(std::isfinite(s.angle_noise) && s.angle_noise >= 0,
+          "feedback: sensor angle noise must be finite, not negative");
+  require(std::isfinite(s.rate_noise) && s.rate_noise >= 0,
+          "feedback: sensor rate noise must be finite, not negative");
+  require(std::isfinite(s.sensor_rate) && s.sensor_rate > 0 && s.sensor_rate <= 1e5,
+          "feedback: sensor rate must lie in (0, 100000] Hz");
+  require(std::isfinite(s.torque_limit) && s.torque_limit >= 0,
+          "feedback: torque limit must be finite, not negative (0: none)");
+}
+
+FeedbackLoop::FeedbackLoop(const FiveLinkModel& controller, const PlannedMotion& plan,
+                           const TorqueInput& input, const FeedbackSettings& settings)
+    : controller_(controller), plan_(plan), input_(input), settings_(settings) {
+  validate(settings_);
+  std::mt19937_64 rng(settings_.seed);
+  const double end = std::max(plan_.duration(), input_.end_time());
+  if (settings_.angle_noise > 0) {
+    angle_noise_ = sensor_noise(settings_.angle_noise, settings_.sensor_rate, end, rng);
+  }
+  if (settings_.rate_noise > 0) {
+    rate_noise_ = sensor_noise(settings_.rate_noise, settings_.sensor_rate, end, rng);
+  }
+}
+
+FeedbackLoop::~FeedbackLoop() = default;
+
+void FeedbackLoop::accept(double t, const double* y, const double* ydot) {
+  Sample s{t, {}, {}};
+  std::copy(y, y + 10, s.y.begin());
+  std::copy(ydot, ydot + 10, s.ydot.begin());
+  history_.push_back(s);
+}
+
+void FeedbackLoop::forget_before(double t) {
+  while (history_.size() > 2 && history_[1].t < t - settings_.delay) history_.pop_front();
+}
+
+void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5& qd) const {
+  Eigen::Matrix<double, 10, 1> x = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(y);
+  const double tm = t - settings_.delay;
+  if (settings_.delay > 0 && !history_.empty()) {
+    if (tm <= history_.front().t) {
+      x = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(history_.front().y.data());
+    } else {
+      // Cubic Hermite between the accepted steps around tm (the simulation
+      // keeps steps no longer than the delay, so tm is never past the last).
+      auto hi = std::lower_bound(history_.begin(), history_.end(), tm,
+                                 [](const Sample& s, double v) { return s.t < v; });
+      if (hi == history_.end()) hi = std::prev(history_.end());
+      const auto lo = hi == history_.begin() ? hi : std::prev(hi);
+      const double h = hi->t - lo->t;
+      if (h <= 0) {
+        x = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(hi->y.data());
+      } else {
+        const double s = std::clamp((tm - lo->t) / h, 0.0, 1.0);
+        const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+        const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+        for (int i = 0; i < 10; ++i) {
+          x[i] = h00 * lo->y[i] + h10 * h * lo->ydot[i] + h01 * hi->y[i] + h11 * h * hi->ydot[i];
+        }
+      }
+    }
+  }
+  q = x.head<5>();
+  qd = x.tail<5>();
+  const double at = std::max(tm, 0.0);
+  if (angle_noise_) q += angle_noise_->torque(std::min(at, angle_noise_->end_time()));
+  if (rate_noise_) qd += rate_noise_->torque(std::min(at, rate_noise_->end_time()));
+}
+
+AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
+  AppliedTorque out;
+  const Vector5 input = input_.torque(t);
+  if (settings_.law != FeedbackLaw::none) {
+    Vector5 q, qd;
+    measured_state(t, y, q, qd);
+    const KinematicSample p = plan_.at(std::clamp(t - settings_.delay, 0.0, plan_.duration()));
+    const Vector5 e = p.q - q, ed = p.qd - qd;
+    const double w = settings_.omega, z = settings_.zeta;
+    if (settings_.law == FeedbackLaw::pd) {
+      const Vector5 m = mass_matrix(controller_, p.q).diagonal();
+      out.feedback = joint_torques(m.cwiseProduct(w * w * e + 2 * z * w * ed));
+    } else {
+      out.feedback = inverse_dynamics(controller_, q, qd, p.qdd + 2 * z * w * ed + w * w * e) -
+                     inverse_dynamics(controller_, p.q, p.qd, p.qdd);
+    }
+  }
+  out.total = input + out.feedback;
+  if (settings_.torque_limit > 0) {
+    for (Eigen::Index j = 0; j < 5; ++j) {
+      const double limited =
+          std::clamp(out.total[j], -settings_.torque_limit, settings_.torque_limit);
+      out.saturated[static_cast<std::size_t>(j)] = limited != out.total[j];
+      out.total[j] = limited;
+    }
+  }
+  return out;
+}
+
+}  // namespace gaitlab

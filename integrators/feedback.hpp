@@ -1,0 +1,115 @@
+// Feedback around a planned motion (docs/feedback.md): the torque input of a
+// direct-dynamics run plus a tracking controller's correction, computed from
+// the state as a sensor reports it (with noise, and a delay taken from the
+// run's own history), saturated per joint.
+//   pd:               T_fb = B^-1 (Kp e + Kd e'), Kp = M_jj(q_plan) w^2,
+//                     Kd = 2 zeta M_jj(q_plan) w (per coordinate, B the map
+//                     from joint torques to generalized forces, spec model.md)
+//   computed_torque:  T_fb = ID_c(q_m, qd_m, qdd_plan + 2 zeta w e' + w^2 e)
+//                          - ID_c(q_plan, qd_plan, qdd_plan)
+// with e = q_plan(t - delay) - q_m, q_m the measured angles at t - delay, and
+// ID_c the inverse dynamics of the controller's own model. Both corrections
+// vanish on the plan, so a loop around an unperturbed exact replay leaves it
+// where the open loop does.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "integrators/torque_input.hpp"
+#include "model/five_link_model.hpp"
+#include "trajectory/planned_motion.hpp"
+
+namespace gaitlab {
+
+enum class FeedbackLaw { none, pd, computed_torque };
+FeedbackLaw parse_feedback_law(const std::string& name);  // "none", "pd", "computed_torque"
+std::string feedback_law_name(FeedbackLaw law);
+
+struct FeedbackSettings {
+  FeedbackLaw law = FeedbackLaw::none;
+  double omega = 10;  // rad/s, the closed loop's natural frequency
+  double zeta = 1;    // damping ratio
+  double delay = 0;   // s, between the state and the torque it causes
+  // Sensor noise on each fed-back angle (rad) and rate (rad/s): independent
+  // samples at sensor_rate, cubic between them (so that the right-hand side
+  // stays smooth for the integrator), drawn from `seed`.
+  double angle_noise = 0;
+  double rate_noise = 0;
+  double sensor_rate = 100;  // Hz
+  std::uint64_t seed = 1;
+  double torque_limit = 0;  // N m, |T_j| <= limit on the applied torque (0: none)
+  // The controller's model: the plan's (false: a model error then tests the
+  // plant and the controller alike) or the simulated one.
+  bool controller_knows_simulated_model = false;
+  // A loop runs when there is a law or a torque limit.
+  bool active() const { return law != FeedbackLaw::none || torque_limit > 0; }
+};
+
+// Throws std::invalid_argument naming the setting for a bad value.
+void validate(const FeedbackSettings& s);
+
+// The applied torque at one time, and its parts.
+struct AppliedTorque {
+  Vector5 total = Vector5::Zero();     // after saturation
+  Vector5 feedback = Vector5::Zero();  // the controller's correction, before saturation
+  std::array<bool, 5> saturated{};
+};
+
+// What a closed-loop run's samples say: the feedback's share of the torque,
+// sqrt(sum_j int T_fb,j^2) / sqrt(sum_j int T_plan,j^2) over the samples (the
+// trapezoid rule), its peak, and the share of samples at the limit per joint.
+struct FeedbackSummary {
+  double torque_share = 0;
+  double peak_feedback = 0;  // N m, max over joints and samples of |T_fb|
+  std::array<double, 5> saturated_share{};
+  bool saturated() const {
+    for (double s : saturated_share) {
+      if (s > 0) return true;
+    }
+    return false;
+  }
+};
+
+// The closed loop of one run: what WalkerOde asks for the torque, and what
+// the simulation tells after each accepted step (the history a delay reads).
+class FeedbackLoop {
+ public:
+  // `controller` is the model the controller believes (the plan's, or the
+  // simulated one); `input` is the open-loop torque (plan, sampled, noisy);
+  // all three must outlive the loop.
+  FeedbackLoop(const FiveLinkModel& controller, const PlannedMotion& plan, const TorqueInput& input,
+               const FeedbackSettings& settings);
+  ~FeedbackLoop();
+  FeedbackLoop(const FeedbackLoop&) = delete;
+  FeedbackLoop& operator=(const FeedbackLoop&) = delete;
+
+  const FeedbackSettings& settings() const { return settings_; }
+  // At t with the current state y = (q, qd): the state measured at
+  // t - delay (from the history for a delay; before the start, the start).
+  AppliedTorque torque(double t, const double* y) const;
+  // Records an accepted state (t increasing) with its derivative.
+  void accept(double t, const double* y, const double* ydot);
+  // Nothing before t will be asked again (the start of the step just
+  // accepted): drops the history older than t - delay but one sample.
+  void forget_before(double t);
+
+ private:
+  struct Sample {
+    double t;
+    std::array<double, 10> y, ydot;
+  };
+  void measured_state(double t, const double* y, Vector5& q, Vector5& qd) const;
+
+  const FiveLinkModel& controller_;
+  const PlannedMotion& plan_;
+  const TorqueInput& input_;
+  FeedbackSettings settings_;
+  std::unique_ptr<SampledTorques> angle_noise_, rate_noise_;  // 5 channels each
+  std::deque<Sample> history_;
+};
+
+}  // namespace gaitlab

@@ -1,0 +1,211 @@
+#include "integrators/feedback.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+
+#include "integrators/replay.hpp"
+#include "model/dynamics.hpp"
+#include "model/units.hpp"
+#include "support/plans.hpp"
+
+namespace gaitlab {
+namespace {
+
+// The plan's exact torques plus a constant bias.
+class BiasedTorques final : public TorqueInput {
+ public:
+  BiasedTorques(const TorqueInput& base, Vector5 bias) : base_(base), bias_(bias) {}
+  Vector5 torque(double t) const override { return base_.torque(t) + bias_; }
+  double start_time() const override { return base_.start_time(); }
+  double end_time() const override { return base_.end_time(); }
+
+ private:
+  const TorqueInput& base_;
+  Vector5 bias_;
+};
+
+ReplaySettings closed_loop(FeedbackLaw law, double omega, double zeta = 1) {
+  ReplaySettings s;
+  s.events.stop_on.clear();
+  s.feedback.law = law;
+  s.feedback.omega = omega;
+  s.feedback.zeta = zeta;
+  return s;
+}
+
+TEST(Feedback, WithoutPerturbationTheLoopDoesNotMoveTheReplay) {
+  // The exact input on the nominal model: the open loop's deviation is its
+  // integration error alone (~1e-3 deg at rtol 1e-9, amplified by the
+  // instability). Feedback corrects that error as it arises, so the closed
+  // loop may only stay at or below it, and its torque stays a trace.
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  ReplaySettings open;
+  open.events.stop_on.clear();
+  const ReplayResult o = replay(model, plan, open);
+  for (FeedbackLaw law : {FeedbackLaw::pd, FeedbackLaw::computed_torque}) {
+    const ReplayResult c = replay(model, plan, closed_loop(law, 10));
+    ASSERT_EQ(c.simulation.status, SimulationStatus::completed) << feedback_law_name(law);
+    EXPECT_LE(c.max_angle_deviation, o.max_angle_deviation) << feedback_law_name(law);
+    ASSERT_TRUE(c.feedback);
+    EXPECT_LT(c.feedback->torque_share, 1e-6) << feedback_law_name(law);
+    EXPECT_FALSE(c.feedback->saturated());
+  }
+  EXPECT_FALSE(o.feedback);
+}
+
+// A computed-torque loop with the exact model and no delay makes every
+// coordinate's error e = q_plan - q obey e'' + 2 zeta w e' + w^2 e = f
+// exactly (not only to first order), with f = -M(q)^-1 B b for a torque bias
+// b: T = T_plan + b + ID(q, qd, qdd_p + v) - ID(q_p, qd_p, qdd_p) gives
+// M qdd + h = B b + M (qdd_p + v) + h.
+TEST(Feedback, ComputedTorqueDecaysAnInitialErrorAsTheGainsSet) {
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  const PlanTorques input(model, plan);
+  const KinematicSample start = plan.at(0.0);
+  const double delta = 0.02, w = 12;  // rad (1.1 deg), rad/s
+  for (double zeta : {1.0, 0.5}) {
+    ReplaySettings s = closed_loop(FeedbackLaw::computed_torque, w, zeta);
+    const ReplayResult r = replay(
+        ReplayCase{model, model, input, start.q + Vector5::Constant(delta), start.qd}, plan, s);
+    ASSERT_EQ(r.simulation.status, SimulationStatus::completed);
+    double worst = 0;
+    for (std::size_t i = 0; i < r.deviation.t.size(); ++i) {
+      const double t = r.deviation.t[i];
+      double expected;  // q - q_plan, from q - q_plan = delta at rest
+      if (zeta == 1.0) {
+        expected = delta * (1 + w * t) * std::exp(-w * t);
+      } else {
+        const double wd = w * std::sqrt(1 - zeta * zeta);
+        expected = delta * std::exp(-zeta * w * t) *
+                   (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+      }
+      worst = std::max(worst,
+                       (r.deviation.angle[i] - Vector5::Constant(expected)).cwiseAbs().maxCoeff());
+    }
+    // The loop is stable, so the integration error (rtol 1e-9 of |q| ~ 2)
+    // no longer grows: 1e-7 rad is a hundred times its local bound.
+    EXPECT_LT(worst, 1e-7) << "zeta " << zeta;
+  }
+}
+
+TEST(Feedback, ComputedTorqueUnderABiasObeysTheGainsEquation) {
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  const PlanTorques exact(model, plan);
+  Vector5 bias = Vector5::Zero();
+  bias[1] = 20;  // N m on the stance knee
+  const BiasedTorques input(exact, bias);
+  const KinematicSample start = plan.at(0.0);
+  const double w = 15, zeta = 0.8;
+  const ReplayResult r = replay(ReplayCase{model, model, input, start.q, start.qd}, plan,
+                                closed_loop(FeedbackLaw::computed_torque, w, zeta));
+  ASSERT_EQ(r.simulation.status, SimulationStatus::completed);
+  double worst = 0, scale = 0;
+  for (const TrajectorySample& x : r.simulation.trajectory) {
+    const KinematicSample p = plan.at(x.t);
+    const Vector5 e = p.q - x.q, ed = p.qd - x.qd, edd = p.qdd - x.qdd;
+    const Vector5 f = -Eigen::LLT<Matrix5>(mass_matrix(model, x.q)).solve(generalized_forces(bias));
+    worst = std::max(worst, (edd + 2 * zeta * w * ed + w * w * e - f).cwiseAbs().maxCoeff());
+    scale = std::max(scale, f.cwiseAbs().maxCoeff());
+  }
+  // qdd at each sample is the forward dynamics at the applied torque, so
+  // the equation holds to rounding of its terms (|f| ~ 10 rad/s^2 here).
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst, 1e-9 * scale);
+}
+
+TEST(Feedback, DelayReadsTheRunsOwnHistory) {
+  // Computed torque (w = 20 rad/s) with a 10 ms delay under a 5 N m ankle
+  // bias, a loop that holds the walker within a degree: the recorded
+  // correction at each output time (every 10 ms) must be the law applied to
+  // the trajectory's own sample one delay earlier. The loop reads its
+  // history by cubic Hermite interpolation on the method's dense output at
+  // quarter steps (steps no longer than the delay, so h / 4 <= 2.5 ms):
+  // error (h/4)^4 / 384 |x''''| ~ 1e-13 s^4 x 1e5 rad/s^5 = 1e-8 rad/s in
+  // the rates, times Kd M ~ 2 zeta w M ~ 800 N m s/rad: ~1e-5 N m, 1e-6 of
+  // the ~10 N m correction (measured 1.2e-6). Bound: 1e-5 of it.
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  const PlanTorques exact(model, plan);
+  Vector5 bias = Vector5::Zero();
+  bias[0] = 5;
+  const BiasedTorques input(exact, bias);
+  const KinematicSample start = plan.at(0.0);
+  FeedbackSettings fs;
+  fs.law = FeedbackLaw::computed_torque;
+  fs.omega = 20;
+  fs.delay = 0.01;
+  FeedbackLoop loop(model, plan, input, fs);
+  SimulationSettings sim;
+  sim.events.stop_on.clear();
+  for (int k = 0; k * 0.01 <= 0.8; ++k) sim.output_times.push_back(k * 0.01);
+  sim.feedback = &loop;
+  const SimulationResult r = simulate(model, input, start.q, start.qd, sim);
+  ASSERT_EQ(r.trajectory.size(), sim.output_times.size());
+  ASSERT_EQ(r.feedback_torque.size(), r.trajectory.size());
+  double worst = 0, scale = 0, deviation = 0;
+  const double w = fs.omega, z = fs.zeta;
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+    const TrajectorySample& x = r.trajectory[k == 0 ? 0 : k - 1];  // t - delay, or the start
+    const KinematicSample p = plan.at(std::max(0.0, r.trajectory[k].t - fs.delay));
+    const Vector5 expected =
+        inverse_dynamics(model, x.q, x.qd,
+                         p.qdd + 2 * z * w * (p.qd - x.qd) + w * w * (p.q - x.q)) -
+        inverse_dynamics(model, p.q, p.qd, p.qdd);
+    worst = std::max(worst, (r.feedback_torque[k] - expected).cwiseAbs().maxCoeff());
+    scale = std::max(scale, expected.cwiseAbs().maxCoeff());
+    deviation = std::max(deviation, (x.q - plan.at(x.t).q).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(deviation, radians(2.0));  // the regime the bound assumes
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst, 1e-5 * scale);
+}
+
+TEST(Feedback, TorqueLimitHoldsAndIsReported) {
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  ReplaySettings s = closed_loop(FeedbackLaw::pd, 10);
+  s.feedback.torque_limit = 100;  // N m, below the plan's peaks
+  const ReplayResult r = replay(model, plan, s);
+  for (const TrajectorySample& x : r.simulation.trajectory) {
+    EXPECT_LE(x.torque.cwiseAbs().maxCoeff(), 100.0);
+  }
+  ASSERT_TRUE(r.feedback);
+  EXPECT_TRUE(r.feedback->saturated());
+}
+
+TEST(Feedback, SensorNoiseComesFromTheSeed) {
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  ReplaySettings s = closed_loop(FeedbackLaw::pd, 10);
+  s.feedback.angle_noise = 1e-3;
+  s.feedback.rate_noise = 1e-2;
+  const ReplayResult a = replay(model, plan, s), b = replay(model, plan, s);
+  s.feedback.seed = 2;
+  const ReplayResult c = replay(model, plan, s);
+  EXPECT_EQ(a.max_angle_deviation, b.max_angle_deviation);
+  EXPECT_NE(a.max_angle_deviation, c.max_angle_deviation);
+  EXPECT_GT(a.feedback->torque_share, 1e-4);  // the noise is fed back
+}
+
+TEST(Feedback, RefusesBadSettingsAndTheOpenLoopsJacobian) {
+  FeedbackSettings s;
+  s.delay = -1;
+  EXPECT_THROW(validate(s), std::invalid_argument);
+  s = {};
+  s.omega = std::nan("");
+  EXPECT_THROW(validate(s), std::invalid_argument);
+  EXPECT_THROW(parse_feedback_law("p"), std::invalid_argument);
+  ReplaySettings r = closed_loop(FeedbackLaw::pd, 10);
+  r.integrator.method = OdeMethod::bdf;
+  r.integrator.iteration = NonlinearIteration::newton;
+  EXPECT_THROW(replay(FiveLinkModel(), test::default_plan(), r), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitlab
