@@ -187,7 +187,8 @@ gaitlab_library(gaitlab_options
   src/options/first_step_options.cpp
   src/options/integrator_options.cpp
   src/options/differentiation_options.cpp
-  src/options/linear_options.cpp)
+  src/options/linear_options.cpp
+  src/options/feedback_options.cpp)
 target_link_libraries(gaitlab_options PUBLIC gaitlab_optim gaitlab_integrators gaitlab_signal
                       gaitlab_io Boost::program_options)
 

@@ -127,8 +127,10 @@ AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
     const Vector5 e = p.q - q, ed = p.qd - qd;
     const double w = settings_.omega, z = settings_.zeta;
     if (settings_.law == FeedbackLaw::pd) {
-      const Vector5 m = mass_matrix(controller_, p.q).diagonal();
-      out.feedback = joint_torques(m.cwiseProduct(w * w * e + 2 * z * w * ed));
+      // The plan's whole mass matrix scales the gains, so that every mode of
+      // the loop's linear part has the frequency w; its diagonal alone would
+      // leave modes up to sqrt(39) w (docs/feedback.md).
+      out.feedback = joint_torques(mass_matrix(controller_, p.q) * (w * w * e + 2 * z * w * ed));
     } else {
       out.feedback = inverse_dynamics(controller_, q, qd, p.qdd + 2 * z * w * ed + w * w * e) -
                      inverse_dynamics(controller_, p.q, p.qd, p.qdd);

@@ -2,9 +2,10 @@
 // direct-dynamics run plus a tracking controller's correction, computed from
 // the state as a sensor reports it (with noise, and a delay taken from the
 // run's own history), saturated per joint.
-//   pd:               T_fb = B^-1 (Kp e + Kd e'), Kp = M_jj(q_plan) w^2,
-//                     Kd = 2 zeta M_jj(q_plan) w (per coordinate, B the map
-//                     from joint torques to generalized forces, spec model.md)
+//   pd:               T_fb = B^-1 M(q_plan) (w^2 e + 2 zeta w e'), a PD whose
+//                     gain matrices come from the plan's mass matrix (B the
+//                     map from joint torques to generalized forces, spec
+//                     model.md); no model terms at the measured state
 //   computed_torque:  T_fb = ID_c(q_m, qd_m, qdd_plan + 2 zeta w e' + w^2 e)
 //                          - ID_c(q_plan, qd_plan, qdd_plan)
 // with e = q_plan(t - delay) - q_m, q_m the measured angles at t - delay, and

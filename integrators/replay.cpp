@@ -87,12 +87,6 @@ ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
   sim.planned_touchdown = true;
   std::unique_ptr<FeedbackLoop> loop;
   if (settings.feedback.active()) {
-    if (settings.integrator.iteration == NonlinearIteration::newton &&
-        settings.integrator.method != OdeMethod::erk &&
-        settings.integrator.jacobian == JacobianSource::analytic) {
-      throw std::invalid_argument(
-          "feedback: the analytic Jacobian is the open loop's; use --jacobian dq with newton");
-    }
     loop = std::make_unique<FeedbackLoop>(
         settings.feedback.controller_knows_simulated_model ? c.simulated : c.planned, plan, c.input,
         settings.feedback);

@@ -255,6 +255,12 @@ class Run {
 SimulationResult simulate(const FiveLinkModel& model, const TorqueInput& input, const Vector5& q0,
                           const Vector5& qd0, const SimulationSettings& settings) {
   check_output_times(settings.output_times, input);
+  const IntegratorSettings& is = settings.integrator;
+  if (settings.feedback && is.method != OdeMethod::erk &&
+      is.iteration == NonlinearIteration::newton && is.jacobian == JacobianSource::analytic) {
+    throw std::invalid_argument(
+        "feedback: the analytic Jacobian is the open loop's; use --jacobian dq with newton");
+  }
   const auto began = std::chrono::steady_clock::now();
   SimulationResult result = Run(model, input, q0, qd0, settings).run();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

@@ -7,6 +7,7 @@
 #include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "model/units.hpp"
+#include "options/feedback_options.hpp"
 #include "options/integrator_options.hpp"
 #include "results/simulation_files.hpp"
 
@@ -14,12 +15,14 @@ namespace gaitlab::cli {
 namespace {
 
 po::options_description options() {
-  po::options_description o("gaitlab replay: a plan's torques drive the model open-loop");
+  po::options_description o(
+      "gaitlab replay: a plan's torques drive the model, open loop or with feedback");
   o.add_options()("plan", po::value<std::string>()->required()->value_name("DIR"),
                   "output directory of gaitlab optimize (its summary.json)")(
       "out", po::value<std::string>()->value_name("DIR"),
       "output directory (default: PLAN/replay)");
   o.add(replay_options(ReplaySettings{}, "Hz, sampling rate of sampled torques"));
+  o.add(feedback_options());
   return o;
 }
 
@@ -47,6 +50,14 @@ void print_summary(const ReplayResult& r, const ReplaySettings& s, double tf,
       "rtol/100; this run against rtol/100: %.2g deg\n",
       floor.final_deviation * kDegPerRad, floor.tight_final_deviation * kDegPerRad,
       integration_error * kDegPerRad);
+  if (r.feedback) {
+    const FeedbackSettings& f = s.feedback;
+    std::printf("  feedback %s, omega %g rad/s, zeta %g, delay %g s: %.3g of the plan's torque "
+                "(RMS), peak %.3g N m%s\n",
+                feedback_law_name(f.law).c_str(), f.omega, f.zeta, f.delay,
+                r.feedback->torque_share, r.feedback->peak_feedback,
+                r.feedback->saturated() ? ", at the torque limit" : "");
+  }
   for (const Event& e : r.simulation.events) {
     std::printf("  event %s at t = %.4f s\n", event_name(e.kind).c_str(), e.t);
   }
@@ -56,7 +67,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::filesystem::path plan_dir = vm["plan"].as<std::string>();
   const std::filesystem::path out =
       vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>()) : plan_dir / "replay";
-  const ReplaySettings s = replay_settings_from(vm);
+  ReplaySettings s = replay_settings_from(vm);
+  s.feedback = feedback_settings_from(vm);
   const PlanFile plan = read_plan_file(plan_dir);
   const FiveLinkModel model(plan.model);
 
@@ -80,7 +92,8 @@ int run(const po::variables_map& vm, const Context& context) {
 }  // namespace
 
 Command replay_command() {
-  return {"replay", "open-loop direct-dynamics replay of an optimized plan", options, run};
+  return {"replay", "direct-dynamics replay of an optimized plan, open loop or with feedback",
+          options, run};
 }
 
 }  // namespace gaitlab::cli

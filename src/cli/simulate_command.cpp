@@ -9,6 +9,8 @@
 #include "io/opensim_files.hpp"
 #include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
+#include "io/plan_file.hpp"
+#include "options/feedback_options.hpp"
 #include "options/integrator_options.hpp"
 #include "results/simulation_files.hpp"
 
@@ -31,8 +33,10 @@ po::options_description options() {
       "out", po::value<std::string>()->required()->value_name("OUT.csv"),
       "simulated trajectory (schema: T = applied torques, thdd = computed), then X1, X2, Y1, Ytoe")(
       "events", po::value<std::string>()->value_name("EVENTS.csv"),
-      "events file (default: OUT with _events.csv); OUT with .json gets the record");
-  o.add(integrator_options()).add(event_options()).add(model_options());
+      "events file (default: OUT with _events.csv); OUT with .json gets the record")(
+      "plan", po::value<std::string>()->value_name("DIR"),
+      "with --feedback: the plan the loop tracks (a gaitlab optimize directory)");
+  o.add(integrator_options()).add(event_options()).add(model_options()).add(feedback_options());
   return o;
 }
 
@@ -96,15 +100,28 @@ int run(const po::variables_map& vm, const Context& context) {
     return SampledTorques(std::move(table.t), std::move(table.torque), interpolation);
   });
 
+  const FeedbackSettings feedback = feedback_settings_from(vm);
+  std::unique_ptr<PlanFile> reference;
+  std::unique_ptr<FeedbackLoop> loop;
+  if (feedback.active()) {
+    require(vm.count("plan") > 0, "plan", "is needed with --feedback or --torque-limit: the plan the loop tracks");
+    reference = std::make_unique<PlanFile>(read_plan_file(vm["plan"].as<std::string>()));
+    loop = std::make_unique<FeedbackLoop>(model, reference->plan, input, feedback);
+    settings.feedback = loop.get();
+  }
   const SimulationResult result = simulate(model, input, q0, qd0, settings);
   const std::filesystem::path events = events_path(vm, out);
   std::vector<InputFile> inputs = source.inputs;
   inputs.push_back(input_file("torques", in));
-  const Json record_settings = {{"initial", initial},
-                                {"interpolation", interpolation_name(interpolation)},
-                                {"output_rate_hz", rate},
-                                {"integrator", integrator_settings_json(settings.integrator)},
-                                {"events", event_settings_json(settings.events)}};
+  Json record_settings = {{"initial", initial},
+                          {"interpolation", interpolation_name(interpolation)},
+                          {"output_rate_hz", rate},
+                          {"integrator", integrator_settings_json(settings.integrator)},
+                          {"events", event_settings_json(settings.events)}};
+  if (reference) {
+    inputs.push_back(input_file("plan", reference->file));
+    record_settings["feedback"] = feedback_settings_json(feedback);
+  }
   ResultFiles files;  // written whole or not at all, the record last
   const auto trajectory_file = files.add(out), events_file = files.add(events);
   const auto record_file = files.add(record_path_of(out));

@@ -107,14 +107,37 @@ Json numerical_floor_json(const NumericalFloor& f, const IntegratorSettings& s) 
             {"max_deg", f.tight_max_deviation * kDeg}}}};
 }
 
+Json feedback_settings_json(const FeedbackSettings& f) {
+  return {{"law", feedback_law_name(f.law)},
+          {"omega_rad_per_s", f.omega},
+          {"zeta", f.zeta},
+          {"delay_s", f.delay},
+          {"sensor_angle_noise_deg", f.angle_noise * kDeg},
+          {"sensor_rate_noise_deg_per_s", f.rate_noise * kDeg},
+          {"sensor_rate_hz", f.sensor_rate},
+          {"sensor_seed", f.seed},
+          {"torque_limit_Nm", f.torque_limit},
+          {"controller_model", f.controller_knows_simulated_model ? "simulated" : "plan"}};
+}
+
+Json feedback_summary_json(const FeedbackSummary& f) {
+  return {{"torque_share", f.torque_share},
+          {"peak_feedback_Nm", f.peak_feedback},
+          {"saturated_share", f.saturated_share},
+          {"saturated", f.saturated()}};
+}
+
 Json replay_settings_json(const ReplaySettings& s) {
-  return {{"input",
-           {{"kind", replay_input_name(s.input)},
-            {"sample_rate_hz", s.sample_rate},
-            {"interpolation", interpolation_name(s.interpolation)}}},
-          {"output_points", s.output_points},
-          {"integrator", integrator_settings_json(s.integrator)},
-          {"events", event_settings_json(s.events)}};
+  Json j = {{"input",
+             {{"kind", replay_input_name(s.input)},
+              {"sample_rate_hz", s.sample_rate},
+              {"interpolation", interpolation_name(s.interpolation)}}},
+            {"output_points", s.output_points},
+            {"integrator", integrator_settings_json(s.integrator)},
+            {"events", event_settings_json(s.events)}};
+  // Open-loop records stay as they were.
+  if (s.feedback.active()) j["feedback"] = feedback_settings_json(s.feedback);
+  return j;
 }
 
 Json replay_json(const ReplayResult& r) {
@@ -132,12 +155,14 @@ Json replay_json(const ReplayResult& r) {
                        {"hip_m", {d.hip.back().x(), d.hip.back().y()}},
                        {"swing_ankle_m", {d.swing_ankle.back().x(), d.swing_ankle.back().y()}}};
   }
-  return {{"simulation", simulation_json(r.simulation)},
-          {"deviation",
-           {{"first_exceeds_s", exceeds},
-            {"max_angle_deg", r.max_angle_deviation * kDeg},
-            {"final_angle_deg", r.final_angle_deviation * kDeg},
-            {"final", final_deviation}}}};
+  Json j = {{"simulation", simulation_json(r.simulation)},
+            {"deviation",
+             {{"first_exceeds_s", exceeds},
+              {"max_angle_deg", r.max_angle_deviation * kDeg},
+              {"final_angle_deg", r.final_angle_deviation * kDeg},
+              {"final", final_deviation}}}};
+  if (r.feedback) j["feedback"] = feedback_summary_json(*r.feedback);
+  return j;
 }
 
 void write_replay_result(const std::filesystem::path& out, ResultRecord record,

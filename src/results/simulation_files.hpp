@@ -22,7 +22,9 @@ Json integrator_settings_json(const IntegratorSettings& s);
 Json event_settings_json(const EventSettings& s);
 // {"input": {kind, sample_rate_hz, interpolation}, "output_points",
 //  "integrator", "events"}
-Json replay_settings_json(const ReplaySettings& s);
+Json replay_settings_json(const ReplaySettings& s);  // "feedback" only when a loop runs
+Json feedback_settings_json(const FeedbackSettings& f);
+Json feedback_summary_json(const FeedbackSummary& f);
 Json simulation_json(const SimulationResult& r);  // status, message, stats, events
 // The floor's two exact-input replays: {"factor", "at_settings": {rtol, atol,
 // final_deg, max_deg}, "tightened": {...}}.
