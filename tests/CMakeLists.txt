@@ -50,7 +50,8 @@ add_executable(gaitlab_tests
   cli/cli_test.cpp
   cli/reliability_test.cpp
   cli/opensim_cli_test.cpp
-  cli/sensitivity_cli_test.cpp)
+  cli/sensitivity_cli_test.cpp
+  cli/feedback_cli_test.cpp)
 target_include_directories(gaitlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_core GTest::gtest_main)
 # The CLI tests run the real executable.

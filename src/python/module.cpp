@@ -22,6 +22,7 @@
 #include "experiments/study_file.hpp"
 #include "experiments/study_runner.hpp"
 #include "integrators/replay.hpp"
+#include "options/feedback_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_error.hpp"
 #include "io/parameter_file.hpp"
@@ -285,9 +286,11 @@ struct Replay {
 
 Replay run_replay(const Plan& plan, bool with_floor, const py::kwargs& keywords) {
   return as_python_errors("replay", [&] {
-    const po::options_description options = replay_options(ReplaySettings{}, "Hz");
+    po::options_description options = replay_options(ReplaySettings{}, "Hz");
+    options.add(feedback_options());
     const po::variables_map vm = parse_tokens(options, keyword_tokens(options, keywords));
     Replay r{FiveLinkModel(plan.file.model), replay_settings_from(vm), {}, {}, {}};
+    r.settings.feedback = feedback_settings_from(vm);
     py::gil_scoped_release release;
     r.result = replay(r.model, plan.file.plan, r.settings);
     if (with_floor) {
@@ -605,7 +608,7 @@ PYBIND11_MODULE(_gaitlab, m) {
         "`gaitlab optimize --help`). Returns a Plan; plan.feasible says whether its best "
         "point meets the constraints. Releases the GIL while it solves.");
 
-  py::class_<Replay>(m, "Replay", "An open-loop replay of a plan (gaitlab replay).")
+  py::class_<Replay>(m, "Replay", "A replay of a plan, open loop or with feedback (gaitlab replay).")
       .def_property_readonly(
           "status",
           [](const Replay& r) { return simulation_status_name(r.result.simulation.status); })
@@ -659,6 +662,21 @@ PYBIND11_MODULE(_gaitlab, m) {
           "The numerical floor beside the deviation (as gaitlab replay): the "
           "exact-input replay at these settings and at rtol/100, and this run "
           "against itself at rtol/100 (deg).")
+      .def_property_readonly(
+          "feedback",
+          [](const Replay& r) -> py::object {
+            if (!r.result.feedback) return py::none();
+            const FeedbackSummary& f = *r.result.feedback;
+            py::dict d;
+            d["law"] = feedback_law_name(r.settings.feedback.law);
+            d["torque_share"] = f.torque_share;
+            d["peak_feedback_Nm"] = f.peak_feedback;
+            d["saturated_share"] = py::cast(std::vector<double>(f.saturated_share.begin(),
+                                                                f.saturated_share.end()));
+            return d;
+          },
+          "With feedback= (pd, computed_torque): the loop's share of the plan's torque (RMS), "
+          "its peak and the share of samples at the torque limit per joint; else None.")
       .def_property_readonly("stats", [](const Replay& r) {
         py::dict d;
         d["steps"] = r.result.simulation.stats.steps;
@@ -669,9 +687,10 @@ PYBIND11_MODULE(_gaitlab, m) {
       });
 
   m.def("replay", &run_replay, py::arg("plan"), py::arg("floor") = true,
-        "A plan's torques drive the model open loop, as `gaitlab replay`: keywords are its "
-        "options (input='exact'|'sampled', fs=100, interp='cubic', rtol=1e-9, method='erk', "
-        "...). floor=False skips the two extra runs of the numerical floor. Releases the GIL.");
+        "A plan's torques drive the model, as `gaitlab replay`: keywords are its options "
+        "(input='exact'|'sampled', fs=100, interp='cubic', rtol=1e-9, method='erk', "
+        "feedback='none'|'pd'|'computed_torque', omega=10, delay=0, ...). floor=False skips "
+        "the two extra runs of the numerical floor. Releases the GIL.");
 
   m.def("_study", &run_study, py::arg("config"), py::arg("trials") = py::none(),
         py::arg("threads") = 0u, py::arg("plan") = py::none(), py::arg("out") = py::none());

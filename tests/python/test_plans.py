@@ -84,6 +84,23 @@ def test_replay_equals_the_cli_bit_for_bit(tmp_path, plan_dir):
         cli["numerical_floor"]["at_settings"]["final_deg"], rel=0, abs=0)
 
 
+def test_closed_loop_replay_equals_the_cli_bit_for_bit(tmp_path, plan_dir):
+    args = dict(input="sampled", feedback="computed_torque", omega=15, delay=0.02,
+                sensor_noise=0.05)
+    run_gaitlab("replay", "--plan", plan_dir, "--input", "sampled", "--feedback",
+                "computed_torque", "--omega", 15, "--delay", 0.02, "--sensor-noise", 0.05,
+                "--out", tmp_path / "r")
+    r = gaitlab.replay(gaitlab.Plan.load(plan_dir), **args)
+    csv = read_csv(tmp_path / "r" / "replay.csv")
+    assert np.array_equal(r.trajectory["T"], columns(csv, "T"))
+    cli = json.loads((tmp_path / "r" / "replay.json").read_text())
+    assert r.feedback["torque_share"] == cli["feedback"]["torque_share"]
+    assert r.feedback["law"] == "computed_torque"
+    assert gaitlab.replay(gaitlab.Plan.load(plan_dir), floor=False).feedback is None
+    with pytest.raises(ValueError, match="gaitlab replay: .*feedback"):
+        gaitlab.replay(gaitlab.Plan.load(plan_dir), feedback="pid")
+
+
 def test_replay_option_errors(plan_dir):
     with pytest.raises(ValueError, match="gaitlab replay: .*rtol"):
         gaitlab.replay(gaitlab.Plan.load(plan_dir), rtol=-1)
