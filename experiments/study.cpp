@@ -44,8 +44,22 @@ void validate(const StudyDefinition& s) {
                                       ": perturbation scales must be finite and not negative");
         }
       }
+      if (d.feedback.active()) {
+        try {
+          validate(d.feedback);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument("arm." + a.name + ": " + e.what());
+        }
+        if (s.linear) {
+          throw std::invalid_argument("arm." + a.name +
+                                      ": linear = on predicts open-loop arms only; this one has "
+                                      "feedback (set linear = off)");
+        }
+      }
     } else if (!(a.inverse.angle_noise >= 0)) {
       throw std::invalid_argument("arm." + a.name + ": angle-noise must not be negative");
+    } else if (a.direct.feedback.active()) {
+      throw std::invalid_argument("arm." + a.name + ": feedback is for direct arms");
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "integrators/feedback.hpp"
 #include "integrators/replay.hpp"
 #include "integrators/sensitivity.hpp"
 #include "signal/differentiation.hpp"
@@ -38,6 +39,10 @@ struct DirectPerturbation {
   // Initial-state error: angles + a level e rad, rates + r level e rad/s.
   double initial_angle = 0;
   double initial_rate = 0;
+  // A tracking controller around the plan (integrators/feedback.hpp): every
+  // perturbation above then runs closed loop. Its sensor-noise seed is drawn
+  // per trial, after the perturbations (so arms stay paired).
+  FeedbackSettings feedback;
 };
 
 // Inverse side: the plan's angles sampled at the study's rate plus Gaussian

@@ -5,6 +5,7 @@
 #include "io/file_error.hpp"
 #include "io/number_lists.hpp"
 #include "options/differentiation_options.hpp"
+#include "options/feedback_options.hpp"
 #include "options/ini_sections.hpp"
 #include "options/integrator_options.hpp"
 #include "options/linear_options.hpp"
@@ -55,6 +56,10 @@ po::options_description study_arm_options() {
       "angle-units", po::value<std::string>()->default_value("relative"),
       "inverse: scale = RMS angle excursion (relative) or 1 deg (degrees)");
   o.add(differentiation_options(differentiation_name(i.method), false));
+  o.add(feedback_options(false));
+  o.add_options()("controller-model", po::value<std::string>()->default_value("plan"),
+                  "direct, with feedback: the model the controller believes, plan or simulated "
+                  "(the model-error arm's perturbed one)");
   return o;
 }
 
@@ -90,6 +95,11 @@ StudyArm arm_from(const std::string& name, const po::variables_map& vm) {
   require(choice.method.has_value(), "differentiate", "must name a method, not none");
   i.method = *choice.method;
   i.settings = choice.settings;
+  d.feedback = feedback_settings_from(vm, false);
+  const std::string controller = vm["controller-model"].as<std::string>();
+  require(controller == "plan" || controller == "simulated", "controller-model",
+          "must be plan or simulated");
+  d.feedback.controller_knows_simulated_model = controller == "simulated";
   return a;
 }
 

@@ -175,6 +175,12 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
                        collect([](const TrialRecord& r) { return r.max_deviation; }));
       add_distribution(rows, base, "final_deviation_deg",
                        collect([](const TrialRecord& r) { return r.final_deviation; }));
+      if (first.feedback_share) {
+        add_distribution(rows, base, "feedback_torque_share",
+                         collect([](const TrialRecord& r) { return r.feedback_share; }));
+        add_distribution(rows, base, "torque_limit_share",
+                         collect([](const TrialRecord& r) { return r.torque_limit_share; }));
+      }
       const char* exceed_names[] = {"exceeds_1deg", "exceeds_5deg", "exceeds_10deg"};
       for (std::size_t k = 0; k < 3; ++k) {
         add_event(rows, base, exceed_names[k],

@@ -181,8 +181,12 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
                                                study_.replay.interpolation);
   }
   const TorqueInput& input = sampled ? static_cast<const TorqueInput&>(*sampled) : exact;
-  const ReplayResult r =
-      replay(ReplayCase{model_, simulated, input, q0, qd0}, plan_, study_.replay);
+  ReplaySettings settings = study_.replay;
+  if (p.feedback.active()) {
+    settings.feedback = p.feedback;
+    settings.feedback.seed = rng();
+  }
+  const ReplayResult r = replay(ReplayCase{model_, simulated, input, q0, qd0}, plan_, settings);
 
   TrialRecord t = trial_record(arm, StudySide::direct, level_index, level, trial);
   t.status = simulation_status_name(r.simulation.status);
@@ -197,6 +201,11 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
     }
   }
   t.steps = static_cast<double>(r.simulation.stats.steps);
+  if (r.feedback) {
+    t.feedback_share = r.feedback->torque_share;
+    t.torque_limit_share =
+        *std::max_element(r.feedback->saturated_share.begin(), r.feedback->saturated_share.end());
+  }
   for (const Vector5& a : r.deviation.angle)
     t.deviation_curve.push_back(a.cwiseAbs().maxCoeff() * kDeg);
   return t;

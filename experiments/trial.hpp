@@ -39,6 +39,10 @@ struct TrialRecord {
   std::array<std::optional<double>, 3> exceeds;          // s, first above 1, 5, 10 deg
   std::array<std::optional<double>, 6> violation_times;  // s, first of each kViolationKinds
   std::optional<double> steps;
+  // With feedback: the loop's share of the plan's torque (RMS) and the
+  // largest share of samples any joint spent at the torque limit.
+  std::optional<double> feedback_share;
+  std::optional<double> torque_limit_share;
   // The largest joint-angle deviation (deg) at each of the replay's output
   // times, up to where the run ended (for deviation-band figures).
   std::vector<double> deviation_curve;

@@ -52,11 +52,11 @@ void print_summary(const ReplayResult& r, const ReplaySettings& s, double tf,
       integration_error * kDegPerRad);
   if (r.feedback) {
     const FeedbackSettings& f = s.feedback;
-    std::printf("  feedback %s, omega %g rad/s, zeta %g, delay %g s: %.3g of the plan's torque "
-                "(RMS), peak %.3g N m%s\n",
-                feedback_law_name(f.law).c_str(), f.omega, f.zeta, f.delay,
-                r.feedback->torque_share, r.feedback->peak_feedback,
-                r.feedback->saturated() ? ", at the torque limit" : "");
+    std::printf(
+        "  feedback %s, omega %g rad/s, zeta %g, delay %g s: %.3g of the plan's torque "
+        "(RMS), peak %.3g N m%s\n",
+        feedback_law_name(f.law).c_str(), f.omega, f.zeta, f.delay, r.feedback->torque_share,
+        r.feedback->peak_feedback, r.feedback->saturated() ? ", at the torque limit" : "");
   }
   for (const Event& e : r.simulation.events) {
     std::printf("  event %s at t = %.4f s\n", event_name(e.kind).c_str(), e.t);

@@ -7,9 +7,9 @@
 #include "integrators/simulation.hpp"
 #include "io/json_file.hpp"
 #include "io/opensim_files.hpp"
+#include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
-#include "io/plan_file.hpp"
 #include "options/feedback_options.hpp"
 #include "options/integrator_options.hpp"
 #include "results/simulation_files.hpp"
@@ -104,7 +104,8 @@ int run(const po::variables_map& vm, const Context& context) {
   std::unique_ptr<PlanFile> reference;
   std::unique_ptr<FeedbackLoop> loop;
   if (feedback.active()) {
-    require(vm.count("plan") > 0, "plan", "is needed with --feedback or --torque-limit: the plan the loop tracks");
+    require(vm.count("plan") > 0, "plan",
+            "is needed with --feedback or --torque-limit: the plan the loop tracks");
     reference = std::make_unique<PlanFile>(read_plan_file(vm["plan"].as<std::string>()));
     loop = std::make_unique<FeedbackLoop>(model, reference->plan, input, feedback);
     settings.feedback = loop.get();

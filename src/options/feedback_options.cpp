@@ -6,7 +6,7 @@
 
 namespace gaitlab {
 
-po::options_description feedback_options() {
+po::options_description feedback_options(bool with_seed) {
   const FeedbackSettings d;
   po::options_description o("Feedback around the plan (docs/feedback.md)");
   o.add_options()("feedback", po::value<std::string>()->default_value(feedback_law_name(d.law)),
@@ -21,13 +21,14 @@ po::options_description feedback_options() {
       "deg/s, SD of the noise on each fed-back rate")(
       "sensor-rate", number_with_default(d.sensor_rate),
       "Hz, sensor noise samples (cubic between them)")(
-      "sensor-seed", seed_with_default(d.seed), "seed of the sensor noise")(
       "torque-limit", number_with_default(d.torque_limit),
       "N m, |T_j| <= limit on the applied torques (0: none)");
+  if (with_seed)
+    o.add_options()("sensor-seed", seed_with_default(d.seed), "seed of the sensor noise");
   return o;
 }
 
-FeedbackSettings feedback_settings_from(const po::variables_map& vm) {
+FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_seed) {
   FeedbackSettings s;
   s.law = parsed(vm, "feedback", parse_feedback_law);
   s.omega = vm["omega"].as<double>();
@@ -36,18 +37,17 @@ FeedbackSettings feedback_settings_from(const po::variables_map& vm) {
   s.angle_noise = vm["sensor-noise"].as<double>() * kRadPerDeg;
   s.rate_noise = vm["sensor-rate-noise"].as<double>() * kRadPerDeg;
   s.sensor_rate = vm["sensor-rate"].as<double>();
-  s.seed = seed_from(vm, "sensor-seed");
+  if (with_seed) s.seed = seed_from(vm, "sensor-seed");
   s.torque_limit = vm["torque-limit"].as<double>();
   require(std::isfinite(s.omega) && s.omega >= 0, "omega", "must be finite, not negative");
   require(std::isfinite(s.zeta) && s.zeta >= 0, "zeta", "must be finite, not negative");
-  require(std::isfinite(s.delay) && s.delay >= 0 && s.delay <= 1, "delay",
-          "must lie in [0, 1] s");
+  require(std::isfinite(s.delay) && s.delay >= 0 && s.delay <= 1, "delay", "must lie in [0, 1] s");
   require(std::isfinite(s.angle_noise) && s.angle_noise >= 0, "sensor-noise",
           "must be finite, not negative");
   require(std::isfinite(s.rate_noise) && s.rate_noise >= 0, "sensor-rate-noise",
           "must be finite, not negative");
-  require(std::isfinite(s.sensor_rate) && s.sensor_rate > 0 && s.sensor_rate <= 1e5,
-          "sensor-rate", "must lie in (0, 100000] Hz");
+  require(std::isfinite(s.sensor_rate) && s.sensor_rate > 0 && s.sensor_rate <= 1e5, "sensor-rate",
+          "must lie in (0, 100000] Hz");
   require(std::isfinite(s.torque_limit) && s.torque_limit >= 0, "torque-limit",
           "must be finite, not negative (0: none)");
   const bool tuned = !vm["omega"].defaulted() || !vm["zeta"].defaulted() ||

@@ -7,8 +7,9 @@
 
 namespace gaitlab {
 
-po::options_description feedback_options();
+// with_seed: a sensor-seed option (a study's arms draw theirs per trial).
+po::options_description feedback_options(bool with_seed = true);
 // Throws OptionError naming the option for a bad value.
-FeedbackSettings feedback_settings_from(const po::variables_map& vm);
+FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_seed = true);
 
 }  // namespace gaitlab

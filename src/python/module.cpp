@@ -22,7 +22,6 @@
 #include "experiments/study_file.hpp"
 #include "experiments/study_runner.hpp"
 #include "integrators/replay.hpp"
-#include "options/feedback_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_error.hpp"
 #include "io/parameter_file.hpp"
@@ -32,6 +31,7 @@
 #include "model/dynamics.hpp"
 #include "model/kinematics.hpp"
 #include "model/units.hpp"
+#include "options/feedback_options.hpp"
 #include "options/first_step_options.hpp"
 #include "options/integrator_options.hpp"
 #include "python/arrays.hpp"
@@ -608,7 +608,8 @@ PYBIND11_MODULE(_gaitlab, m) {
         "`gaitlab optimize --help`). Returns a Plan; plan.feasible says whether its best "
         "point meets the constraints. Releases the GIL while it solves.");
 
-  py::class_<Replay>(m, "Replay", "A replay of a plan, open loop or with feedback (gaitlab replay).")
+  py::class_<Replay>(m, "Replay",
+                     "A replay of a plan, open loop or with feedback (gaitlab replay).")
       .def_property_readonly(
           "status",
           [](const Replay& r) { return simulation_status_name(r.result.simulation.status); })
@@ -671,8 +672,8 @@ PYBIND11_MODULE(_gaitlab, m) {
             d["law"] = feedback_law_name(r.settings.feedback.law);
             d["torque_share"] = f.torque_share;
             d["peak_feedback_Nm"] = f.peak_feedback;
-            d["saturated_share"] = py::cast(std::vector<double>(f.saturated_share.begin(),
-                                                                f.saturated_share.end()));
+            d["saturated_share"] =
+                py::cast(std::vector<double>(f.saturated_share.begin(), f.saturated_share.end()));
             return d;
           },
           "With feedback= (pd, computed_torque): the loop's share of the plan's torque (RMS), "

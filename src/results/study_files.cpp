@@ -1,5 +1,6 @@
 #include "results/study_files.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -21,7 +22,11 @@ namespace {
 
 std::string cell(const std::optional<double>& v) { return v ? format_double(*v) : ""; }
 
-std::vector<std::string> trial_columns() {
+// Closed-loop arms add two columns after the message (open-loop studies
+// keep the columns they always had).
+constexpr const char* kFeedbackColumns[] = {"feedback_torque_share", "torque_limit_share"};
+
+std::vector<std::string> trial_columns(bool feedback = false) {
   std::vector<std::string> c{"arm",
                              "side",
                              "level_index",
@@ -43,6 +48,7 @@ std::vector<std::string> trial_columns() {
   for (int n : kLinkNumber) c.push_back("own_relative_rms_error_T" + std::to_string(n));
   c.insert(c.end(), {"relative_rms_error", "relative_peak_error", "interior_relative_rms_error",
                      "worst_joint", "worst_joint_relative_rms_error", "message"});
+  if (feedback) c.insert(c.end(), std::begin(kFeedbackColumns), std::end(kFeedbackColumns));
   return c;
 }
 
@@ -57,7 +63,10 @@ ColumnKind trial_column_kind(const std::string& column) {
 }
 
 StudyTable trials_table(const std::vector<TrialRecord>& records) {
-  StudyTable out{{trial_columns(), {}}, {}};
+  const bool feedback = std::any_of(records.begin(), records.end(), [](const TrialRecord& r) {
+    return r.feedback_share.has_value();
+  });
+  StudyTable out{{trial_columns(feedback), {}}, {}};
   for (const std::string& c : out.table.columns) out.kinds.push_back(trial_column_kind(c));
   TextTable& t = out.table;
   for (const TrialRecord& r : records) {
@@ -84,6 +93,7 @@ StudyTable trials_table(const std::vector<TrialRecord>& records) {
                            cell(r.interior_relative_rms_error),
                            r.worst_joint ? "T" + std::to_string(kLinkNumber[*r.worst_joint]) : "",
                            cell(r.worst_joint_relative_rms_error), r.message});
+    if (feedback) row.insert(row.end(), {cell(r.feedback_share), cell(r.torque_limit_share)});
     t.rows.push_back(std::move(row));
   }
   return out;
@@ -122,7 +132,8 @@ int cell_index(const std::string& s, const std::string& where) {
 
 std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
   const TextTable t = read_text_csv(path);
-  const std::vector<std::string> expected = trial_columns();
+  const bool feedback = t.columns == trial_columns(true);
+  const std::vector<std::string> expected = trial_columns(feedback);
   if (t.columns != expected) {
     throw FileError(path.string() + ":1: not a gaitlab trials.csv (columns differ)");
   }
@@ -180,6 +191,10 @@ std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
     }
     x.worst_joint_relative_rms_error = number();
     x.message = row[c++];
+    if (feedback) {
+      x.feedback_share = number();
+      x.torque_limit_share = number();
+    }
     records.push_back(std::move(x));
   }
   return records;
@@ -303,6 +318,11 @@ Json study_json(const StudyDefinition& s) {
       arm["model_distribution"] = d.model_uniform ? "uniform" : "gaussian";
       arm["initial_angle"] = d.initial_angle;
       arm["initial_rate"] = d.initial_rate;
+      if (d.feedback.active()) {
+        Json f = feedback_settings_json(d.feedback);
+        f.erase("sensor_seed");  // drawn per trial
+        arm["feedback"] = f;
+      }
     } else {
       const InversePerturbation& i = a.inverse;
       arm["angle_noise"] = i.angle_noise;

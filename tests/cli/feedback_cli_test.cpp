@@ -12,6 +12,7 @@ using test::gaitlab;
 using test::lines;
 using test::read_text;
 using test::TempDir;
+using test::write_text;
 
 TEST(CliFeedback, ReplayAndSimulateCloseTheLoopAndSayHow) {
   TempDir dir;
@@ -57,6 +58,46 @@ TEST(CliFeedback, ReplayAndSimulateCloseTheLoopAndSayHow) {
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
   }
+}
+
+TEST(CliFeedback, AClosedLoopStudyMergesToTheWholeStudy) {
+  // Shards of a study with a closed-loop arm (sensor noise drawn per trial)
+  // merge to the unsharded files byte for byte, whichever shard holds which
+  // arm's trials; a bad feedback key is named with its file and section.
+  TempDir dir;
+  const std::string plan = (dir / "plan").string();
+  ASSERT_EQ(gaitlab(dir, "optimize --out " + plan).status, 0);
+  const std::string study = (dir / "fb.ini").string();
+  const std::string text =
+      "[study]\nplan = " + plan +
+      "\nlevels = 0.01\ntrials = 3\nseed = 2\ninput = sampled\n\n[arm.open]\nside = direct\n"
+      "torque-noise = 1\n\n[arm.closed]\nside = direct\ntorque-noise = 1\nfeedback = pd\n"
+      "omega = 20\nsensor-noise = 0.05\ntorque-limit = 2000\n";
+  write_text(study, text);
+  ASSERT_EQ(gaitlab(dir, "study " + study + " --out " + (dir / "whole").string()).status, 0);
+  for (const char* shard : {"0/2", "1/2"}) {
+    const CommandResult r = gaitlab(dir, "study " + study + " --shard " + shard + " --out " +
+                                             (dir / (std::string("p") + shard[0])).string());
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const CommandResult m =
+      gaitlab(dir, "merge " + (dir / "p0").string() + " " + (dir / "p1").string() + " --out " +
+                       (dir / "m").string());
+  ASSERT_EQ(m.status, 0) << m.err;
+  for (const char* file : {"trials.csv", "summary.csv"}) {
+    EXPECT_EQ(read_text(dir / "m" / file), read_text(dir / "whole" / file)) << file;
+  }
+  const std::string summary = read_text(dir / "whole" / "summary.csv");
+  EXPECT_NE(summary.find("closed,direct,0.01,feedback_torque_share,3,"), std::string::npos);
+  const Json record = Json::parse(read_text(dir / "whole" / "study.json"));
+  EXPECT_EQ(record["record"]["settings"]["study"]["arms"][1]["feedback"]["law"], "pd");
+
+  write_text(dir / "bad.ini", text + "zeta = -1\n");
+  const CommandResult bad =
+      gaitlab(dir, "study " + (dir / "bad.ini").string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("arm.closed"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -86,6 +86,58 @@ TEST(Study, OneAndTwoThreadsGiveIdenticalTrials) {
   EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
 }
 
+TEST(Study, ClosedLoopArmsAreDeterministicAndPairedWithTheOpenLoop) {
+  // Torque noise on an open-loop arm and on the same arm with a noisy
+  // computed-torque loop: the loop's record columns and rows, one and two
+  // threads identical, the trials file read back whole, and the loop
+  // holding the plan far closer than the open loop on the same noise.
+  StudyDefinition s;
+  s.levels = {0.01};
+  s.trials = 4;
+  s.seed = 5;
+  s.replay.input = ReplayInput::sampled;
+  DirectPerturbation open, closed;
+  open.torque_noise = closed.torque_noise = 1;
+  closed.feedback.law = FeedbackLaw::computed_torque;
+  closed.feedback.omega = 15;
+  closed.feedback.angle_noise = 1e-3;
+  s.arms = {direct_arm("open", open), direct_arm("closed", closed)};
+  validate(s);
+  const StudyContext context(FiveLinkModel(), test::default_plan(), s);
+  RunSettings one, two;
+  one.threads = 1;
+  two.threads = 2;
+  TempDir dir;
+  const std::vector<TrialRecord> records = run_trials(context, one);
+  write_trials_csv(dir / "one.csv", records);
+  write_trials_csv(dir / "two.csv", run_trials(context, two));
+  EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
+  const std::vector<TrialRecord> back = read_trials_csv(dir / "one.csv");
+  ASSERT_EQ(back.size(), records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    EXPECT_EQ(back[i].feedback_share, records[i].feedback_share);
+    EXPECT_EQ(records[i].feedback_share.has_value(), records[i].arm == "closed");
+    if (records[i].arm == "closed") {
+      EXPECT_LT(*records[i].max_deviation, 0.2 * *records[i - s.trials].max_deviation);
+    }
+  }
+  bool share_row = false;
+  for (const SummaryRow& r : summarize(records)) {
+    share_row = share_row || (r.arm == "closed" && r.metric == "feedback_torque_share");
+    EXPECT_FALSE(r.arm == "open" && r.metric == "feedback_torque_share");
+  }
+  EXPECT_TRUE(share_row);
+  // An open-loop study keeps its columns.
+  s.arms = {direct_arm("open", open)};
+  const StudyContext open_only(FiveLinkModel(), test::default_plan(), s);
+  write_trials_csv(dir / "open.csv", run_trials(open_only, one));
+  EXPECT_EQ(read_text(dir / "open.csv").find("feedback"), std::string::npos);
+  // linear = on refuses a closed-loop arm.
+  s.arms = {direct_arm("closed", closed)};
+  s.linear = true;
+  EXPECT_THROW(validate(s), std::invalid_argument);
+}
+
 TEST(Study, InverseArmsShareTheirNoiseAcrossMethods) {
   // Common random numbers: at one (level, trial) every inverse arm measures
   // the same noisy angles, so methods differ by the method alone. Two arms
