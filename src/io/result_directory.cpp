@@ -40,15 +40,14 @@ ResultDirectory::ResultDirectory(const fs::path& out) : out_(normal(out)) {
   // result: never a directory of other files.
   if (fs::is_directory(out_) && !fs::is_empty(out_, ec)) {
     bool result = false;
-    for (const char* record :
-         {"summary.json", "sweep.json", "replay.json", "study.json", "reproduction.json"}) {
+    std::string names;
+    for (const char* record : kResultRecords) {
       result = result || fs::exists(out_ / record);
+      names += std::string(names.empty() ? "" : ", ") + record;
     }
     if (!result) {
-      throw FileError(out_.string() +
-                      ": exists and holds no gaitlab result (no summary.json, sweep.json, "
-                      "replay.json, study.json or reproduction.json); the result would replace "
-                      "it whole, so choose a new or empty --out");
+      throw FileError(out_.string() + ": exists and holds no gaitlab result (none of " + names +
+                      "); the result would replace it whole, so choose a new or empty --out");
     }
   }
   const fs::path lock = beside(out_, ".lock");

@@ -17,6 +17,12 @@
 
 namespace gaitlab {
 
+// The record file each command's result directory holds: a directory with
+// one of them is an earlier result that a new run may replace.
+inline constexpr const char* kResultRecords[] = {
+    "summary.json",      "sweep.json",       "replay.json", "study.json",
+    "reproduction.json", "sensitivity.json", "export.json", "scan.json"};
+
 class ResultDirectory {
  public:
   // Throws FileError naming OUT if another run holds its lock, if OUT is a

@@ -392,3 +392,28 @@ TEST(Reliability, Defect10ExitCodesAndMessagesNameTheInput) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+TEST(Reliability, EveryCommandsResultIsReplacedByItsNextRun) {
+  // A second run onto the same --out replaces the earlier set (what `make
+  // demo` does on its second run); it is refused only for a directory that
+  // holds no gaitlab result. sensitivity and export-opensim were once
+  // missing from the records a result directory is known by.
+  TempDir dir;
+  const std::string plan = (dir / "plan").string();
+  ASSERT_EQ(gaitlab(dir, "optimize --out " + plan).status, 0);
+  for (const std::string& command :
+       {"sensitivity --plan " + plan + " --out " + (dir / "s").string(),
+        "export-opensim --plan " + plan + " --out " + (dir / "o").string(),
+        "replay --plan " + plan + " --out " + (dir / "r").string(), "optimize --out " + plan}) {
+    for (int run = 0; run < 2; ++run) {
+      const CommandResult r = gaitlab(dir, command);
+      EXPECT_EQ(r.status, 0) << command << " (run " << run + 1 << "): " << r.err;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gaitlab
