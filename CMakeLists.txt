@@ -200,6 +200,7 @@ gaitlab_library(gaitlab_experiments
   experiments/trial.cpp
   experiments/study_runner.cpp
   experiments/linear_prediction.cpp
+  experiments/gain_scan.cpp
   experiments/sensitivity_report.cpp
   experiments/reproduction.cpp
   experiments/reproduction_options.cpp)
@@ -213,6 +214,7 @@ gaitlab_library(gaitlab_results
   src/results/simulation_files.cpp
   src/results/inverse_files.cpp
   src/results/study_files.cpp
+  src/results/gain_scan_files.cpp
   src/results/reproduction_files.cpp
   src/results/opensim_export.cpp
   src/results/sensitivity_files.cpp)
@@ -245,7 +247,8 @@ add_executable(gaitlab
   src/cli/tables_command.cpp
   src/cli/plot_command.cpp
   src/cli/export_opensim_command.cpp
-  src/cli/sensitivity_command.cpp)
+  src/cli/sensitivity_command.cpp
+  src/cli/gain_scan_command.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

@@ -182,4 +182,48 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
   return f;
 }
 
+po::options_description gain_scan_section_options() {
+  const GainScanSettings d;
+  po::options_description o("[scan] section");
+  o.add_options()("omegas", po::value<std::string>()->required(),
+                  "rad/s, the grid of natural frequencies, comma-separated, increasing")(
+      "delays", po::value<std::string>()->default_value("0"), "s, feedback delays, comma-separated")(
+      "target", number_with_default(d.target_rate), "the violation rate the window admits")(
+      "criterion", po::value<std::string>()->default_value(scan_criterion_name(d.criterion)),
+      "what fails a trial: any_violation (any constraint event) or fall")(
+      "bisection-steps", po::value<int>()->default_value(d.bisection_steps),
+      "per window edge, each halving the bracket in ln omega")(
+      "controller-model", po::value<std::string>()->default_value("plan"),
+      "the model the controller believes: plan or simulated");
+  o.add(feedback_options(false));
+  return o;
+}
+
+GainScanFile load_gain_scan_file(const std::filesystem::path& file,
+                                 const StudyOverrides& overrides) {
+  if (!config_has_section(file, "scan")) {
+    throw FileError(file.string() + ": no [scan] section (the omegas and delays to scan)");
+  }
+  GainScanFile f{load_study_file(file, overrides), {}};
+  const po::variables_map vm = read_section(file, "scan", gain_scan_section_options());
+  GainScanSettings& s = f.scan;
+  in_section(file, "scan", [&] {
+    s.feedback = feedback_settings_from(vm, false);
+    s.omegas = as_option_error(
+        "omegas", [&] { return parse_number_list(vm["omegas"].as<std::string>(), "omegas"); });
+    s.delays = as_option_error(
+        "delays", [&] { return parse_number_list(vm["delays"].as<std::string>(), "delays"); });
+    s.target_rate = vm["target"].as<double>();
+    s.criterion = parsed(vm, "criterion", parse_scan_criterion);
+    s.bisection_steps = vm["bisection-steps"].as<int>();
+    const std::string controller = vm["controller-model"].as<std::string>();
+    require(controller == "plan" || controller == "simulated", "controller-model",
+            "must be plan or simulated");
+    s.feedback.controller_knows_simulated_model = controller == "simulated";
+    validate(s);
+    return 0;
+  });
+  return f;
+}
+
 }  // namespace gaitlab

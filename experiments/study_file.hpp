@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "experiments/gain_scan.hpp"
 #include "experiments/study.hpp"
 #include "options/option_values.hpp"
 
@@ -38,5 +39,16 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
 // The sections' keys, for help texts and tests.
 po::options_description study_section_options();
 po::options_description study_arm_options();
+
+// A gain scan's file (docs/feedback.md): a study file whose direct arms are
+// the perturbations, plus a [scan] section (the law and its settings, the
+// omegas and delays, the target rate, the bisection steps).
+struct GainScanFile {
+  StudyFile study;
+  GainScanSettings scan;
+};
+GainScanFile load_gain_scan_file(const std::filesystem::path& file,
+                                 const StudyOverrides& overrides = {});
+po::options_description gain_scan_section_options();
 
 }  // namespace gaitlab

@@ -60,6 +60,7 @@ ModelSource model_from(const po::variables_map& options, const Context& context)
 
 // Declared here, defined in one file per command.
 Command export_opensim_command();
+Command gain_scan_command();
 Command inverse_command();
 Command optimize_command();
 Command replay_command();
