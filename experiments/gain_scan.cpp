@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "util/named_values.hpp"
@@ -59,8 +59,8 @@ class Scanner {
     threads_ = run.threads > 0 ? run.threads : std::max(1u, std::thread::hardware_concurrency());
   }
 
-  GainScanPoint evaluate(const StudyArm& arm, std::size_t level_index, double delay,
-                         double omega, bool bisection) {
+  GainScanPoint evaluate(const StudyArm& arm, std::size_t level_index, double delay, double omega,
+                         bool bisection) {
     // Every point runs trials 0 .. n-1 of this level: the same perturbations.
     StudyDefinition s = study_;
     StudyArm closed = arm;
@@ -81,8 +81,9 @@ class Scanner {
     const std::vector<TrialRecord> records =
         run_level(context, level_index, s.trials, threads_, run_.cancel);
     trials_run_ += records.size();
-    GainScanPoint p{arm.name, study_.levels[level_index], delay, omega, records.size(),
-                    0, 0, 0, 0, 0, 0, bisection};
+    GainScanPoint p{
+        arm.name, study_.levels[level_index], delay, omega, records.size(), 0, 0, 0, 0, 0, 0,
+        bisection};
     std::vector<double> shares, deviations;
     for (const TrialRecord& r : records) {
       if (violated(r, settings_.criterion)) ++p.violations;

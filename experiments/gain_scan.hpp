@@ -26,12 +26,12 @@ ScanCriterion parse_scan_criterion(const std::string& name);  // "any_violation"
 std::string scan_criterion_name(ScanCriterion c);
 
 struct GainScanSettings {
-  FeedbackSettings feedback;    // law, zeta, sensor noise, limit; omega and delay scanned
-  std::vector<double> omegas;   // rad/s, increasing, > 0: the grid
-  std::vector<double> delays;   // s, each in [0, 1]
+  FeedbackSettings feedback;   // law, zeta, sensor noise, limit; omega and delay scanned
+  std::vector<double> omegas;  // rad/s, increasing, > 0: the grid
+  std::vector<double> delays;  // s, each in [0, 1]
   ScanCriterion criterion = ScanCriterion::any_violation;
-  double target_rate = 0.05;    // violation rate the window admits
-  int bisection_steps = 5;      // per edge, each halving the bracket in ln omega
+  double target_rate = 0.05;  // violation rate the window admits
+  int bisection_steps = 5;    // per edge, each halving the bracket in ln omega
 };
 // Throws std::invalid_argument naming the setting.
 void validate(const GainScanSettings& s);

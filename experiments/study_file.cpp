@@ -187,8 +187,9 @@ po::options_description gain_scan_section_options() {
   po::options_description o("[scan] section");
   o.add_options()("omegas", po::value<std::string>()->required(),
                   "rad/s, the grid of natural frequencies, comma-separated, increasing")(
-      "delays", po::value<std::string>()->default_value("0"), "s, feedback delays, comma-separated")(
-      "target", number_with_default(d.target_rate), "the violation rate the window admits")(
+      "delays", po::value<std::string>()->default_value("0"),
+      "s, feedback delays, comma-separated")("target", number_with_default(d.target_rate),
+                                             "the violation rate the window admits")(
       "criterion", po::value<std::string>()->default_value(scan_criterion_name(d.criterion)),
       "what fails a trial: any_violation (any constraint event) or fall")(
       "bisection-steps", po::value<int>()->default_value(d.bisection_steps),

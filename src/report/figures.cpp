@@ -653,6 +653,86 @@ std::vector<Figure> sensitivity_figures(const fs::path& dir, const fs::path& out
   return figures;
 }
 
+// A gain scan: per arm and level, the violation rate against omega with its
+// 95 % interval, one curve per delay; per arm, the least omega against the
+// level, one curve per delay.
+std::vector<Figure> gain_scan_figures(const fs::path& dir, const fs::path& out) {
+  std::vector<Figure> figures;
+  const std::string tag = "gain_scan_" + dir.filename().string();
+  const TextTable scan = read_text_csv(dir / "scan.csv");
+  const TextTable window = read_text_csv(dir / "window.csv");
+  const double target =
+      read_json_file(dir / "scan.json").at("record").at("settings").at("scan").at("target_rate");
+  std::vector<std::string> arms, levels, delays;
+  const auto add = [](std::vector<std::string>& v, const std::string& x) {
+    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (const auto& r : scan.rows) {
+    add(arms, r[scan.column("arm")]);
+    add(levels, r[scan.column("level")]);
+    add(delays, r[scan.column("delay_s")]);
+  }
+  for (const std::string& arm : arms) {
+    for (const std::string& level : levels) {
+      const std::string id = tag + "_" + arm + "_" + level;
+      std::ostringstream plot;
+      plot << "set title '" << label(arm) << ", level " << level << ": closed-loop failures'\n"
+           << "set xlabel 'omega (rad/s)'\nset ylabel 'failure rate'\nset logscale x\n"
+           << "set yrange [0:1.05]\nset grid\nset key left bottom\n"
+           << "set arrow from graph 0, first " << num(target) << " to graph 1, first "
+           << num(target) << " nohead dt 3\nplot ";
+      for (std::size_t k = 0; k < delays.size(); ++k) {
+        std::ostringstream d;
+        d << "# omega rate rate_low rate_high (delay " << delays[k] << " s)\n";
+        for (const auto& r : scan.rows) {
+          if (r[scan.column("arm")] != arm || r[scan.column("level")] != level ||
+              r[scan.column("delay_s")] != delays[k]) {
+            continue;
+          }
+          d << r[scan.column("omega_rad_per_s")] << ' ' << r[scan.column("rate")] << ' '
+            << r[scan.column("rate_low")] << ' ' << r[scan.column("rate_high")] << '\n';
+        }
+        const std::string data = id + "_d" + std::to_string(k) + ".dat";
+        write_text(out / data, d.str());
+        const double ms = 1000 * std::stod(delays[k]);
+        plot << (k ? ", " : "") << "'" << data << "' u 1:2:3:4 w yerrorlines lw 2 t 'delay "
+             << num(ms) << " ms'";
+      }
+      figures.push_back(make_figure(
+          out, id, "Failure rate against omega: " + arm + ", level " + level, plot.str() + "\n"));
+    }
+    const std::string id = tag + "_" + arm + "_least_omega";
+    std::ostringstream plot;
+    plot << "set title '" << label(arm) << ": the least omega that holds the step'\n"
+         << "set xlabel 'noise level'\nset ylabel 'least omega (rad/s)'\nset logscale xy\n"
+         << "set grid\nset key left top\nplot ";
+    int curves = 0;
+    for (std::size_t k = 0; k < delays.size(); ++k) {
+      std::ostringstream d;
+      d << "# level least_omega (delay " << delays[k] << " s)\n";
+      int rows = 0;
+      for (const auto& r : window.rows) {
+        if (r[window.column("arm")] != arm || r[window.column("delay_s")] != delays[k] ||
+            r[window.column("least_omega")].empty()) {
+          continue;
+        }
+        d << r[window.column("level")] << ' ' << r[window.column("least_omega")] << '\n';
+        ++rows;
+      }
+      if (rows == 0) continue;
+      const std::string data = id + "_d" + std::to_string(k) + ".dat";
+      write_text(out / data, d.str());
+      plot << (curves++ ? ", " : "") << "'" << data << "' u 1:2 w lp lw 2 pt 7 t 'delay "
+           << num(1000 * std::stod(delays[k])) << " ms'";
+    }
+    if (curves > 0) {
+      figures.push_back(
+          make_figure(out, id, "Least omega against the level: " + arm, plot.str() + "\n"));
+    }
+  }
+  return figures;
+}
+
 std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::path& out) {
   std::vector<Figure> all;
   for (const fs::path& d : dirs) {
@@ -663,8 +743,8 @@ std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::p
                         d.string() + " gives its table)");
       case ResultKind::unknown:
         throw FileError(d.string() +
-                        ": no summary.json, replay.json, study.json, sensitivity.json or "
-                        "reproduction.csv to plot");
+                        ": no summary.json, replay.json, study.json, sensitivity.json, "
+                        "scan.json or reproduction.csv to plot");
       default:
         break;
     }
@@ -685,6 +765,9 @@ std::vector<Figure> write_figures(const std::vector<fs::path>& dirs, const fs::p
           break;
         case ResultKind::sensitivity:
           mine = sensitivity_figures(d, out);
+          break;
+        case ResultKind::gain_scan:
+          mine = gain_scan_figures(d, out);
           break;
         case ResultKind::sweep:
         case ResultKind::unknown:

@@ -442,6 +442,53 @@ Table reproduction_table(const fs::path& dir) {
   return out;
 }
 
+Table feedback_window_table(const fs::path& dir) {
+  const TextTable w = read_text_csv(dir / "window.csv");
+  const ResultFile file(dir / "scan.json");
+  const Json& scan = file.json.at("record").at("settings").at("scan");
+  const std::string stem = dir.filename().string();
+  Table out{"feedback_window_" + stem,
+            "How much feedback the direct approach needs (" + stem + ")",
+            {"perturbation", "level", "delay (ms)", "least omega (rad/s)", "fails at",
+             "greatest omega (rad/s)", "fails again at", "undecided omegas", "feedback share"},
+            {},
+            ""};
+  const auto cell = [&](const std::vector<std::string>& r, const char* c) {
+    const std::string& v = r[w.column(c)];
+    return v.empty() ? std::string("-") : significant(std::stod(v), 3);
+  };
+  for (const auto& r : w.rows) {
+    std::string undecided = "-";
+    if (!r[w.column("uncertain_low")].empty()) {
+      undecided = cell(r, "uncertain_low") + " .. " + cell(r, "uncertain_high");
+    }
+    out.rows.push_back(
+        {r[w.column("arm")], r[w.column("level")],
+         significant(1000 * std::stod(r[w.column("delay_s")]), 3),
+         r[w.column("least_omega")].empty() ? "none in the grid" : cell(r, "least_omega"),
+         cell(r, "least_bracket"), cell(r, "greatest_omega"), cell(r, "greatest_bracket"),
+         undecided, cell(r, "share_at_least")});
+  }
+  const Json& f = scan.at("feedback");
+  out.note =
+      "Closed loop: " + f.at("law").get<std::string>() + ", zeta " +
+      significant(f.at("zeta").get<double>(), 3) +
+      " around the open-loop perturbation of each row. A trial fails on " +
+      scan.at("failure").get<std::string>() +
+      "; the window is the omega range whose "
+      "Monte Carlo failure rate is at most " +
+      significant(scan.at("target_rate").get<double>(), 3) + ", its edges found by " +
+      std::to_string(scan.at("bisection_steps").get<int>()) +
+      " bisection steps in ln omega between the grid's points (fails at: the bracket's "
+      "other end). Undecided: the omegas whose 95 % Wilson interval of the rate holds the "
+      "target. Feedback share: the median RMS of the feedback torque over the plan's, at "
+      "the least omega. " +
+      std::to_string(file.json.at("record").at("settings").at("study").at("trials").get<int>()) +
+      " trials per point on common random numbers. " +
+      provenance_text(file.record, "From gaitlab gain-scan");
+  return out;
+}
+
 namespace {
 
 // Each kind by the file that marks it, in the order of precedence (a
@@ -452,6 +499,7 @@ constexpr std::pair<ResultKind, const char*> kResultFiles[] = {
     {ResultKind::replay, "replay.json"},
     {ResultKind::study, "study.json"},
     {ResultKind::sensitivity, "sensitivity.json"},
+    {ResultKind::gain_scan, "scan.json"},
     {ResultKind::optimize, "summary.json"}};
 
 }  // namespace
@@ -471,7 +519,8 @@ fs::path result_file(const fs::path& dir) {
 }
 
 std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
-  std::vector<fs::path> sweeps, optimizations, replays, studies, reproductions, sensitivities;
+  std::vector<fs::path> sweeps, optimizations, replays, studies, reproductions, sensitivities,
+      scans;
   for (const fs::path& d : dirs) {
     switch (result_kind(d)) {
       case ResultKind::sweep:
@@ -492,10 +541,13 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
       case ResultKind::sensitivity:
         sensitivities.push_back(d);
         break;
+      case ResultKind::gain_scan:
+        scans.push_back(d);
+        break;
       case ResultKind::unknown:
         throw FileError(d.string() +
                         ": no sweep.csv, summary.json, replay.json, study.json, "
-                        "sensitivity.json or reproduction.csv");
+                        "sensitivity.json, scan.json or reproduction.csv");
     }
   }
   // A table of several directories names the one whose content is wrong.
@@ -523,6 +575,7 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
   });
   each(reproductions, [&](const fs::path& d) { out.push_back(reproduction_table(d)); });
   each(sensitivities, [&](const fs::path& d) { out.push_back(parameter_sensitivity_table(d)); });
+  each(scans, [&](const fs::path& d) { out.push_back(feedback_window_table(d)); });
   return out;
 }
 

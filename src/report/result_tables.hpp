@@ -27,8 +27,19 @@ Table paired_table(const std::filesystem::path& dir);
 Table reproduction_table(const std::filesystem::path& dir);
 // gaitlab sensitivity: the ten parameters whose 1 % error moves the step most.
 Table parameter_sensitivity_table(const std::filesystem::path& dir);
+// A gain scan's window per perturbation, level and delay (gaitlab gain-scan).
+Table feedback_window_table(const std::filesystem::path& dir);
 
-enum class ResultKind { sweep, optimize, replay, study, reproduction, sensitivity, unknown };
+enum class ResultKind {
+  sweep,
+  optimize,
+  replay,
+  study,
+  reproduction,
+  sensitivity,
+  gain_scan,
+  unknown
+};
 // What a result directory holds, by the files in it.
 ResultKind result_kind(const std::filesystem::path& dir);
 // The file that makes it that kind (DIR/study.json, ...): errors in reading

@@ -17,17 +17,16 @@ Json value(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr)
 void write_gain_scan_result(const std::filesystem::path& out, ResultRecord record,
                             const StudyDefinition& study, const GainScanSettings& scan,
                             const GainScanResult& result) {
-  TextTable points{{"arm", "level", "delay_s", "omega_rad_per_s", "trials", "violations", "rate",
-                    "rate_low", "rate_high", "median_feedback_share", "median_max_deviation_deg",
-                    "bisection"},
-                   {}};
+  TextTable points{
+      {"arm", "level", "delay_s", "omega_rad_per_s", "trials", "violations", "rate", "rate_low",
+       "rate_high", "median_feedback_share", "median_max_deviation_deg", "bisection"},
+      {}};
   for (const GainScanPoint& p : result.points) {
-    points.rows.push_back({p.arm, format_double(p.level), format_double(p.delay),
-                           format_double(p.omega), std::to_string(p.trials),
-                           std::to_string(p.violations), format_double(p.rate),
-                           format_double(p.rate_low), format_double(p.rate_high),
-                           format_double(p.median_share), format_double(p.median_max_deviation),
-                           p.bisection ? "1" : "0"});
+    points.rows.push_back(
+        {p.arm, format_double(p.level), format_double(p.delay), format_double(p.omega),
+         std::to_string(p.trials), std::to_string(p.violations), format_double(p.rate),
+         format_double(p.rate_low), format_double(p.rate_high), format_double(p.median_share),
+         format_double(p.median_max_deviation), p.bisection ? "1" : "0"});
   }
   write_text_csv(out / "scan.csv", points);
 
@@ -38,8 +37,8 @@ void write_gain_scan_result(const std::filesystem::path& out, ResultRecord recor
   for (const GainWindow& w : result.windows) {
     windows.rows.push_back({w.arm, format_double(w.level), format_double(w.delay),
                             cell(w.least_omega), cell(w.least_bracket), cell(w.greatest_omega),
-                            cell(w.greatest_bracket), cell(w.uncertain_low),
-                            cell(w.uncertain_high), cell(w.share_at_least)});
+                            cell(w.greatest_bracket), cell(w.uncertain_low), cell(w.uncertain_high),
+                            cell(w.share_at_least)});
     window_json.push_back({{"arm", w.arm},
                            {"level", w.level},
                            {"delay_s", w.delay},
@@ -57,18 +56,18 @@ void write_gain_scan_result(const std::filesystem::path& out, ResultRecord recor
   f.erase("omega_rad_per_s");
   f.erase("delay_s");
   f.erase("sensor_seed");  // drawn per trial
-  record.settings = {{"study", study_json(study)},
-                     {"scan",
-                      {{"feedback", f},
-                       {"omegas_rad_per_s", scan.omegas},
-                       {"delays_s", scan.delays},
-                       {"target_rate", scan.target_rate},
-                       {"bisection_steps", scan.bisection_steps},
-                       {"criterion", scan_criterion_name(scan.criterion)},
-                       {"failure",
-                        scan.criterion == ScanCriterion::any_violation
-                            ? "any constraint event, an integrator failure or a diverged run"
-                            : "a fall, an integrator failure or a diverged run"}}}};
+  record.settings = {
+      {"study", study_json(study)},
+      {"scan",
+       {{"feedback", f},
+        {"omegas_rad_per_s", scan.omegas},
+        {"delays_s", scan.delays},
+        {"target_rate", scan.target_rate},
+        {"bisection_steps", scan.bisection_steps},
+        {"criterion", scan_criterion_name(scan.criterion)},
+        {"failure", scan.criterion == ScanCriterion::any_violation
+                        ? "any constraint event, an integrator failure or a diverged run"
+                        : "a fall, an integrator failure or a diverged run"}}}};
   write_json_file(out / "scan.json", {{"record", record_json(record)},
                                       {"windows", window_json},
                                       {"run",
