@@ -102,7 +102,8 @@ std::pair<double, double> wilson_interval(std::size_t k, std::size_t n) {
   const double z = 1.959963984540054, p = static_cast<double>(k) / n, z2n = z * z / n;
   const double centre = (p + z2n / 2) / (1 + z2n);
   const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4 * n)) / (1 + z2n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 (k = n) the bound is 0 (1) exactly; rounding would leave 3e-17.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double percentile(std::vector<double> v, double p) {

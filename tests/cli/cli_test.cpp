@@ -55,8 +55,9 @@ TEST(Cli, UnknownCommandAndOptionGiveOneLineAndStatusTwo) {
   EXPECT_EQ(r.status, 2);
   // One line naming the input and listing the commands.
   EXPECT_EQ(
-      r.err.rfind(
-          "gaitlab: unknown command 'frobnicate' (commands: export-opensim, inverse, merge, ", 0),
+      r.err.rfind("gaitlab: unknown command 'frobnicate' (commands: export-opensim, gain-scan, "
+                  "inverse, merge, ",
+                  0),
       0u)
       << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
