@@ -1,0 +1,50 @@
+// Closed-loop trials against open-loop ones (issue: at most 1.5x), on the
+// default plan at the torque study's settings (100 Hz cubic samples, 1 %
+// white torque noise, ERK Fehlberg 7(8) at rtol 1e-9): one trial per
+// iteration, the trial index cycling so that every iteration is a new trial.
+#include <benchmark/benchmark.h>
+
+#include "bench/spec_plan.hpp"
+#include "experiments/trial.hpp"
+
+namespace gaitlab {
+namespace {
+
+// Arg: 0 open loop, 1 pd (omega 30), 2 computed torque (omega 30), 3
+// computed torque with a 50 ms delay (omega 10, the history read at quarter steps).
+StudyDefinition noise_study(int loop) {
+  StudyDefinition s;
+  s.levels = {0.01};
+  s.trials = 1000;
+  s.replay.input = ReplayInput::sampled;
+  StudyArm arm;
+  arm.name = "noise";
+  arm.direct.torque_noise = 1;
+  FeedbackSettings& f = arm.direct.feedback;
+  if (loop == 1) f.law = FeedbackLaw::pd;
+  if (loop >= 2) f.law = FeedbackLaw::computed_torque;
+  f.omega = loop == 3 ? 10 : 30;
+  if (loop == 3) f.delay = 0.05;
+  s.arms = {arm};
+  return s;
+}
+
+void BM_DirectTrial(benchmark::State& state) {
+  const int loop = static_cast<int>(state.range(0));
+  const StudyContext context(FiveLinkModel(), bench::default_plan(), noise_study(loop));
+  int trial = 0;
+  double steps = 0;
+  for (auto _ : state) {
+    const TrialRecord r = context.run(0, 0, trial++ % 1000);
+    steps += *r.steps;
+    benchmark::DoNotOptimize(r.max_deviation);
+  }
+  state.counters["steps"] = benchmark::Counter(steps / static_cast<double>(state.iterations()));
+  const char* labels[] = {"open loop", "pd, omega 30", "computed torque, omega 30",
+                          "computed torque, omega 10, delay 50 ms"};
+  state.SetLabel(labels[loop]);
+}
+BENCHMARK(BM_DirectTrial)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+}  // namespace
+}  // namespace gaitlab
