@@ -209,3 +209,73 @@ TEST(Feedback, RefusesBadSettingsAndTheOpenLoopsJacobian) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// The largest |q - q_plan| of a replay from the plan's start with `delta` on
+// the stance ankle's angle, over [t0, t1].
+double deviation_between(const ReplayResult& r, double t0, double t1) {
+  double worst = 0;
+  for (std::size_t i = 0; i < r.deviation.t.size(); ++i) {
+    if (r.deviation.t[i] >= t0 && r.deviation.t[i] <= t1) {
+      worst = std::max(worst, r.deviation.angle[i].cwiseAbs().maxCoeff());
+    }
+  }
+  return worst;
+}
+
+ReplayResult ankle_error_replay(const ReplaySettings& s, double delta) {
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  const PlanTorques input(model, plan);
+  const KinematicSample start = plan.at(0.0);
+  Vector5 q0 = start.q;
+  q0[0] += delta;
+  return replay(ReplayCase{model, model, input, q0, start.qd}, plan, s);
+}
+
+TEST(Feedback, PdOnALinearisedJointDecaysAsItsSecondOrderResponse) {
+  // A 1e-5 rad error on the stance ankle (the linear regime) under pd at
+  // w = 300 rad/s, zeta = 1: the loop's linear part is e'' + 2 w e' + w^2 e
+  // = 0 in every coordinate; what pd leaves out (gravity and the velocity
+  // terms' dependence on the error) perturbs it by ~|A_open| / w^2 with
+  // |A_open| ~ 30^2 1/s^2 (the open loop's eigenvalues, docs/direct.md):
+  // 1 % of the error. So the deviation follows delta (1 + w t) e^-wt within
+  // 3 % of delta.
+  const double delta = 1e-5, w = 300;
+  ReplaySettings s = closed_loop(FeedbackLaw::pd, w);
+  s.output_points = 2001;  // 0.43 ms apart: the decay takes ~20 ms
+  const ReplayResult r = ankle_error_replay(s, delta);
+  double worst = 0;
+  for (std::size_t i = 0; i < r.deviation.t.size() && r.deviation.t[i] <= 0.05; ++i) {
+    const double t = r.deviation.t[i];
+    Vector5 expected = Vector5::Zero();
+    expected[0] = delta * (1 + w * t) * std::exp(-w * t);
+    worst = std::max(worst, (r.deviation.angle[i] - expected).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 0.03 * delta);
+}
+
+TEST(Feedback, ADelayedLoopBeyondItsStabilityLimitIsReportedUnstable) {
+  // Computed torque with a delay d makes the error, for large w, obey
+  // e''(t) = -w^2 e(t - d) - 2 zeta w e'(t - d), whose characteristic
+  // equation l^2 + (2 zeta w l + w^2) e^(-l d) = 0 crosses the imaginary axis
+  // at l = i y w with y^4 = 1 + 4 zeta^2 y^2 and w d = atan(2 zeta y) / y:
+  // w d = 0.6475 for zeta = 1. At d = 5 ms the limit is w = 129.5 rad/s; what
+  // the law leaves out (the walker's own dynamics over the delay) moves it
+  // by ~(30 / w)^2 ~ 5 %. So w = 100 (w d = 0.5) must damp a 1e-4 rad error
+  // and w = 170 (w d = 0.85) must grow it, and the replay say so.
+  const double delta = 1e-4, d = 0.005;
+  ReplaySettings s = closed_loop(FeedbackLaw::computed_torque, 100);
+  s.feedback.delay = d;
+  s.output_points = 1001;
+  const ReplayResult stable = ankle_error_replay(s, delta);
+  EXPECT_LT(deviation_between(stable, 0.15, 0.3), 0.01 * delta);
+  s.feedback.omega = 170;
+  const ReplayResult unstable = ankle_error_replay(s, delta);
+  EXPECT_GT(deviation_between(unstable, 0.0, 0.3), 100 * delta);
+}
+
+}  // namespace
+}  // namespace gaitlab
