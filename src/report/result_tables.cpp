@@ -332,6 +332,61 @@ Table paired_table(const fs::path& dir) {
 }
 
 namespace {
+
+// An arm's perturbation as recorded (its settings without its name and loop).
+Json perturbation_of(Json arm) {
+  arm.erase("name");
+  arm.erase("feedback");
+  return arm;
+}
+
+// The paired table's column from a gain scan of the same perturbation: the
+// least omega without delay at each matched level ("-" where the scan has no
+// such level, "> max" where no omega of its grid holds the step).
+void add_least_omega_columns(Table& paired, const fs::path& study_dir,
+                             const std::vector<fs::path>& scans) {
+  const Json study =
+      read_json_file(study_dir / "study.json").at("record").at("settings").at("study");
+  for (const fs::path& scan_dir : scans) {
+    const Json scan_json = read_json_file(scan_dir / "scan.json");
+    const Json& settings = scan_json.at("record").at("settings");
+    const TextTable w = read_text_csv(scan_dir / "window.csv");
+    const std::vector<double> omegas = settings.at("scan").at("omegas_rad_per_s");
+    const std::string law = settings.at("scan").at("feedback").at("law");
+    // The same direct side: its torque input, sampling, integrator and events.
+    bool same_replay = true;
+    for (const char* key : {"fs", "torque_input", "interpolation", "integrator", "events"}) {
+      same_replay =
+          same_replay && study.value(key, Json()) == settings.at("study").value(key, Json());
+    }
+    if (!same_replay) continue;
+    for (const Json& mine : study.at("arms")) {
+      if (mine.at("side") != "direct") continue;
+      for (const Json& theirs : settings.at("study").at("arms")) {
+        if (perturbation_of(mine) != perturbation_of(theirs)) continue;
+        paired.header.push_back(mine.at("name").get<std::string>() + ": least omega, " + law +
+                                ", no delay (rad/s; " + scan_dir.filename().string() + ")");
+        for (std::vector<std::string>& row : paired.rows) {
+          std::string cell = "-";
+          for (const auto& r : w.rows) {
+            if (r[w.column("arm")] != theirs.at("name").get<std::string>() ||
+                std::stod(r[w.column("level")]) != std::stod(row[0]) ||
+                std::stod(r[w.column("delay_s")]) != 0) {
+              continue;
+            }
+            cell = r[w.column("least_omega")].empty()
+                       ? "> " + significant(omegas.back(), 3)
+                       : significant(std::stod(r[w.column("least_omega")]), 3);
+          }
+          row.push_back(cell);
+        }
+        paired.note += " Least omega: from gain-scan " + scan_dir.filename().string() +
+                       " of the same perturbation (docs/feedback.md).";
+      }
+    }
+  }
+}
+
 // parameters.csv's unit as the table's "per 1 % of" column.
 std::string per_percent_of(const std::string& unit) {
   if (unit == "1 % of the joint's RMS torque") return "its RMS torque";
@@ -565,7 +620,10 @@ std::vector<Table> tables_for(const std::vector<fs::path>& dirs) {
     std::vector<Table> mine;
     if (direct) mine.push_back(direct_sensitivity_table(d));
     if (inverse) mine.push_back(inverse_sensitivity_table(d));
-    if (direct && inverse) mine.push_back(paired_table(d));
+    if (direct && inverse) {
+      mine.push_back(paired_table(d));
+      add_least_omega_columns(mine.back(), d, scans);
+    }
     // Several studies of one kind: tell their tables apart by directory.
     for (Table& t : mine) {
       t.id += "_" + stem;

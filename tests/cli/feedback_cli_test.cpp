@@ -1,6 +1,8 @@
 // gaitlab replay and gaitlab simulate with --feedback, end to end.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "io/json_file.hpp"
 #include "support/gaitlab_command.hpp"
 
@@ -98,6 +100,52 @@ TEST(CliFeedback, AClosedLoopStudyMergesToTheWholeStudy) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
   EXPECT_NE(bad.err.find("arm.closed"), std::string::npos) << bad.err;
+}
+
+TEST(CliFeedback, AGainScanWritesItsWindowAndJoinsThePairedTable) {
+  TempDir dir;
+  const std::string plan = (dir / "plan").string();
+  ASSERT_EQ(gaitlab(dir, "optimize --out " + plan).status, 0);
+  const std::string study = "[study]\nplan = " + plan +
+                            "\nlevels = 0.01\ntrials = 4\nseed = 2\ninput = sampled\n\n"
+                            "[arm.noise]\nside = direct\ntorque-noise = 1\n\n";
+  write_text(dir / "paired.ini", study + "[arm.spline]\nside = inverse\ndifferentiate = spline\n");
+  write_text(dir / "scan.ini", study +
+                                   "[scan]\nfeedback = pd\nomegas = 5, 40\ndelays = 0\n"
+                                   "criterion = fall\nbisection-steps = 1\n");
+  ASSERT_EQ(
+      gaitlab(dir, "study " + (dir / "paired.ini").string() + " --out " + (dir / "paired").string())
+          .status,
+      0);
+  const std::string scan =
+      "gain-scan " + (dir / "scan.ini").string() + " --out " + (dir / "scan").string();
+  for (int run = 0; run < 2; ++run) {  // the second replaces the first
+    const CommandResult r = gaitlab(dir, scan);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const Json record = Json::parse(read_text(dir / "scan" / "scan.json"));
+  EXPECT_EQ(record["record"]["settings"]["scan"]["criterion"], "fall");
+  EXPECT_EQ(record["run"]["points"], 3);  // two grid points and one bisection
+  const std::string window = read_text(dir / "scan" / "window.csv");
+  EXPECT_EQ(window.rfind("arm,level,delay_s,least_omega,", 0), 0u) << window;
+
+  CommandResult r =
+      gaitlab(dir, "tables " + (dir / "paired").string() + " " + (dir / "scan").string() +
+                       " --format csv --out " + (dir / "t").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "t" / "table_feedback_window_scan.csv"));
+  const std::string paired = read_text(dir / "t" / "table_paired_paired.csv");
+  EXPECT_NE(paired.find("noise: least omega, pd, no delay"), std::string::npos) << paired;
+
+  // A scan without [scan], or with a bad value there: one line naming it.
+  write_text(dir / "bad.ini", study + "[scan]\nfeedback = pd\nomegas = 5, 2\n");
+  r = gaitlab(dir, "gain-scan " + (dir / "bad.ini").string() + " --out " + (dir / "b").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("[scan]"), std::string::npos) << r.err;
+  r = gaitlab(dir, "gain-scan " + (dir / "paired.ini").string() + " --out " + (dir / "b").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no [scan] section"), std::string::npos) << r.err;
 }
 
 }  // namespace
