@@ -482,6 +482,59 @@ void inverse_error_figures(StudyFigures& f) {
   }
 }
 
+// With a closed-loop arm beside open-loop ones: trial 0 of every direct arm
+// at the largest level, whose perturbations are the same draw in every arm
+// (paired), so the figure shows one noisy trial open and closed loop.
+void open_closed_figure(StudyFigures& f, const fs::path& dir) {
+  std::map<std::string, std::string> legend;
+  bool closed = false, open = false;
+  for (const Json& arm : f.s.study().at("arms")) {
+    if (arm.at("side") != "direct") continue;
+    const std::string name = arm.at("name");
+    if (arm.contains("feedback")) {
+      closed = true;
+      const Json& fb = arm.at("feedback");
+      legend[name] = label(fb.at("law").get<std::string>()) + ", omega " +
+                     num(fb.at("omega_rad_per_s").get<double>()) + ", delay " +
+                     num(1000 * fb.at("delay_s").get<double>()) + " ms";
+    } else {
+      open = true;
+      legend[name] = "open loop";
+    }
+  }
+  if (!closed || !open || f.s.levels.empty()) return;
+  const std::size_t level = f.s.levels.size() - 1;
+  const TextTable curves = read_text_csv(dir / "deviation_curves.csv");
+  const std::string id = f.tag + "_open_closed";
+  std::ostringstream plot;
+  plot << "set title 'One trial at level " << format_double(f.s.levels[level])
+       << ", open and closed loop'\nset xlabel 't (s)'\nset ylabel 'deviation (deg)'\n"
+       << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-3:1e3]\nset xrange [0:"
+       << num(f.tf) << "]\nset grid\nset key bottom right font ',18'\nplot ";
+  int n = 0;
+  for (const auto& row : curves.rows) {
+    if (std::stoul(row[curves.column("level_index")]) != level ||
+        row[curves.column("trial")] != "0") {
+      continue;
+    }
+    const std::string& arm = row[curves.column("arm")];
+    std::ostringstream d;
+    d << "# t deviation (deg): arm " << arm << ", trial 0\n";
+    for (int i = 0; i < f.points; ++i) {
+      const std::string& c = row[3 + static_cast<std::size_t>(i)];
+      if (c.empty()) break;  // the run ended
+      d << num(f.tf * i / (f.points - 1)) << ' ' << num(std::max(std::stod(c), 1e-12)) << '\n';
+    }
+    const std::string data = id + "_" + std::to_string(n) + ".dat";
+    write_text(f.out / data, d.str());
+    plot << (n++ ? ", " : "") << "'" << data << "' u 1:2 w l lw 2 t '" << legend[arm] << "'";
+  }
+  if (n > 0) {
+    f.figures.push_back(
+        make_figure(f.out, id, "One trial open and closed loop", plot.str() + "\n"));
+  }
+}
+
 std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
   const StudySummary s(dir);
   std::string level_tics = "set xtics (";
@@ -501,6 +554,7 @@ std::vector<Figure> study_figures(const fs::path& dir, const fs::path& out) {
   if (!s.arms_on("direct").empty()) {
     deviation_band_figures(f, dir);
     violation_figures(f);
+    open_closed_figure(f, dir);
   }
   inverse_error_figures(f);
   return std::move(f.figures);

@@ -94,6 +94,12 @@ TEST(CliFeedback, AClosedLoopStudyMergesToTheWholeStudy) {
   const Json record = Json::parse(read_text(dir / "whole" / "study.json"));
   EXPECT_EQ(record["record"]["settings"]["study"]["arms"][1]["feedback"]["law"], "pd");
 
+  // The study's figures include one trial open and closed loop.
+  const CommandResult plot =
+      gaitlab(dir, "plot " + (dir / "whole").string() + " --out " + (dir / "f").string());
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "f" / "study_whole_open_closed.gp"));
+
   write_text(dir / "bad.ini", text + "zeta = -1\n");
   const CommandResult bad =
       gaitlab(dir, "study " + (dir / "bad.ini").string() + " --out " + (dir / "bad").string());
