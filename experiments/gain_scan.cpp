@@ -117,6 +117,9 @@ void validate(const GainScanSettings& s) {
     throw std::invalid_argument("scan: law must be pd or computed_torque");
   }
   validate(s.feedback);
+  if (s.feedback.kp) {
+    throw std::invalid_argument("scan: the scan varies omega; per-joint gains (kp, kd) have none");
+  }
   if (s.omegas.size() < 2) throw std::invalid_argument("scan: omegas needs at least two values");
   for (std::size_t i = 0; i < s.omegas.size(); ++i) {
     if (!(s.omegas[i] > 0) || !std::isfinite(s.omegas[i]) ||

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/dynamics.hpp"
+#include "model/joint_angles.hpp"
 #include "util/named_values.hpp"
 
 namespace gaitlab {
@@ -55,6 +56,12 @@ void validate(const FeedbackSettings& s) {
           "feedback: sensor rate must lie in (0, 100000] Hz");
   require(std::isfinite(s.torque_limit) && s.torque_limit >= 0,
           "feedback: torque limit must be finite, not negative (0: none)");
+  for (const std::optional<Vector5>& k : {s.kp, s.kd}) {
+    require(!k || (k->allFinite() && k->minCoeff() >= 0),
+            "feedback: per-joint gains must be finite, not negative");
+  }
+  require(!s.kd || s.kp, "feedback: kd needs kp (per-joint gains come as a pair)");
+  require(!s.kp || s.law == FeedbackLaw::pd, "feedback: per-joint gains are pd's");
 }
 
 FeedbackLoop::FeedbackLoop(const FiveLinkModel& controller, const PlannedMotion& plan,
@@ -126,7 +133,11 @@ AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
     const KinematicSample p = plan_.at(std::clamp(t - settings_.delay, 0.0, plan_.duration()));
     const Vector5 e = p.q - q, ed = p.qd - qd;
     const double w = settings_.omega, z = settings_.zeta;
-    if (settings_.law == FeedbackLaw::pd) {
+    if (settings_.law == FeedbackLaw::pd && settings_.kp) {
+      const Vector5 kd = settings_.kd ? *settings_.kd : Vector5::Zero();
+      out.feedback = torques_from_chain(chain_torques(*settings_.kp).cwiseProduct(joint_rates(e)) +
+                                        chain_torques(kd).cwiseProduct(joint_rates(ed)));
+    } else if (settings_.law == FeedbackLaw::pd) {
       // The plan's whole mass matrix scales the gains, so that every mode of
       // the loop's linear part has the frequency w; its diagonal alone would
       // leave modes up to sqrt(39) w (docs/feedback.md).

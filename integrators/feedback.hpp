@@ -6,6 +6,10 @@
 //                     gain matrices come from the plan's mass matrix (B the
 //                     map from joint torques to generalized forces, spec
 //                     model.md); no model terms at the measured state
+//   pd with per-joint gains (kp, kd given): each joint's torque from its own
+//                     angle, T_j = kp_j (phi_plan - phi_m)_j + kd_j (dphi), phi
+//                     the chain's joint angles (model/joint_angles.hpp), to
+//                     which T_j is conjugate; omega and zeta then unused
 //   computed_torque:  T_fb = ID_c(q_m, qd_m, qdd_plan + 2 zeta w e' + w^2 e)
 //                          - ID_c(q_plan, qd_plan, qdd_plan)
 // with e = q_plan(t - delay) - q_m, q_m the measured angles at t - delay, and
@@ -18,6 +22,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "integrators/torque_input.hpp"
@@ -34,7 +39,10 @@ struct FeedbackSettings {
   FeedbackLaw law = FeedbackLaw::none;
   double omega = 10;  // rad/s, the closed loop's natural frequency
   double zeta = 1;    // damping ratio
-  double delay = 0;   // s, between the state and the torque it causes
+  // pd only: per-joint gains in T order (T1, T2, T3, T4, T6), N m/rad and
+  // N m s/rad, instead of omega and zeta.
+  std::optional<Vector5> kp, kd;
+  double delay = 0;  // s, between the state and the torque it causes
   // Sensor noise on each fed-back angle (rad) and rate (rad/s): independent
   // samples at sensor_rate, cubic between them (so that the right-hand side
   // stays smooth for the integrator), drawn from `seed`.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "io/number_lists.hpp"
 #include "model/units.hpp"
 
 namespace gaitlab {
@@ -22,7 +23,11 @@ po::options_description feedback_options(bool with_seed) {
       "sensor-rate", number_with_default(d.sensor_rate),
       "Hz, sensor noise samples (cubic between them)")(
       "torque-limit", number_with_default(d.torque_limit),
-      "N m, |T_j| <= limit on the applied torques (0: none)");
+      "N m, |T_j| <= limit on the applied torques (0: none)")(
+      "kp", po::value<std::string>()->value_name("T1,T2,T3,T4,T6"),
+      "pd: per-joint stiffness, N m/rad on each joint's own angle (instead of omega, zeta)")(
+      "kd", po::value<std::string>()->value_name("T1,T2,T3,T4,T6"),
+      "pd: per-joint damping, N m s/rad (with --kp)");
   if (with_seed)
     o.add_options()("sensor-seed", seed_with_default(d.seed), "seed of the sensor noise");
   return o;
@@ -39,6 +44,15 @@ FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_s
   s.sensor_rate = vm["sensor-rate"].as<double>();
   if (with_seed) s.seed = seed_from(vm, "sensor-seed");
   s.torque_limit = vm["torque-limit"].as<double>();
+  for (const char* name : {"kp", "kd"}) {
+    if (!vm.count(name)) continue;
+    const std::vector<double> v =
+        as_option_error(name, [&] { return parse_number_list(vm[name].as<std::string>(), name); });
+    require(v.size() == 5, name, "needs five gains, T1,T2,T3,T4,T6");
+    (std::string(name) == "kp" ? s.kp : s.kd) = Eigen::Map<const Vector5>(v.data());
+  }
+  require(!s.kp || s.law == FeedbackLaw::pd, "kp", "is pd's (per-joint gains)");
+  require(!s.kd || s.kp, "kd", "needs --kp");
   require(std::isfinite(s.omega) && s.omega >= 0, "omega", "must be finite, not negative");
   require(std::isfinite(s.zeta) && s.zeta >= 0, "zeta", "must be finite, not negative");
   require(std::isfinite(s.delay) && s.delay >= 0 && s.delay <= 1, "delay", "must lie in [0, 1] s");

@@ -117,7 +117,11 @@ Json feedback_settings_json(const FeedbackSettings& f) {
           {"sensor_rate_hz", f.sensor_rate},
           {"sensor_seed", f.seed},
           {"torque_limit_Nm", f.torque_limit},
-          {"controller_model", f.controller_knows_simulated_model ? "simulated" : "plan"}};
+          {"controller_model", f.controller_knows_simulated_model ? "simulated" : "plan"},
+          {"kp_Nm_per_rad",
+           f.kp ? Json(std::vector<double>(f.kp->begin(), f.kp->end())) : Json(nullptr)},
+          {"kd_Nm_s_per_rad",
+           f.kd ? Json(std::vector<double>(f.kd->begin(), f.kd->end())) : Json(nullptr)}};
 }
 
 Json feedback_summary_json(const FeedbackSummary& f) {

@@ -279,3 +279,36 @@ TEST(Feedback, ADelayedLoopBeyondItsStabilityLimitIsReportedUnstable) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+TEST(Feedback, PerJointGainsActOnEachJointsOwnAngle) {
+  // An error d on the stance thigh's absolute angle th2 is an error of -d on
+  // the stance knee (th2 - th1) and +d on the stance hip (th6 - th2): only
+  // T2 and T6 answer, each with its own gain; a rate error alike with kd.
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  const PlanTorques input(model, plan);
+  FeedbackSettings s;
+  s.law = FeedbackLaw::pd;
+  s.kp = Vector5(100, 200, 300, 400, 600);  // T1, T2, T3, T4, T6
+  s.kd = Vector5(1, 2, 3, 4, 6);
+  const FeedbackLoop loop(model, plan, input, s);
+  const double t = 0.3, d = 1e-3, r = 2e-3;
+  const KinematicSample p = plan.at(t);
+  Eigen::Matrix<double, 10, 1> y;
+  y << p.q, p.qd;
+  y[1] += d;
+  y[6] += r;
+  const Vector5 fb = loop.torque(t, y.data()).feedback;
+  Vector5 expected = Vector5::Zero();
+  expected[1] = -(200 * d + 2 * r);  // T2: the knee angle's error is -d
+  expected[4] = 600 * d + 6 * r;     // T6: the hip angle's error is +d
+  EXPECT_LT((fb - expected).cwiseAbs().maxCoeff(), 1e-12);
+  s.kp.reset();
+  EXPECT_THROW(validate(s), std::invalid_argument);  // kd alone
+}
+
+}  // namespace
+}  // namespace gaitlab
