@@ -248,7 +248,8 @@ add_executable(gaitlab
   src/cli/plot_command.cpp
   src/cli/export_opensim_command.cpp
   src/cli/sensitivity_command.cpp
-  src/cli/gain_scan_command.cpp)
+  src/cli/gain_scan_command.cpp
+  src/cli/study_inputs.cpp)
 add_dependencies(gaitlab gaitlab_version)
 target_include_directories(gaitlab PRIVATE ${GAITLAB_GENERATED})
 target_link_libraries(gaitlab PRIVATE gaitlab_core Boost::program_options)

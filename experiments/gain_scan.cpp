@@ -184,43 +184,42 @@ GainScanResult run_gain_scan(const FiveLinkModel& model, const PlannedMotion& pl
           // the bisections append their points.
           std::size_t after = first;
           while (after < grid && passes(points[after])) ++after;
-          const double upper_lo = points[after - 1].omega;
+          const GainScanPoint upper_pass = points[after - 1];
           const std::optional<double> upper_fail =
               after < grid ? std::optional<double>(points[after].omega) : std::nullopt;
-          // Lower edge: between the failing grid omega below and the first passing one.
-          double hi = points[first].omega, share = points[first].median_share;
-          if (first > 0) {
-            double lo = points[first - 1].omega;
+          // An edge between a passing and a failing omega, bisected in ln
+          // omega: the last passing point and the last failing one.
+          struct Edge {
+            GainScanPoint pass;
+            double fail;
+          };
+          const auto bisect = [&](GainScanPoint pass, double fail) {
             for (int k = 0; k < settings.bisection_steps; ++k) {
-              const double mid = std::sqrt(lo * hi);
-              const GainScanPoint p = scanner.evaluate(arm, li, delay, mid, true);
+              const GainScanPoint p =
+                  scanner.evaluate(arm, li, delay, std::sqrt(pass.omega * fail), true);
               points.push_back(p);
               if (passes(p)) {
-                hi = mid;
-                share = p.median_share;
+                pass = p;
               } else {
-                lo = mid;
+                fail = p.omega;
               }
             }
-            window.least_bracket = lo;
+            return Edge{pass, fail};
+          };
+          // Lower edge: between the failing grid omega below and the first passing one.
+          GainScanPoint least = points[first];
+          if (first > 0) {
+            const Edge e = bisect(points[first], points[first - 1].omega);
+            least = e.pass;
+            window.least_bracket = e.fail;
           }
-          window.least_omega = hi;
-          window.share_at_least = share;
+          window.least_omega = least.omega;
+          window.share_at_least = least.median_share;
           // Upper edge, when a larger omega fails again (the delayed loop).
           if (upper_fail) {
-            double lo = upper_lo, fail = *upper_fail;
-            for (int k = 0; k < settings.bisection_steps; ++k) {
-              const double mid = std::sqrt(lo * fail);
-              const GainScanPoint p = scanner.evaluate(arm, li, delay, mid, true);
-              points.push_back(p);
-              if (passes(p)) {
-                lo = mid;
-              } else {
-                fail = mid;
-              }
-            }
-            window.greatest_omega = lo;
-            window.greatest_bracket = fail;
+            const Edge e = bisect(upper_pass, *upper_fail);
+            window.greatest_omega = e.pass.omega;
+            window.greatest_bracket = e.fail;
           }
         }
         std::sort(points.begin(), points.end(),

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cli/command.hpp"
+#include "cli/study_inputs.hpp"
 #include "experiments/study_file.hpp"
 #include "io/result_directory.hpp"
 #include "results/gain_scan_files.hpp"
@@ -12,40 +13,23 @@ namespace gaitlab::cli {
 namespace {
 
 po::options_description options() {
-  po::options_description o(
+  return study_file_options(
       "gaitlab gain-scan FILE: the violation rate against the feedback's omega per perturbation, "
-      "level and delay, and the window of omega that holds the step (docs/feedback.md)");
-  o.add_options()("file", po::value<std::string>()->required()->value_name("FILE"),
-                  "a study file with a [scan] section")(
-      "out", po::value<std::string>(), "output directory (default: results/ and the file's stem)")(
-      "plan", po::value<std::string>()->value_name("DIR"),
-      "the plan's directory (overrides the file's plan or speed)")(
-      "trials", po::value<int>(), "trials per point (overrides the file)")(
-      "threads", threads_with_default(0), "threads (0: all cores)");
-  return o;
+      "level and delay, and the window of omega that holds the step (docs/feedback.md)",
+      "a study file with a [scan] section", "trials per point (overrides the file)");
 }
 
 int run(const po::variables_map& vm, const Context& context) {
-  const std::filesystem::path file = vm["file"].as<std::string>();
-  const std::filesystem::path out = vm.count("out")
-                                        ? std::filesystem::path(vm["out"].as<std::string>())
-                                        : std::filesystem::path("results") / file.stem();
-  StudyOverrides overrides;
-  if (vm.count("trials")) {
-    overrides.trials = vm["trials"].as<int>();
-    require(*overrides.trials >= 1, "trials", "must be at least 1");
-  }
-  if (vm.count("plan")) overrides.plan = vm["plan"].as<std::string>();
+  const StudyRun inputs = study_run_from(vm);
+  const std::filesystem::path& out = inputs.out;
   RunSettings run;
   run.threads = threads_from(vm, "threads");
-  const GainScanFile definition = load_gain_scan_file(file, overrides);
+  const GainScanFile definition = load_gain_scan_file(inputs.file, inputs.overrides);
   const StudyDefinition& study = definition.study.study;
-  ResultRecord record = context.record("gain-scan", study.seed, {input_file("scan_file", file)});
+  ResultRecord record =
+      context.record("gain-scan", study.seed, {input_file("scan_file", inputs.file)});
   ResultDirectory set(out);
-  const PlanFile plan = study_plan(definition.study.plan, set.path(), record);
-  InputFile plan_input = input_file("plan", plan.file);
-  if (!definition.study.plan.directory) plan_input.path = set.final_path_of(plan.file).string();
-  record.inputs.push_back(plan_input);
+  const PlanFile plan = resolve_study_plan(definition.study.plan, set, record);
   const GainScanResult result =
       run_gain_scan(FiveLinkModel(plan.model), plan.plan, study, definition.scan, run);
   write_gain_scan_result(set.path(), record, study, definition.scan, result);

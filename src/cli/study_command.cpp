@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/study_inputs.hpp"
 #include "experiments/study_file.hpp"
 #include "io/result_directory.hpp"
 #include "results/study_files.hpp"
@@ -16,16 +17,11 @@ namespace gaitlab::cli {
 namespace {
 
 po::options_description options() {
-  po::options_description o("gaitlab study FILE: a sensitivity study (docs/studies.md)");
-  o.add_options()("file", po::value<std::string>()->required()->value_name("FILE"),
-                  "the study's INI file")(
-      "out", po::value<std::string>(), "output directory (default: results/ and the file's stem)")(
-      "plan", po::value<std::string>()->value_name("DIR"),
-      "the plan's directory (overrides the file's plan or speed)")(
-      "trials", po::value<int>(), "trials per arm and level (overrides the file)")(
-      "threads", threads_with_default(0), "threads (0: all cores)")(
-      "shard", po::value<std::string>()->default_value("0/1"),
-      "I/N: run the trials whose index % N == I (merge the parts with gaitlab merge)");
+  po::options_description o =
+      study_file_options("gaitlab study FILE: a sensitivity study (docs/studies.md)",
+                         "the study's INI file", "trials per arm and level (overrides the file)");
+  o.add_options()("shard", po::value<std::string>()->default_value("0/1"),
+                  "I/N: run the trials whose index % N == I (merge the parts with gaitlab merge)");
   return o;
 }
 
@@ -55,30 +51,20 @@ class Progress {
 };
 
 int run(const po::variables_map& vm, const Context& context) {
-  const std::filesystem::path file = vm["file"].as<std::string>();
-  const std::filesystem::path out = vm.count("out")
-                                        ? std::filesystem::path(vm["out"].as<std::string>())
-                                        : std::filesystem::path("results") / file.stem();
-  StudyOverrides overrides;
-  if (vm.count("trials")) {
-    overrides.trials = vm["trials"].as<int>();
-    require(*overrides.trials >= 1, "trials", "must be at least 1");
-  }
-  if (vm.count("plan")) overrides.plan = vm["plan"].as<std::string>();
+  const StudyRun inputs = study_run_from(vm);
+  const std::filesystem::path& file = inputs.file;
+  const std::filesystem::path& out = inputs.out;
   RunSettings run;
   run.threads = threads_from(vm, "threads");
   run.shard = as_option_error("shard", [&] { return parse_shard(vm["shard"].as<std::string>()); });
   Progress progress;
   run.progress = [&](std::size_t done, std::size_t total) { progress(done, total); };
 
-  const StudyFile definition = load_study_file(file, overrides);
+  const StudyFile definition = load_study_file(file, inputs.overrides);
   const StudyDefinition& study = definition.study;
   ResultRecord record = context.record("study", study.seed, {input_file("study_file", file)});
   ResultDirectory set(out);
-  const PlanFile plan = study_plan(definition.plan, set.path(), record);
-  InputFile plan_input = input_file("plan", plan.file);
-  if (!definition.plan.directory) plan_input.path = set.final_path_of(plan.file).string();
-  record.inputs.push_back(plan_input);
+  const PlanFile plan = resolve_study_plan(definition.plan, set, record);
 
   const auto began = std::chrono::steady_clock::now();
   const StudyContext context_of_trials(FiveLinkModel(plan.model), plan.plan, study,
