@@ -141,7 +141,10 @@ AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
       // The plan's whole mass matrix scales the gains, so that every mode of
       // the loop's linear part has the frequency w; its diagonal alone would
       // leave modes up to sqrt(39) w (docs/feedback.md).
-      out.feedback = joint_torques(mass_matrix(controller_, p.q) * (w * w * e + 2 * z * w * ed));
+      const Matrix5 M = mass_matrix(controller_, p.q);
+      const Vector5 v = w * w * e + 2 * z * w * ed;
+      out.feedback =
+          joint_torques(settings_.pd_diagonal ? Vector5(M.diagonal().cwiseProduct(v)) : M * v);
     } else {
       out.feedback = inverse_dynamics(controller_, q, qd, p.qdd + 2 * z * w * ed + w * w * e) -
                      inverse_dynamics(controller_, p.q, p.qd, p.qdd);

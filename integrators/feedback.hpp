@@ -39,6 +39,10 @@ struct FeedbackSettings {
   FeedbackLaw law = FeedbackLaw::none;
   double omega = 10;  // rad/s, the closed loop's natural frequency
   double zeta = 1;    // damping ratio
+  // pd only: the gains from the plan's whole mass matrix (false) or from its
+  // diagonal alone, Kp = M_jj w^2 per coordinate (true; its modes then reach
+  // w sqrt(lambda_max(M^-1 diag M)), docs/feedback.md).
+  bool pd_diagonal = false;
   // pd only: per-joint gains in T order (T1, T2, T3, T4, T6), N m/rad and
   // N m s/rad, instead of omega and zeta.
   std::optional<Vector5> kp, kd;

@@ -24,6 +24,9 @@ po::options_description feedback_options(bool with_seed) {
       "Hz, sensor noise samples (cubic between them)")(
       "torque-limit", number_with_default(d.torque_limit),
       "N m, |T_j| <= limit on the applied torques (0: none)")(
+      "pd-mass", po::value<std::string>()->default_value("full"),
+      "pd: gains from the plan's whole mass matrix (full) or its diagonal (diagonal: Kp = "
+      "M_jj w^2; stiffer, docs/feedback.md)")(
       "kp", po::value<std::string>()->value_name("T1,T2,T3,T4,T6"),
       "pd: per-joint stiffness, N m/rad on each joint's own angle (instead of omega, zeta)")(
       "kd", po::value<std::string>()->value_name("T1,T2,T3,T4,T6"),
@@ -51,6 +54,10 @@ FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_s
     require(v.size() == 5, name, "needs five gains, T1,T2,T3,T4,T6");
     (std::string(name) == "kp" ? s.kp : s.kd) = Eigen::Map<const Vector5>(v.data());
   }
+  const std::string mass = vm["pd-mass"].as<std::string>();
+  require(mass == "full" || mass == "diagonal", "pd-mass", "must be full or diagonal");
+  s.pd_diagonal = mass == "diagonal";
+  require(!s.pd_diagonal || s.law == FeedbackLaw::pd, "pd-mass", "is pd's");
   require(!s.kp || s.law == FeedbackLaw::pd, "kp", "is pd's (per-joint gains)");
   require(!s.kd || s.kp, "kd", "needs --kp");
   require(std::isfinite(s.omega) && s.omega >= 0, "omega", "must be finite, not negative");

@@ -782,6 +782,33 @@ std::vector<Figure> gain_scan_figures(const fs::path& dir, const fs::path& out) 
     if (curves > 0) {
       figures.push_back(
           make_figure(out, id, "Least omega against the level: " + arm, plot.str() + "\n"));
+      // The feedback's share of the torque at that omega, against the level.
+      const std::string share_id = tag + "_" + arm + "_feedback_share";
+      std::ostringstream sp;
+      sp << "set title '" << label(arm) << ": the feedback torque at the least omega'\n"
+         << "set xlabel 'noise level'\nset ylabel 'RMS feedback / RMS plan torque'\n"
+         << "set logscale xy\nset grid\nset key left top\nplot ";
+      int n = 0;
+      for (std::size_t k = 0; k < delays.size(); ++k) {
+        std::ostringstream d;
+        d << "# level share_at_least (delay " << delays[k] << " s)\n";
+        int rows = 0;
+        for (const auto& r : window.rows) {
+          if (r[window.column("arm")] != arm || r[window.column("delay_s")] != delays[k] ||
+              r[window.column("share_at_least")].empty()) {
+            continue;
+          }
+          d << r[window.column("level")] << ' ' << r[window.column("share_at_least")] << '\n';
+          ++rows;
+        }
+        if (rows == 0) continue;
+        const std::string data = share_id + "_d" + std::to_string(k) + ".dat";
+        write_text(out / data, d.str());
+        sp << (n++ ? ", " : "") << "'" << data << "' u 1:2 w lp lw 2 pt 7 t 'delay "
+           << num(1000 * std::stod(delays[k])) << " ms'";
+      }
+      figures.push_back(
+          make_figure(out, share_id, "Feedback share against the level: " + arm, sp.str() + "\n"));
     }
   }
   return figures;

@@ -143,6 +143,13 @@ TEST(CliFeedback, AGainScanWritesItsWindowAndJoinsThePairedTable) {
   const std::string paired = read_text(dir / "t" / "table_paired_paired.csv");
   EXPECT_NE(paired.find("noise: least omega, pd, no delay"), std::string::npos) << paired;
 
+  r = gaitlab(dir, "plot " + (dir / "scan").string() + " --out " + (dir / "f").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* figure : {"gain_scan_scan_noise_0.01.gp", "gain_scan_scan_noise_least_omega.gp",
+                             "gain_scan_scan_noise_feedback_share.gp"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "f" / figure)) << figure;
+  }
+
   // A scan without [scan], or with a bad value there: one line naming it.
   write_text(dir / "bad.ini", study + "[scan]\nfeedback = pd\nomegas = 5, 2\n");
   r = gaitlab(dir, "gain-scan " + (dir / "bad.ini").string() + " --out " + (dir / "b").string());

@@ -312,3 +312,36 @@ TEST(Feedback, PerJointGainsActOnEachJointsOwnAngle) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+TEST(Feedback, PdGainsFromTheWholeMassMatrixOrItsDiagonal) {
+  // The same state error through both scalings: B^-1 M v (full) and
+  // B^-1 diag(M) v (diagonal, Kp = M_jj w^2), v = w^2 e + 2 zeta w e'.
+  const FiveLinkModel model;
+  const PlannedMotion& plan = test::default_plan();
+  const PlanTorques input(model, plan);
+  FeedbackSettings s;
+  s.law = FeedbackLaw::pd;
+  s.omega = 12;
+  s.zeta = 0.7;
+  const double t = 0.25;
+  const KinematicSample p = plan.at(t);
+  Eigen::Matrix<double, 10, 1> y;
+  y << p.q, p.qd;
+  y[0] -= 2e-3;
+  y[8] += 5e-3;
+  const Vector5 e = p.q - y.head<5>(), ed = p.qd - y.tail<5>();
+  const Vector5 v = s.omega * s.omega * e + 2 * s.zeta * s.omega * ed;
+  const Matrix5 M = mass_matrix(model, p.q);
+  const Vector5 full = FeedbackLoop(model, plan, input, s).torque(t, y.data()).feedback;
+  s.pd_diagonal = true;
+  const Vector5 diagonal = FeedbackLoop(model, plan, input, s).torque(t, y.data()).feedback;
+  EXPECT_LT((full - joint_torques(M * v)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((diagonal - joint_torques(M.diagonal().cwiseProduct(v))).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((full - diagonal).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+}  // namespace
+}  // namespace gaitlab
