@@ -73,7 +73,7 @@ class Run {
         integrator.max_step =
             integrator.max_step > 0 ? std::min(integrator.max_step, delay) : delay;
       }
-      accept(times_.front(), y_);
+      if (delay > 0) accept(times_.front(), y_);
     }
     integrator_ =
         make_integrator(ode_, times_.front(), std::span<const double>(y_.data(), 10), integrator);
@@ -90,9 +90,8 @@ class Run {
     using Kind = OdeIntegrator::Step::Kind;
     while (next_ < times_.size() && !diverged()) {
       OdeIntegrator::Step step = integrator_->step(times_.back());
-      if (settings_.feedback && step.kind != OdeIntegrator::Step::Kind::failure) {
-        accept_step(step.t);
-      }
+      // Only a delayed loop reads the history.
+      if (delayed() && step.kind != OdeIntegrator::Step::Kind::failure) accept_step(step.t);
       limit_work(step);
       if (step.kind != Kind::failure) record_outputs_passed(step);
       if (diverged()) break;
@@ -150,6 +149,8 @@ class Run {
     last_accepted_ = t;
   }
 
+  bool delayed() const { return settings_.feedback && settings_.feedback->settings().delay > 0; }
+
   // The step that just ended at t. A delayed loop reads its history by
   // cubic Hermite interpolation; the method's own dense output at three
   // interior points cuts that error 256-fold (from ~1e-5 to ~1e-7 of the
@@ -159,7 +160,7 @@ class Run {
     const double t0 = last_accepted_;
     // Outputs inside this step and the steps after it read from t0 - delay on.
     settings_.feedback->forget_before(t0);
-    if (settings_.feedback->settings().delay > 0 && t > t0) {
+    if (t > t0) {
       for (int k = 1; k < 4; ++k) {
         const double tk = t0 + (t - t0) * k / 4;
         integrator_->interpolate(tk, std::span<double>(y.data(), 10));
