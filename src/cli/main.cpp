@@ -23,10 +23,10 @@ namespace gaitlab::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all{
-      export_opensim_command(), gain_scan_command(), inverse_command(),  merge_command(),     optimize_command(),
-      plot_command(),           replay_command(),   reproduce_command(), sample_command(),
-      sensitivity_command(),    simulate_command(), study_command(),     sweep_command(),
-      tables_command()};
+      export_opensim_command(), gain_scan_command(),   inverse_command(),  merge_command(),
+      optimize_command(),       plot_command(),        replay_command(),   reproduce_command(),
+      sample_command(),         sensitivity_command(), simulate_command(), study_command(),
+      sweep_command(),          tables_command()};
   return all;
 }
 

@@ -755,61 +755,42 @@ std::vector<Figure> gain_scan_figures(const fs::path& dir, const fs::path& out) 
       figures.push_back(make_figure(
           out, id, "Failure rate against omega: " + arm + ", level " + level, plot.str() + "\n"));
     }
-    const std::string id = tag + "_" + arm + "_least_omega";
-    std::ostringstream plot;
-    plot << "set title '" << label(arm) << ": the least omega that holds the step'\n"
-         << "set xlabel 'noise level'\nset ylabel 'least omega (rad/s)'\nset logscale xy\n"
-         << "set grid\nset key left top\nplot ";
-    int curves = 0;
-    for (std::size_t k = 0; k < delays.size(); ++k) {
-      std::ostringstream d;
-      d << "# level least_omega (delay " << delays[k] << " s)\n";
-      int rows = 0;
-      for (const auto& r : window.rows) {
-        if (r[window.column("arm")] != arm || r[window.column("delay_s")] != delays[k] ||
-            r[window.column("least_omega")].empty()) {
-          continue;
-        }
-        d << r[window.column("level")] << ' ' << r[window.column("least_omega")] << '\n';
-        ++rows;
-      }
-      if (rows == 0) continue;
-      const std::string data = id + "_d" + std::to_string(k) + ".dat";
-      write_text(out / data, d.str());
-      plot << (curves++ ? ", " : "") << "'" << data << "' u 1:2 w lp lw 2 pt 7 t 'delay "
-           << num(1000 * std::stod(delays[k])) << " ms'";
-    }
-    if (curves > 0) {
-      figures.push_back(
-          make_figure(out, id, "Least omega against the level: " + arm, plot.str() + "\n"));
-      // The feedback's share of the torque at that omega, against the level.
-      const std::string share_id = tag + "_" + arm + "_feedback_share";
-      std::ostringstream sp;
-      sp << "set title '" << label(arm) << ": the feedback torque at the least omega'\n"
-         << "set xlabel 'noise level'\nset ylabel 'RMS feedback / RMS plan torque'\n"
-         << "set logscale xy\nset grid\nset key left top\nplot ";
-      int n = 0;
+    // window.csv's `column` against the level, a curve per delay; none
+    // when no row has it (no omega of the grid held the step).
+    const auto against_level = [&](const std::string& id, const char* column,
+                                   const std::string& title, const std::string& ylabel,
+                                   const std::string& caption) {
+      std::ostringstream plot;
+      plot << "set title '" << label(arm) << ": " << title << "'\n"
+           << "set xlabel 'noise level'\nset ylabel '" << ylabel << "'\nset logscale xy\n"
+           << "set grid\nset key left top\nplot ";
+      int curves = 0;
       for (std::size_t k = 0; k < delays.size(); ++k) {
         std::ostringstream d;
-        d << "# level share_at_least (delay " << delays[k] << " s)\n";
+        d << "# level " << column << " (delay " << delays[k] << " s)\n";
         int rows = 0;
         for (const auto& r : window.rows) {
           if (r[window.column("arm")] != arm || r[window.column("delay_s")] != delays[k] ||
-              r[window.column("share_at_least")].empty()) {
+              r[window.column(column)].empty()) {
             continue;
           }
-          d << r[window.column("level")] << ' ' << r[window.column("share_at_least")] << '\n';
+          d << r[window.column("level")] << ' ' << r[window.column(column)] << '\n';
           ++rows;
         }
         if (rows == 0) continue;
-        const std::string data = share_id + "_d" + std::to_string(k) + ".dat";
+        const std::string data = id + "_d" + std::to_string(k) + ".dat";
         write_text(out / data, d.str());
-        sp << (n++ ? ", " : "") << "'" << data << "' u 1:2 w lp lw 2 pt 7 t 'delay "
-           << num(1000 * std::stod(delays[k])) << " ms'";
+        plot << (curves++ ? ", " : "") << "'" << data << "' u 1:2 w lp lw 2 pt 7 t 'delay "
+             << num(1000 * std::stod(delays[k])) << " ms'";
       }
-      figures.push_back(
-          make_figure(out, share_id, "Feedback share against the level: " + arm, sp.str() + "\n"));
-    }
+      if (curves > 0) figures.push_back(make_figure(out, id, caption + arm, plot.str() + "\n"));
+    };
+    against_level(tag + "_" + arm + "_least_omega", "least_omega",
+                  "the least omega that holds the step", "least omega (rad/s)",
+                  "Least omega against the level: ");
+    against_level(tag + "_" + arm + "_feedback_share", "share_at_least",
+                  "the feedback torque at the least omega", "RMS feedback / RMS plan torque",
+                  "Feedback share against the level: ");
   }
   return figures;
 }
