@@ -4,10 +4,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
+#include "parallel/parallel_for.hpp"
 #include "util/named_values.hpp"
 
 namespace gaitlab {
@@ -23,31 +22,10 @@ double median_of(std::vector<double> v) { return v.empty() ? 0.0 : percentile(st
 std::vector<TrialRecord> run_level(const StudyContext& context, std::size_t level_index, int n,
                                    unsigned threads, const std::atomic<bool>* cancel) {
   std::vector<TrialRecord> out(static_cast<std::size_t>(n));
-  std::atomic<int> next{0};
-  std::atomic<bool> stop{false}, cancelled{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto work = [&] {
-    for (int k = next++; k < n && !stop; k = next++) {
-      if (cancel && *cancel) {
-        cancelled = stop = true;
-        return;
-      }
-      try {
-        out[static_cast<std::size_t>(k)] = context.run(0, level_index, k);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (cancelled) throw StudyCancelled();
+  parallel_for(out.size(), threads, [&](std::size_t k) {
+    if (cancel && *cancel) throw StudyCancelled();
+    out[k] = context.run(0, level_index, static_cast<int>(k));
+  });
   return out;
 }
 
@@ -55,9 +33,7 @@ class Scanner {
  public:
   Scanner(const FiveLinkModel& model, const PlannedMotion& plan, const StudyDefinition& study,
           const GainScanSettings& settings, const RunSettings& run)
-      : model_(model), plan_(plan), study_(study), settings_(settings), run_(run) {
-    threads_ = run.threads > 0 ? run.threads : std::max(1u, std::thread::hardware_concurrency());
-  }
+      : model_(model), plan_(plan), study_(study), settings_(settings), run_(run) {}
 
   GainScanPoint evaluate(const StudyArm& arm, std::size_t level_index, double delay, double omega,
                          bool bisection) {
@@ -79,7 +55,7 @@ class Scanner {
     }
     const StudyContext context(model_, plan_, s);
     const std::vector<TrialRecord> records =
-        run_level(context, level_index, s.trials, threads_, run_.cancel);
+        run_level(context, level_index, s.trials, run_.threads, run_.cancel);
     trials_run_ += records.size();
     GainScanPoint p{
         arm.name, study_.levels[level_index], delay, omega, records.size(), 0, 0, 0, 0, 0, 0,
@@ -106,7 +82,6 @@ class Scanner {
   const StudyDefinition& study_;
   const GainScanSettings& settings_;
   const RunSettings& run_;
-  unsigned threads_ = 1;
   std::size_t trials_run_ = 0, points_done_ = 0;
 };
 
