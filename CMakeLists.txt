@@ -171,6 +171,7 @@ gaitlab_library(gaitlab_integrators
   integrators/erk_integrator.cpp
   integrators/torque_input.cpp
   integrators/feedback.cpp
+  integrators/deviation_ode.cpp
   integrators/walker_ode.cpp
   integrators/simulation.cpp
   integrators/replay.cpp

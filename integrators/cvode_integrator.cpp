@@ -88,7 +88,13 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, std::span<const d
   h.check(CVodeSetErrHandlerFn(mem, &CallbackState::error_text, state), "CVodeSetErrHandlerFn");
   h.check(CVodeInit(mem, &CallbackState::rhs, t0, h.y.get()), "CVodeInit");
   h.check(CVodeSetUserData(mem, state), "CVodeSetUserData");
-  h.check(CVodeSStolerances(mem, settings.rtol, settings.atol), "CVodeSStolerances");
+  if (system.has_error_weights()) {
+    h.rtol = settings.rtol;
+    h.atol = settings.atol;
+    h.check(CVodeWFtolerances(mem, &CallbackState::error_weights), "CVodeWFtolerances");
+  } else {
+    h.check(CVodeSStolerances(mem, settings.rtol, settings.atol), "CVodeSStolerances");
+  }
   h.check(CVodeSetMaxNumSteps(mem, settings.max_steps), "CVodeSetMaxNumSteps");
   if (settings.max_step > 0) h.check(CVodeSetMaxStep(mem, settings.max_step), "CVodeSetMaxStep");
 

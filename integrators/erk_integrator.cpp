@@ -84,7 +84,13 @@ ErkIntegrator::ErkIntegrator(OdeSystem& system, double t0, std::span<const doubl
   h.check(ERKStepSetErrHandlerFn(mem, &CallbackState::error_text, state), "ERKStepSetErrHandlerFn");
   h.check(ERKStepSetUserData(mem, state), "ERKStepSetUserData");
   h.check(ERKStepSetTableNum(mem, table_id(settings.table)), "ERKStepSetTableNum");
-  h.check(ERKStepSStolerances(mem, settings.rtol, settings.atol), "ERKStepSStolerances");
+  if (system.has_error_weights()) {
+    h.rtol = settings.rtol;
+    h.atol = settings.atol;
+    h.check(ERKStepWFtolerances(mem, &CallbackState::error_weights), "ERKStepWFtolerances");
+  } else {
+    h.check(ERKStepSStolerances(mem, settings.rtol, settings.atol), "ERKStepSStolerances");
+  }
   h.check(ERKStepSetMaxNumSteps(mem, settings.max_steps), "ERKStepSetMaxNumSteps");
   if (settings.max_step > 0) {
     h.check(ERKStepSetMaxStep(mem, settings.max_step), "ERKStepSetMaxStep");

@@ -124,13 +124,37 @@ void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5
   if (rate_noise_) qd += rate_noise_->torque(std::min(at, rate_noise_->end_time()));
 }
 
+const KinematicSample& FeedbackLoop::plan_at(double t) const {
+  for (int i = 0; i < 2; ++i) {
+    if (plan_t_[i] == t) return plan_samples_[i];
+  }
+  const int i = plan_older_;
+  plan_samples_[i] = plan_.at(t);
+  plan_t_[i] = t;
+  plan_older_ = 1 - i;
+  return plan_samples_[i];
+}
+
+const FeedbackLoop::PlanTerms& FeedbackLoop::plan_terms(double t) const {
+  if (t != terms_.t) {
+    const KinematicSample& p = plan_at(t);
+    if (settings_.law == FeedbackLaw::pd) terms_.mass = mass_matrix(controller_, p.q);
+    if (settings_.law == FeedbackLaw::computed_torque) {
+      terms_.plan_torque = inverse_dynamics(controller_, p.q, p.qd, p.qdd);
+    }
+    terms_.t = t;
+  }
+  return terms_;
+}
+
 AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
   AppliedTorque out;
   const Vector5 input = input_.torque(t);
   if (settings_.law != FeedbackLaw::none) {
     Vector5 q, qd;
     measured_state(t, y, q, qd);
-    const KinematicSample p = plan_.at(std::clamp(t - settings_.delay, 0.0, plan_.duration()));
+    const double tp = std::clamp(t - settings_.delay, 0.0, plan_.duration());
+    const KinematicSample p = plan_at(tp);
     const Vector5 e = p.q - q, ed = p.qd - qd;
     const double w = settings_.omega, z = settings_.zeta;
     if (settings_.law == FeedbackLaw::pd && settings_.kp) {
@@ -141,13 +165,13 @@ AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
       // The plan's whole mass matrix scales the gains, so that every mode of
       // the loop's linear part has the frequency w; its diagonal alone would
       // leave modes up to sqrt(39) w (docs/feedback.md).
-      const Matrix5 M = mass_matrix(controller_, p.q);
+      const Matrix5& M = plan_terms(tp).mass;
       const Vector5 v = w * w * e + 2 * z * w * ed;
       out.feedback =
           joint_torques(settings_.pd_diagonal ? Vector5(M.diagonal().cwiseProduct(v)) : M * v);
     } else {
       out.feedback = inverse_dynamics(controller_, q, qd, p.qdd + 2 * z * w * ed + w * w * e) -
-                     inverse_dynamics(controller_, p.q, p.qd, p.qdd);
+                     plan_terms(tp).plan_torque;
     }
   }
   out.total = input + out.feedback;

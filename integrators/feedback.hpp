@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -101,6 +102,11 @@ class FeedbackLoop {
   FeedbackLoop& operator=(const FeedbackLoop&) = delete;
 
   const FeedbackSettings& settings() const { return settings_; }
+  const PlannedMotion& plan() const { return plan_; }
+  // The plan at t, kept for the last two t asked: within one right-hand
+  // side a deviation-coordinate integrator asks for t, the loop for t -
+  // delay (the same t without a delay).
+  const KinematicSample& plan_at(double t) const;
   // At t with the current state y = (q, qd): the state measured at
   // t - delay (from the history for a delay; before the start, the start).
   AppliedTorque torque(double t, const double* y) const;
@@ -123,6 +129,19 @@ class FeedbackLoop {
   FeedbackSettings settings_;
   std::unique_ptr<SampledTorques> angle_noise_, rate_noise_;  // 5 channels each
   std::deque<Sample> history_;
+  // The plan's sample at plan_t_ and what the law derives from it alone:
+  // pd's mass matrix, computed torque's ID_c on the plan.
+  struct PlanTerms {
+    double t;
+    Matrix5 mass;
+    Vector5 plan_torque;
+  };
+  const PlanTerms& plan_terms(double t) const;
+  mutable std::array<KinematicSample, 2> plan_samples_{};
+  mutable std::array<double, 2> plan_t_{std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN()};
+  mutable int plan_older_ = 0;  // the entry a miss replaces
+  mutable PlanTerms terms_{std::numeric_limits<double>::quiet_NaN(), {}, {}};
 };
 
 }  // namespace gaitlab

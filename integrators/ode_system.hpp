@@ -24,6 +24,14 @@ class OdeSystem {
   virtual int root_count() const { return 0; }
   virtual void roots(double /*t*/, const double* /*y*/, double* /*g*/) {}
   virtual const int* root_directions() const { return nullptr; }
+
+  // The error test's weights w_i for the integrated variable y, when they
+  // are not the integrators' own 1 / (rtol |y_i| + atol): a system that
+  // integrates a deviation from a reference weighs the error by the state
+  // it stands for (integrators/deviation_ode.hpp).
+  virtual bool has_error_weights() const { return false; }
+  virtual void error_weights(const double* /*y*/, double /*rtol*/, double /*atol*/, double* /*w*/) {
+  }
 };
 
 }  // namespace gaitlab

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "integrators/deviation_ode.hpp"
 #include "model/dynamics.hpp"
 #include "util/format_double.hpp"
 #include "util/named_values.hpp"
@@ -74,9 +76,13 @@ class Run {
             integrator.max_step > 0 ? std::min(integrator.max_step, delay) : delay;
       }
       if (delay > 0) accept(times_.front(), y_);
+      if (settings.deviation_coordinates) deviation_.emplace(ode_, *loop);
     }
+    Eigen::Matrix<double, 10, 1> start = y_;
+    if (deviation_) deviation_->to_deviation(times_.front(), y_.data(), start.data());
     integrator_ =
-        make_integrator(ode_, times_.front(), std::span<const double>(y_.data(), 10), integrator);
+        make_integrator(deviation_ ? static_cast<OdeSystem&>(*deviation_) : ode_, times_.front(),
+                        std::span<const double>(start.data(), 10), integrator);
     integrator_->set_stop_time(times_.back());
     result_.trajectory.reserve(times_.size() + 1);
   }
@@ -163,19 +169,25 @@ class Run {
     if (t > t0) {
       for (int k = 1; k < 4; ++k) {
         const double tk = t0 + (t - t0) * k / 4;
-        integrator_->interpolate(tk, std::span<double>(y.data(), 10));
+        interpolate(tk, y);
         accept(tk, y);
       }
     }
-    integrator_->interpolate(t, std::span<double>(y.data(), 10));
+    interpolate(t, y);
     accept(t, y);
   }
 
   bool diverged() const { return result_.status == SimulationStatus::diverged; }
 
+  // The integrator's state, and its interpolant at t, as x = (q, qd).
   void load_state() {
     const std::span<const double> s = integrator_->state();
     std::copy(s.begin(), s.end(), y_.data());
+    if (deviation_) deviation_->to_state(integrator_->time(), y_.data(), y_.data());
+  }
+  void interpolate(double t, Eigen::Matrix<double, 10, 1>& y) const {
+    integrator_->interpolate(t, std::span<double>(y.data(), 10));
+    if (deviation_) deviation_->to_state(t, y.data(), y.data());
   }
 
   // The normal mode's step limit between two outputs, kept by hand in
@@ -199,7 +211,7 @@ class Run {
       if (next_ == times_.size() - 1 && step.kind == Kind::reached) {
         load_state();  // exactly at the stop time
       } else {
-        integrator_->interpolate(times_[next_], std::span<double>(y_.data(), 10));
+        interpolate(times_[next_], y_);
       }
       record(times_[next_]);
       steps_toward_next_ = 0;
@@ -243,6 +255,7 @@ class Run {
   const SimulationSettings& settings_;
   const std::vector<double>& times_;
   WalkerOde ode_;
+  std::optional<DeviationOde> deviation_;  // what the integrator integrates, with feedback
   Eigen::Matrix<double, 10, 1> y_;
   std::unique_ptr<OdeIntegrator> integrator_;
   SimulationResult result_;

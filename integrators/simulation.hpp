@@ -27,6 +27,10 @@ struct SimulationSettings {
   // a delay, steps are kept no longer than the delay, so that the delayed
   // state is always in the run's history.
   FeedbackLoop* feedback = nullptr;
+  // With feedback: integrate the deviation from the loop's plan, z = x -
+  // x_plan(t), with the error weighed on x (integrators/deviation_ode.hpp),
+  // or x itself (false). The loop's frequency then does not set the steps.
+  bool deviation_coordinates = true;
 };
 
 struct Event {

@@ -30,6 +30,13 @@ int CallbackState::roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) 
   });
 }
 
+int CallbackState::error_weights(N_Vector y, N_Vector w, void* data) {
+  return guarded(data, [&](CallbackState& s) {
+    s.system->error_weights(N_VGetArrayPointer(y), s.rtol, s.atol, N_VGetArrayPointer(w));
+    return 0;
+  });
+}
+
 void CallbackState::error_text(int, const char*, const char* function, char* message, void* data) {
   static_cast<CallbackState*>(data)->last_message = std::string(function) + ": " + message;
 }

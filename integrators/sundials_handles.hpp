@@ -59,6 +59,7 @@ Vector serial_vector(sunindextype n, SUNContext context, const double* values = 
 // CVErrHandlerFn / ARKErrHandlerFn).
 struct CallbackState {
   OdeSystem* system = nullptr;
+  double rtol = 0, atol = 0;  // what error_weights passes on
   std::exception_ptr error;
   std::string last_message;
 
@@ -77,6 +78,8 @@ struct CallbackState {
   // smaller step (a non-finite right-hand side).
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data);
   static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data);
+  // CVEwtFn / ARKEwtFn: the system's error weights (has_error_weights()).
+  static int error_weights(N_Vector y, N_Vector w, void* data);
   static void error_text(int, const char*, const char* function, char* message, void* data);
 
   // Before a call into the integrator: forget the last one's error text.

@@ -31,6 +31,7 @@ add_executable(gaitlab_tests
   integrators/sensitivity_test.cpp
   integrators/linear_propagation_test.cpp
   integrators/feedback_test.cpp
+  integrators/deviation_ode_test.cpp
   experiments/study_test.cpp
   experiments/study_file_test.cpp
   experiments/linear_prediction_test.cpp
