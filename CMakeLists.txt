@@ -152,6 +152,8 @@ target_link_libraries(gaitlab_signal PUBLIC gaitlab_model)
 gaitlab_library(gaitlab_optim
   src/optim/nlp_problem.cpp
   src/optim/nlopt_solver.cpp
+  src/optim/adaptive_nelder_mead.cpp
+  src/optim/penalty_continuation.cpp
   src/optim/starts.cpp
   src/optim/coordinate_weights.cpp
   src/optim/step_segment.cpp

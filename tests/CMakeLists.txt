@@ -14,6 +14,8 @@ add_executable(gaitlab_tests
   trajectory/quadrature_test.cpp
   trajectory/measured_record_test.cpp
   optim/nlopt_solver_test.cpp
+  optim/adaptive_nelder_mead_test.cpp
+  optim/penalty_continuation_test.cpp
   optim/kirk_problem_test.cpp
   optim/first_step_problem_test.cpp
   optim/problem_presets_test.cpp

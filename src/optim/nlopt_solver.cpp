@@ -1,5 +1,7 @@
 #include "optim/nlopt_solver.hpp"
 
+#include "optim/penalty_continuation.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,7 +23,9 @@ constexpr Named<Algorithm> kAlgorithms[] = {{Algorithm::nelder_mead, "neldermead
                                             {Algorithm::cobyla, "cobyla"},
                                             {Algorithm::slsqp, "slsqp"}};
 constexpr Named<ConstraintHandling> kConstraintHandlings[] = {
-    {ConstraintHandling::penalty, "penalty"}, {ConstraintHandling::auglag, "auglag"}};
+    {ConstraintHandling::penalty, "penalty"},
+    {ConstraintHandling::auglag, "auglag"},
+    {ConstraintHandling::continuation, "continuation"}};
 constexpr Named<SolveStatus> kStatuses[] = {
     {SolveStatus::converged, "converged"},   {SolveStatus::evaluation_limit, "evaluation_limit"},
     {SolveStatus::time_limit, "time_limit"}, {SolveStatus::roundoff_limited, "roundoff_limited"},
@@ -337,6 +341,16 @@ SolveResult solve(const NlpProblem& problem, std::span<const double> start,
   }
   if (options.algorithm == Algorithm::slsqp && !problem.has_gradients()) {
     throw std::invalid_argument("slsqp needs gradients, which this problem does not provide");
+  }
+  if (options.constraints == ConstraintHandling::continuation) {
+    if (options.algorithm == Algorithm::nelder_mead) {
+      return solve_by_penalty_continuation(problem, start, options);
+    }
+    if (options.algorithm == Algorithm::sbplx) {
+      throw std::invalid_argument(
+          "constraints continuation is Nelder-Mead's (--solver neldermead); sbplx takes penalty "
+          "or auglag");
+    }
   }
   SolveResult best = solve_once(problem, start, options);
   const bool simplex =

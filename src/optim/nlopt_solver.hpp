@@ -24,6 +24,11 @@ enum class Algorithm {
 enum class ConstraintHandling {
   penalty,  // exact L1 penalty: cost + weight * (sum |h| + sum max(g, 0))
   auglag,   // NLopt's augmented Lagrangian (AUGLAG) around the simplex method
+  // Nelder-Mead only: a quadratic penalty whose weight rises 1 to 1e8 over
+  // five stages, each an adaptive Nelder-Mead restarted at the best point
+  // (optim/penalty_continuation.hpp); penalty_weight, restarts and
+  // initial_step do not apply.
+  continuation,
 };
 
 Algorithm parse_algorithm(const std::string& name);  // throws std::invalid_argument

@@ -119,7 +119,8 @@ po::options_description solver_options() {
                   "neldermead, sbplx, cobyla, slsqp")(
       "constraints",
       po::value<std::string>()->default_value(constraint_handling_name(s.constraints)),
-      "for neldermead and sbplx: penalty (exact L1) or auglag")(
+      "for neldermead and sbplx: penalty (exact L1) or auglag; for neldermead also "
+      "continuation (a rising quadratic penalty, adaptive simplex)")(
       "penalty-weight", number_with_default(s.penalty_weight),
       "per unit of violation, against the cost scaled to 1 at the start")(
       "restarts", po::value<int>()->default_value(s.restarts),

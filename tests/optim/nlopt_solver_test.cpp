@@ -64,6 +64,29 @@ TEST(NloptSolver, EveryAlgorithmSolvesAnEqualityConstrainedQuadratic) {
   }
 }
 
+TEST(NloptSolver, PenaltyContinuationSolvesTheQuadraticAndRefusesSbplx) {
+  const SmallProblem problem(false);
+  SolverOptions o;
+  o.algorithm = Algorithm::nelder_mead;
+  o.constraints = ConstraintHandling::continuation;
+  const SolveResult r = solve(problem, std::vector<double>{2.5, -2.5}, o);
+  EXPECT_TRUE(is_feasible(r.status)) << status_name(r.status);
+  // The last weight, 1e8 against the cost scaled by its start value 22.5,
+  // leaves h ~ lambda / (2 w) ~ 4e-10 (lambda ~ 0.09 on that scale); the
+  // simplex stops within 1e-9 of the unit range (6): x good to ~1e-6.
+  EXPECT_NEAR(r.x[0], 0.0, 1e-5);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-5);
+  EXPECT_LT(r.violation, 1e-8);
+  EXPECT_LE(r.evaluations, o.max_evaluations + 3);
+
+  const SolveResult bad = solve(SmallProblem(true), std::vector<double>{0.0, 0.0}, o);
+  EXPECT_EQ(bad.status, SolveStatus::infeasible);
+
+  o.algorithm = Algorithm::sbplx;
+  EXPECT_THROW(solve(problem, std::vector<double>{0.0, 0.0}, o), std::invalid_argument);
+  EXPECT_EQ(parse_constraint_handling("continuation"), ConstraintHandling::continuation);
+}
+
 TEST(NloptSolver, AnInfeasibleProblemIsReportedInfeasibleByEveryAlgorithm) {
   const SmallProblem problem(true);
   for (Algorithm a : kAll) {
