@@ -10,7 +10,11 @@ RESULTS   ?= results
 
 .PHONY: demo test deps build sanitize fuzz bench format clean results-doc reproduction
 
-demo: build
+# The demo builds only the command it runs; the tests and benchmarks build
+# under `make test` and `make bench`.
+demo: deps $(BUILD)/build.ninja
+	@echo "make demo: building the gaitlab command ($(BUILD)/gaitlab)"
+	cmake --build $(BUILD) -j $(JOBS) --target gaitlab
 	GAITLAB=$(GAITLAB) RESULTS=$(RESULTS) scripts/demo
 
 test: build
