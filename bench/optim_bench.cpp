@@ -24,6 +24,29 @@ void BM_FirstStepEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_FirstStepEvaluation)->ArgNames({"N", "gradients"})->Args({100, 0})->Args({100, 1});
 
+// The paper's simplex made to work (issue: 120,000 evaluations in under 2 s):
+// Nelder-Mead by penalty continuation from the nominal start, one start.
+// Arg: 0 spec, 1 the earlier default reading; N = 100.
+void BM_NelderMeadContinuation(benchmark::State& state) {
+  FirstStepDefinition d =
+      problem_preset(state.range(0) == 0 ? "spec" : "velocity_vector_hip_height_path");
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  SolverOptions o;
+  o.algorithm = Algorithm::nelder_mead;
+  o.constraints = ConstraintHandling::continuation;
+  o.max_evaluations = 120000;
+  SolveResult r;
+  for (auto _ : state) r = solve(problem, problem.nominal_start(), o);
+  state.SetLabel(std::string(state.range(0) == 0 ? "spec" : "velocity_vector_hip_height_path") +
+                 ", J = " + std::to_string(r.cost) + ", " + std::to_string(r.evaluations) +
+                 " evaluations");
+}
+BENCHMARK(BM_NelderMeadContinuation)
+    ->DenseRange(0, 1)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
 }  // namespace
 }  // namespace gaitlab
 
