@@ -99,7 +99,8 @@ SolveResult solve_by_penalty_continuation(const NlpProblem& problem, std::span<c
   bool out_of_time = false;
   for (int k = 0; k < kContinuationStages && !out_of_time; ++k) {
     f.set_weight(std::pow(kContinuationRatio, k));
-    const long stage_end = options.max_evaluations * (k + 1) / kContinuationStages;
+    const long stage_end =
+        static_cast<long>(options.max_evaluations) * (k + 1) / kContinuationStages;
     const std::vector<double> edges = shaped_edges(f, y, kContinuationFirstEdge / (1 + k));
     double value = f(y);
     while (f.evaluations() < stage_end) {
