@@ -6,12 +6,11 @@
 // w: an explicit step that integrates x must resolve terms of order w^k
 // times the plan's motion, however close the run stays to the plan, and
 // its steps grow with w. Along z those terms multiply the deviation alone,
-// which the loop keeps small. The error test still weighs the state:
+// which the loop keeps small (a noisy input's own transients remain: they
+// are the solution's, docs/feedback.md). The error test still weighs the state:
 // w_i = 1 / (rtol |z_i + r_i| + atol), so a tolerance means what it means
 // for x. Roots and the Jacobian are the wrapped system's at x.
 #pragma once
-
-#include <vector>
 
 #include "integrators/feedback.hpp"
 #include "integrators/ode_system.hpp"
@@ -21,7 +20,7 @@ namespace gaitlab {
 class DeviationOde final : public OdeSystem {
  public:
   // `state` is the 10-state (q, qd) system, r the plan of `loop` (whose
-  // cache of the plan's last sample both share); both must outlive this.
+  // cache of the plan's samples both share); both must outlive this.
   DeviationOde(OdeSystem& state, const FeedbackLoop& loop);
 
   int size() const override { return 10; }

@@ -129,8 +129,8 @@ class FeedbackLoop {
   FeedbackSettings settings_;
   std::unique_ptr<SampledTorques> angle_noise_, rate_noise_;  // 5 channels each
   std::deque<Sample> history_;
-  // The plan's sample at plan_t_ and what the law derives from it alone:
-  // pd's mass matrix, computed torque's ID_c on the plan.
+  // What the law derives from the plan at t alone: pd's mass matrix,
+  // computed torque's ID_c on the plan (kept for the last t).
   struct PlanTerms {
     double t;
     Matrix5 mass;

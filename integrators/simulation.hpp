@@ -29,7 +29,8 @@ struct SimulationSettings {
   FeedbackLoop* feedback = nullptr;
   // With feedback: integrate the deviation from the loop's plan, z = x -
   // x_plan(t), with the error weighed on x (integrators/deviation_ode.hpp),
-  // or x itself (false). The loop's frequency then does not set the steps.
+  // or x itself (false). An unexcited loop then takes a few steps instead of
+  // hundreds; a noisy input's transients still set them (docs/feedback.md).
   bool deviation_coordinates = true;
 };
 
