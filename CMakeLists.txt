@@ -62,20 +62,21 @@ endif()
 # -fsanitize=undefined leaves out the float checks: a float-to-int cast out
 # of range (a count from a huge duration) is undefined behaviour we test for.
 set(GAITLAB_SANITIZERS address,undefined,float-cast-overflow,float-divide-by-zero)
-if(GAITLAB_SANITIZE)
+if(GAITLAB_SANITIZE OR GAITLAB_FUZZ)
   target_compile_options(gaitlab_warnings INTERFACE
     -fsanitize=${GAITLAB_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(gaitlab_warnings INTERFACE -fsanitize=${GAITLAB_SANITIZERS})
 endif()
+# The fuzzers share the sanitizer build (make sanitize, then make fuzz): the
+# libraries carry libFuzzer's coverage hooks, which the tests, linked without
+# libFuzzer, leave to the sanitizer runtime's empty defaults.
 if(GAITLAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GAITLAB_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  target_compile_options(gaitlab_warnings INTERFACE
-    -fsanitize=fuzzer-no-link,${GAITLAB_SANITIZERS} -fno-sanitize-recover=all
-    -fno-omit-frame-pointer)
-  target_link_options(gaitlab_warnings INTERFACE -fsanitize=${GAITLAB_SANITIZERS})
+  target_compile_options(gaitlab_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
+
 
 # The version header, regenerated at every build from `git describe`.
 set(GAITLAB_GENERATED "${CMAKE_BINARY_DIR}/generated")
@@ -263,11 +264,7 @@ if(GAITLAB_PYTHON)
 endif()
 
 enable_testing()
-if(GAITLAB_FUZZ)
-  add_subdirectory(tests/fuzz)  # the fuzzers alone (make fuzz)
-else()
-  add_subdirectory(tests)
-  if(GAITLAB_BENCHMARKS)
-    add_subdirectory(bench)
-  endif()
+add_subdirectory(tests)  # with the fuzzers when GAITLAB_FUZZ (tests/fuzz)
+if(GAITLAB_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

@@ -2,7 +2,6 @@
 # any missing Debian package first, so they work on a fresh machine.
 BUILD     ?= build
 ASAN      ?= build-asan
-FUZZ      ?= build-fuzz
 FUZZ_SECONDS ?= 30
 JOBS      ?= $(shell nproc)
 GAITLAB   := $(BUILD)/gaitlab
@@ -29,23 +28,30 @@ $(BUILD)/build.ninja: | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-# AddressSanitizer + UndefinedBehaviorSanitizer build of everything, then the tests
-# (not the Python module: an instrumented extension needs libasan preloaded
-# into the interpreter).
+# One sanitizer build serves make sanitize and make fuzz: clang with
+# AddressSanitizer + UndefinedBehaviorSanitizer at -O1 with line tables (a
+# clean build costs what the release build costs, where GCC's -O0 -g took
+# three times as long, and the tests run several times faster), the
+# libFuzzer harnesses beside the tests. Not the Python module: an
+# instrumented extension needs libasan preloaded into the interpreter.
+ASAN_CONFIGURE = cmake -S . -B $(ASAN) -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-O1 -gline-tables-only" \
+  "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" \
+  -DGAITLAB_SANITIZE=ON -DGAITLAB_FUZZ=ON -DGAITLAB_BENCHMARKS=OFF -DGAITLAB_PYTHON=OFF
+
+# The tests under the sanitizers.
 sanitize: deps
-	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGAITLAB_SANITIZE=ON -DGAITLAB_BENCHMARKS=OFF \
-	  -DGAITLAB_PYTHON=OFF
+	$(ASAN_CONFIGURE)
 	cmake --build $(ASAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS)
 
-# The libFuzzer harnesses of tests/fuzz (clang), each for FUZZ_SECONDS on
-# its committed corpus; CI runs them after the sanitizer tests.
+# The libFuzzer harnesses of tests/fuzz, each for FUZZ_SECONDS on its
+# committed corpus; CI runs them after the sanitizer tests, in their build.
 fuzz: deps
-	cmake -S . -B $(FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITLAB_FUZZ=ON \
-	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-	cmake --build $(FUZZ) -j $(JOBS) --target gaitlab_fuzzers
-	FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz $(FUZZ)
+	$(ASAN_CONFIGURE)
+	cmake --build $(ASAN) -j $(JOBS) --target gaitlab_fuzzers
+	FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz $(ASAN)
 
 # The reproduction study (docs/reproduction.md), about 9 minutes on 2 cores,
 # then its table and figure.
@@ -65,4 +71,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD) $(ASAN) $(FUZZ)
+	rm -rf $(BUILD) $(ASAN) build-fuzz
