@@ -10,9 +10,11 @@
 namespace gaitlab {
 namespace {
 
-// Arg: 0 open loop, 1 pd (omega 30), 2 computed torque (omega 30), 3
-// computed torque with a 50 ms delay (omega 10, the history read at quarter steps).
-StudyDefinition noise_study(int loop) {
+// Arg 0: 0 open loop, 1 pd (omega 30), 2 computed torque (omega 30), 3
+// computed torque with a 50 ms delay (omega 10, the history read at quarter
+// steps). Arg 1: the loop's tolerance factor (1: the open loop's rtol; 100:
+// its accuracy, docs/feedback.md).
+StudyDefinition noise_study(int loop, double tolerance_factor) {
   StudyDefinition s;
   s.levels = {0.01};
   s.trials = 1000;
@@ -25,13 +27,15 @@ StudyDefinition noise_study(int loop) {
   if (loop >= 2) f.law = FeedbackLaw::computed_torque;
   f.omega = loop == 3 ? 10 : 30;
   if (loop == 3) f.delay = 0.05;
+  f.tolerance_factor = tolerance_factor;
   s.arms = {arm};
   return s;
 }
 
 void BM_DirectTrial(benchmark::State& state) {
   const int loop = static_cast<int>(state.range(0));
-  const StudyContext context(FiveLinkModel(), bench::default_plan(), noise_study(loop));
+  const auto factor = static_cast<double>(state.range(1));
+  const StudyContext context(FiveLinkModel(), bench::default_plan(), noise_study(loop, factor));
   int trial = 0;
   double steps = 0;
   for (auto _ : state) {
@@ -42,9 +46,19 @@ void BM_DirectTrial(benchmark::State& state) {
   state.counters["steps"] = benchmark::Counter(steps / static_cast<double>(state.iterations()));
   const char* labels[] = {"open loop", "pd, omega 30", "computed torque, omega 30",
                           "computed torque, omega 10, delay 50 ms"};
-  state.SetLabel(labels[loop]);
+  state.SetLabel(std::string(labels[loop]) +
+                 (loop > 0 ? ", loop tolerance x" + std::to_string(state.range(1)) : ""));
 }
-BENCHMARK(BM_DirectTrial)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_DirectTrial)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({3, 1})
+    ->Args({1, 100})
+    ->Args({2, 100})
+    ->Args({3, 100})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace gaitlab

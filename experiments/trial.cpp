@@ -124,6 +124,15 @@ TrialRecord StudyContext::run(std::size_t arm, std::size_t level_index, int tria
              : run_inverse(arm, level_index, level, trial);
 }
 
+TrialRecord StudyContext::run_tightened(std::size_t arm, std::size_t level_index, int trial,
+                                        double factor) const {
+  if (study_.arms.at(arm).side != StudySide::direct) {
+    throw std::invalid_argument("run_tightened: arm." + study_.arms[arm].name +
+                                " is on the inverse side");
+  }
+  return run_direct(study_.arms[arm], level_index, study_.levels.at(level_index), trial, factor);
+}
+
 TrialRecord StudyContext::unperturbed(std::size_t arm) const {
   // Level 0 switches every perturbation off; index and trial 0 name it.
   return study_.arms.at(arm).side == StudySide::direct ? run_direct(study_.arms[arm], 0, 0.0, 0)
@@ -131,7 +140,7 @@ TrialRecord StudyContext::unperturbed(std::size_t arm) const {
 }
 
 TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_index, double level,
-                                     int trial) const {
+                                     int trial, double tighten) const {
   const DirectPerturbation& p = arm.direct;
   // The same stream for every arm at (level, trial): common random numbers,
   // so arms differ by their perturbations, not by their luck.
@@ -182,6 +191,7 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
   }
   const TorqueInput& input = sampled ? static_cast<const TorqueInput&>(*sampled) : exact;
   ReplaySettings settings = study_.replay;
+  settings.integrator = tightened(settings.integrator, tighten);
   if (p.feedback.active()) {
     settings.feedback = p.feedback;
     settings.feedback.seed = rng();

@@ -87,6 +87,10 @@ class StudyContext {
   const StudyDefinition& study() const { return study_; }
 
   TrialRecord run(std::size_t arm, std::size_t level_index, int trial) const;
+  // A direct trial with the integrator's rtol and atol divided by
+  // `factor`, the loop's included: what measures the trial's numerical floor.
+  TrialRecord run_tightened(std::size_t arm, std::size_t level_index, int trial,
+                            double factor) const;
 
   // The scales the levels multiply, for reports: each joint's torque RMS
   // over the plan (N m), the angles' pooled RMS excursion (rad), and the
@@ -105,8 +109,8 @@ class StudyContext {
   TrialRecord unperturbed(std::size_t arm) const;
 
  private:
-  TrialRecord run_direct(const StudyArm& arm, std::size_t level_index, double level,
-                         int trial) const;
+  TrialRecord run_direct(const StudyArm& arm, std::size_t level_index, double level, int trial,
+                         double tighten = 1) const;
   TrialRecord run_inverse(std::size_t arm, std::size_t level_index, double level, int trial) const;
 
   FiveLinkModel model_;

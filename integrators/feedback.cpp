@@ -56,6 +56,11 @@ void validate(const FeedbackSettings& s) {
           "feedback: sensor rate must lie in (0, 100000] Hz");
   require(std::isfinite(s.torque_limit) && s.torque_limit >= 0,
           "feedback: torque limit must be finite, not negative (0: none)");
+  // 1e4: from the default rtol 1e-9, a loop at 1e-5 already leaves the
+  // accuracy the lab reports deviations at.
+  require(std::isfinite(s.tolerance_factor) && s.tolerance_factor >= 1e-4 &&
+              s.tolerance_factor <= 1e4,
+          "feedback: the loop's tolerance factor must lie in [1e-4, 1e4]");
   for (const std::optional<Vector5>& k : {s.kp, s.kd}) {
     require(!k || (k->allFinite() && k->minCoeff() >= 0),
             "feedback: per-joint gains must be finite, not negative");

@@ -30,7 +30,10 @@ po::options_description feedback_options(bool with_seed) {
       "kp", po::value<std::string>()->value_name("T1,T2,T3,T4,T6"),
       "pd: per-joint stiffness, N m/rad on each joint's own angle (instead of omega, zeta)")(
       "kd", po::value<std::string>()->value_name("T1,T2,T3,T4,T6"),
-      "pd: per-joint damping, N m s/rad (with --kp)");
+      "pd: per-joint damping, N m s/rad (with --kp)")(
+      "loop-tolerance", number_with_default(d.tolerance_factor),
+      "the closed loop's rtol and atol as multiples of the run's (100: the open loop's "
+      "accuracy, docs/feedback.md)");
   if (with_seed)
     o.add_options()("sensor-seed", seed_with_default(d.seed), "seed of the sensor noise");
   return o;
@@ -47,6 +50,7 @@ FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_s
   s.sensor_rate = vm["sensor-rate"].as<double>();
   if (with_seed) s.seed = seed_from(vm, "sensor-seed");
   s.torque_limit = vm["torque-limit"].as<double>();
+  s.tolerance_factor = vm["loop-tolerance"].as<double>();
   for (const char* name : {"kp", "kd"}) {
     if (!vm.count(name)) continue;
     const std::vector<double> v =
@@ -71,6 +75,9 @@ FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_s
           "must lie in (0, 100000] Hz");
   require(std::isfinite(s.torque_limit) && s.torque_limit >= 0, "torque-limit",
           "must be finite, not negative (0: none)");
+  require(std::isfinite(s.tolerance_factor) && s.tolerance_factor >= 1e-4 &&
+              s.tolerance_factor <= 1e4,
+          "loop-tolerance", "must lie in [1e-4, 1e4]");
   const bool tuned = !vm["omega"].defaulted() || !vm["zeta"].defaulted() ||
                      !vm["delay"].defaulted() || !vm["sensor-noise"].defaulted() ||
                      !vm["sensor-rate-noise"].defaulted();

@@ -119,6 +119,7 @@ Json feedback_settings_json(const FeedbackSettings& f) {
           {"torque_limit_Nm", f.torque_limit},
           {"controller_model", f.controller_knows_simulated_model ? "simulated" : "plan"},
           {"pd_mass", f.pd_diagonal ? "diagonal" : "full"},
+          {"tolerance_factor", f.tolerance_factor},
           {"kp_Nm_per_rad",
            f.kp ? Json(std::vector<double>(f.kp->begin(), f.kp->end())) : Json(nullptr)},
           {"kd_Nm_s_per_rad",

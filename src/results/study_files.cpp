@@ -300,6 +300,36 @@ Json study_floors_json(const StudyContext& context) {
                              study.replay.integrator);
   }
   floors["unperturbed"] = unperturbed;
+  // Each direct arm's trial 0 at the first level above 0, against the same
+  // trial at 1/100 of its tolerances: the floor of a perturbed trial, open or
+  // closed loop, at the tolerance the arm integrates at (a loop's
+  // tolerance factor included).
+  const auto level = std::find_if(study.levels.begin(), study.levels.end(),
+                                  [](double l) { return l > 0; });
+  if (direct && level != study.levels.end()) {
+    const auto level_index = static_cast<std::size_t>(level - study.levels.begin());
+    Json trials = Json::object();
+    for (std::size_t a = 0; a < study.arms.size(); ++a) {
+      const StudyArm& arm = study.arms[a];
+      if (arm.side != StudySide::direct) continue;
+      const TrialRecord run = context.run(a, level_index, 0);
+      const TrialRecord tight = context.run_tightened(a, level_index, 0, 100);
+      const std::size_t n = std::min(run.deviation_curve.size(), tight.deviation_curve.size());
+      double floor = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        floor = std::max(floor, std::abs(run.deviation_curve[i] - tight.deviation_curve[i]));
+      }
+      const double factor = arm.direct.feedback.active() ? arm.direct.feedback.tolerance_factor : 1;
+      trials[arm.name] = {{"level", *level},
+                          {"trial", 0},
+                          {"rtol", study.replay.integrator.rtol * factor},
+                          {"atol", study.replay.integrator.atol * factor},
+                          {"steps", run.steps.value_or(0)},
+                          {"tight_steps", tight.steps.value_or(0)},
+                          {"floor_deg", floor}};
+    }
+    floors["trials"] = trials;
+  }
   return floors;
 }
 

@@ -43,6 +43,19 @@ TEST(CliFeedback, ReplayAndSimulateCloseTheLoopAndSayHow) {
   EXPECT_LT(closed["deviation"]["max_angle_deg"].get<double>(),
             open["deviation"]["max_angle_deg"].get<double>());
   EXPECT_EQ(closed["simulation"]["status"], "completed");
+  EXPECT_EQ(closed["record"]["settings"]["replay"]["feedback"]["tolerance_factor"], 1.0);
+
+  // --loop-tolerance loosens the loop's integration: fewer steps, the factor
+  // in the record.
+  r = gaitlab(dir, "replay --plan " + plan +
+                       " --input sampled --feedback computed_torque --omega 15 --delay 0.02 "
+                       "--torque-limit 1000 --loop-tolerance 100 --out " +
+                       (dir / "loose").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json loose = Json::parse(read_text(dir / "loose" / "replay.json"));
+  EXPECT_EQ(loose["record"]["settings"]["replay"]["feedback"]["tolerance_factor"], 100.0);
+  EXPECT_LT(loose["simulation"]["stats"]["steps"].get<double>(),
+            closed["simulation"]["stats"]["steps"].get<double>());
 
   // simulate tracks a plan given with --plan.
   const std::string torques = (dir / "open" / "replay.csv").string();
@@ -54,6 +67,8 @@ TEST(CliFeedback, ReplayAndSimulateCloseTheLoopAndSayHow) {
   for (const std::string& bad :
        {"replay --plan " + plan + " --omega 5", "replay --plan " + plan + " --feedback pid",
         "replay --plan " + plan + " --feedback pd --delay 2",
+        "replay --plan " + plan + " --feedback pd --loop-tolerance 0",
+        "replay --plan " + plan + " --feedback pd --loop-tolerance nan",
         "replay --plan " + plan + " --feedback pd --method bdf --iteration newton",
         "simulate --torques " + torques + " --feedback pd --out " + (dir / "x.csv").string()}) {
     r = gaitlab(dir, bad);

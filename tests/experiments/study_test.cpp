@@ -138,6 +138,45 @@ TEST(Study, ClosedLoopArmsAreDeterministicAndPairedWithTheOpenLoop) {
   EXPECT_THROW(validate(s), std::invalid_argument);
 }
 
+TEST(Study, ALoopsToleranceFactorLoosensItsTrialsAndItsFloorIsMeasuredThere) {
+  // The same noisy pd loop at the study's tolerance and at 100 times it.
+  // At one tolerance the loop resolves its own transients far below what is
+  // reported (docs/feedback.md, "Performance"), so loosening it must save
+  // steps; the study's floors then give each arm's trial floor at the
+  // tolerance the arm integrates at. Bound: at 100 x 1e-9 the loop's
+  // integration error was measured at ~1e-6 deg (three seeds, against rtol
+  // 1e-13); 1e-4 deg leaves two decades and is still four below the 1 deg
+  // threshold the study reports times to.
+  StudyDefinition s;
+  s.levels = {0.01};
+  s.trials = 1;
+  s.seed = 5;
+  s.replay.input = ReplayInput::sampled;
+  DirectPerturbation open, closed, loose;
+  open.torque_noise = closed.torque_noise = loose.torque_noise = 1;
+  closed.feedback.law = loose.feedback.law = FeedbackLaw::pd;
+  closed.feedback.omega = loose.feedback.omega = 30;
+  loose.feedback.tolerance_factor = 100;
+  s.arms = {direct_arm("open", open), direct_arm("closed", closed), direct_arm("loose", loose)};
+  validate(s);
+  const StudyContext context(FiveLinkModel(), test::reference_plan(), s);
+  const TrialRecord at_one = context.run(1, 0, 0), at_hundred = context.run(2, 0, 0);
+  EXPECT_LT(*at_hundred.steps, *at_one.steps);
+  const Json floors = study_floors_json(context)["trials"];
+  EXPECT_DOUBLE_EQ(floors["open"]["rtol"].get<double>(), s.replay.integrator.rtol);
+  EXPECT_DOUBLE_EQ(floors["loose"]["rtol"].get<double>(), 100 * s.replay.integrator.rtol);
+  EXPECT_DOUBLE_EQ(floors["loose"]["atol"].get<double>(), 100 * s.replay.integrator.atol);
+  EXPECT_EQ(floors["loose"]["steps"].get<double>(), *at_hundred.steps);
+  for (const char* arm : {"open", "closed", "loose"}) {
+    const double floor = floors[arm]["floor_deg"].get<double>();
+    EXPECT_TRUE(std::isfinite(floor)) << arm;
+    EXPECT_LT(floor, 1e-4) << arm;
+  }
+  // A factor outside [1e-4, 1e4] is refused by name.
+  loose.feedback.tolerance_factor = 0;
+  EXPECT_THROW(validate(loose.feedback), std::invalid_argument);
+}
+
 TEST(Study, InverseArmsShareTheirNoiseAcrossMethods) {
   // Common random numbers: at one (level, trial) every inverse arm measures
   // the same noisy angles, so methods differ by the method alone. Two arms
