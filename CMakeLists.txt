@@ -77,7 +77,6 @@ if(GAITLAB_FUZZ)
   target_compile_options(gaitlab_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
-
 # The version header, regenerated at every build from `git describe`.
 set(GAITLAB_GENERATED "${CMAKE_BINARY_DIR}/generated")
 add_custom_target(gaitlab_version

@@ -56,10 +56,8 @@ void validate(const FeedbackSettings& s) {
           "feedback: sensor rate must lie in (0, 100000] Hz");
   require(std::isfinite(s.torque_limit) && s.torque_limit >= 0,
           "feedback: torque limit must be finite, not negative (0: none)");
-  // 1e4: from the default rtol 1e-9, a loop at 1e-5 already leaves the
-  // accuracy the lab reports deviations at.
-  require(std::isfinite(s.tolerance_factor) && s.tolerance_factor >= 1e-4 &&
-              s.tolerance_factor <= 1e4,
+  require(std::isfinite(s.tolerance_factor) && s.tolerance_factor >= kMinToleranceFactor &&
+              s.tolerance_factor <= kMaxToleranceFactor,
           "feedback: the loop's tolerance factor must lie in [1e-4, 1e4]");
   for (const std::optional<Vector5>& k : {s.kp, s.kd}) {
     require(!k || (k->allFinite() && k->minCoeff() >= 0),
@@ -67,6 +65,10 @@ void validate(const FeedbackSettings& s) {
   }
   require(!s.kd || s.kp, "feedback: kd needs kp (per-joint gains come as a pair)");
   require(!s.kp || s.law == FeedbackLaw::pd, "feedback: per-joint gains are pd's");
+}
+
+IntegratorSettings loop_integrator(const IntegratorSettings& run, const FeedbackSettings& loop) {
+  return tightened(run, 1 / loop.tolerance_factor);
 }
 
 FeedbackLoop::FeedbackLoop(const FiveLinkModel& controller, const PlannedMotion& plan,

@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 
+#include "integrators/ode_integrator.hpp"
 #include "integrators/torque_input.hpp"
 #include "model/five_link_model.hpp"
 #include "trajectory/planned_motion.hpp"
@@ -70,8 +71,17 @@ struct FeedbackSettings {
   bool active() const { return law != FeedbackLaw::none || torque_limit > 0; }
 };
 
+// The range of FeedbackSettings::tolerance_factor: at 1e4 a loop from the
+// default rtol 1e-9 is at 1e-5, already past the accuracy the lab reports.
+inline constexpr double kMinToleranceFactor = 1e-4;
+inline constexpr double kMaxToleranceFactor = 1e4;
+
 // Throws std::invalid_argument naming the setting for a bad value.
 void validate(const FeedbackSettings& s);
+
+// What a run closed by `loop` integrates at: `run` with rtol and atol times
+// the loop's tolerance factor.
+IntegratorSettings loop_integrator(const IntegratorSettings& run, const FeedbackSettings& loop);
 
 // The applied torque at one time, and its parts.
 struct AppliedTorque {

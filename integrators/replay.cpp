@@ -91,7 +91,6 @@ ReplayResult replay(const ReplayCase& c, const PlannedMotion& plan,
         settings.feedback.controller_knows_simulated_model ? c.simulated : c.planned, plan, c.input,
         settings.feedback);
     sim.feedback = loop.get();
-    sim.integrator = tightened(sim.integrator, 1 / settings.feedback.tolerance_factor);
   }
 
   ReplayResult r;

@@ -70,6 +70,7 @@ class Run {
     y_ << q0, qd0;
     IntegratorSettings integrator = settings.integrator;
     if (FeedbackLoop* loop = settings.feedback) {
+      integrator = loop_integrator(integrator, loop->settings());
       const double delay = loop->settings().delay;
       if (delay > 0) {
         integrator.max_step =

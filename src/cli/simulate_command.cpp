@@ -109,7 +109,6 @@ int run(const po::variables_map& vm, const Context& context) {
     reference = std::make_unique<PlanFile>(read_plan_file(vm["plan"].as<std::string>()));
     loop = std::make_unique<FeedbackLoop>(model, reference->plan, input, feedback);
     settings.feedback = loop.get();
-    settings.integrator = tightened(settings.integrator, 1 / feedback.tolerance_factor);
   }
   const SimulationResult result = simulate(model, input, q0, qd0, settings);
   const std::filesystem::path events = events_path(vm, out);

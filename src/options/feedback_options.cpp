@@ -75,8 +75,8 @@ FeedbackSettings feedback_settings_from(const po::variables_map& vm, bool with_s
           "must lie in (0, 100000] Hz");
   require(std::isfinite(s.torque_limit) && s.torque_limit >= 0, "torque-limit",
           "must be finite, not negative (0: none)");
-  require(std::isfinite(s.tolerance_factor) && s.tolerance_factor >= 1e-4 &&
-              s.tolerance_factor <= 1e4,
+  require(std::isfinite(s.tolerance_factor) && s.tolerance_factor >= kMinToleranceFactor &&
+              s.tolerance_factor <= kMaxToleranceFactor,
           "loop-tolerance", "must lie in [1e-4, 1e4]");
   const bool tuned = !vm["omega"].defaulted() || !vm["zeta"].defaulted() ||
                      !vm["delay"].defaulted() || !vm["sensor-noise"].defaulted() ||

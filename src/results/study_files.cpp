@@ -304,8 +304,8 @@ Json study_floors_json(const StudyContext& context) {
   // trial at 1/100 of its tolerances: the floor of a perturbed trial, open or
   // closed loop, at the tolerance the arm integrates at (a loop's
   // tolerance factor included).
-  const auto level = std::find_if(study.levels.begin(), study.levels.end(),
-                                  [](double l) { return l > 0; });
+  const auto level =
+      std::find_if(study.levels.begin(), study.levels.end(), [](double l) { return l > 0; });
   if (direct && level != study.levels.end()) {
     const auto level_index = static_cast<std::size_t>(level - study.levels.begin());
     Json trials = Json::object();
@@ -319,11 +319,14 @@ Json study_floors_json(const StudyContext& context) {
       for (std::size_t i = 0; i < n; ++i) {
         floor = std::max(floor, std::abs(run.deviation_curve[i] - tight.deviation_curve[i]));
       }
-      const double factor = arm.direct.feedback.active() ? arm.direct.feedback.tolerance_factor : 1;
+      const IntegratorSettings used =
+          arm.direct.feedback.active()
+              ? loop_integrator(study.replay.integrator, arm.direct.feedback)
+              : study.replay.integrator;
       trials[arm.name] = {{"level", *level},
                           {"trial", 0},
-                          {"rtol", study.replay.integrator.rtol * factor},
-                          {"atol", study.replay.integrator.atol * factor},
+                          {"rtol", used.rtol},
+                          {"atol", used.atol},
                           {"steps", run.steps.value_or(0)},
                           {"tight_steps", tight.steps.value_or(0)},
                           {"floor_deg", floor}};
