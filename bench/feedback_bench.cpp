@@ -11,8 +11,8 @@ namespace gaitlab {
 namespace {
 
 // Arg 0: 0 open loop, 1 pd (omega 30), 2 computed torque (omega 30), 3
-// computed torque with a 50 ms delay (omega 10, the history read at quarter
-// steps). Arg 1: the loop's tolerance factor (1: the open loop's rtol; 100:
+// computed torque with a 50 ms delay (omega 10, its history read between
+// step ends). Arg 1: the loop's tolerance factor (1: the open loop's rtol; 100:
 // its accuracy, docs/feedback.md).
 StudyDefinition noise_study(int loop, double tolerance_factor) {
   StudyDefinition s;

@@ -37,22 +37,7 @@ class Scanner {
 
   GainScanPoint evaluate(const StudyArm& arm, std::size_t level_index, double delay, double omega,
                          bool bisection) {
-    // Every point runs trials 0 .. n-1 of this level: the same perturbations.
-    StudyDefinition s = study_;
-    StudyArm closed = arm;
-    closed.direct.feedback = settings_.feedback;
-    closed.direct.feedback.omega = omega;
-    closed.direct.feedback.delay = delay;
-    s.arms = {closed};
-    s.linear = false;
-    // A run may end at its first failure: whether it failed is all a point
-    // counts, and an unstable loop's flailing would cost most of the time.
-    std::vector<EventKind>& stop = s.replay.events.stop_on;
-    stop = {EventKind::fall};
-    if (settings_.criterion == ScanCriterion::any_violation) {
-      stop.assign(kViolationKinds.begin(), kViolationKinds.end());
-      if (!s.replay.events.toe) std::erase(stop, EventKind::toe_scuff);
-    }
+    const StudyDefinition s = point_study(arm, delay, omega);
     const StudyContext context(model_, plan_, s);
     const std::vector<TrialRecord> records =
         run_level(context, level_index, s.trials, run_.threads, run_.cancel);
@@ -74,9 +59,37 @@ class Scanner {
     return p;
   }
 
+  // Trial 0's numerical floor at one point.
+  StudyContext::TrialFloor floor(const StudyArm& arm, std::size_t level_index, double delay,
+                                 double omega) const {
+    const StudyContext context(model_, plan_, point_study(arm, delay, omega));
+    return context.trial_floor(0, level_index, 0);
+  }
+
   std::size_t trials_run() const { return trials_run_; }
 
  private:
+  // The study of one point: the arm closed by the scan's law at omega and
+  // delay. Every point runs trials 0 .. n-1 of a level: the same perturbations.
+  StudyDefinition point_study(const StudyArm& arm, double delay, double omega) const {
+    StudyDefinition s = study_;
+    StudyArm closed = arm;
+    closed.direct.feedback = settings_.feedback;
+    closed.direct.feedback.omega = omega;
+    closed.direct.feedback.delay = delay;
+    s.arms = {closed};
+    s.linear = false;
+    // A run may end at its first failure: whether it failed is all a point
+    // counts, and an unstable loop's flailing would cost most of the time.
+    std::vector<EventKind>& stop = s.replay.events.stop_on;
+    stop = {EventKind::fall};
+    if (settings_.criterion == ScanCriterion::any_violation) {
+      stop.assign(kViolationKinds.begin(), kViolationKinds.end());
+      if (!s.replay.events.toe) std::erase(stop, EventKind::toe_scuff);
+    }
+    return s;
+  }
+
   const FiveLinkModel& model_;
   const PlannedMotion& plan_;
   const StudyDefinition& study_;
@@ -151,7 +164,7 @@ GainScanResult run_gain_scan(const FiveLinkModel& model, const PlannedMotion& pl
         }
         const auto passes = [&](const GainScanPoint& p) { return p.rate <= target; };
         const std::size_t grid = points.size();
-        GainWindow window{arm.name, study.levels[li], delay, {}, {}, {}, {}, {}, {}, {}};
+        GainWindow window{arm.name, study.levels[li], delay, {}, {}, {}, {}, {}, {}, {}, 0, {}};
         std::size_t first = 0;
         while (first < grid && !passes(points[first])) ++first;
         if (first < grid) {
@@ -197,6 +210,8 @@ GainScanResult run_gain_scan(const FiveLinkModel& model, const PlannedMotion& pl
             window.greatest_bracket = e.fail;
           }
         }
+        window.floor_omega = window.least_omega.value_or(settings.omegas.back());
+        window.floor = scanner.floor(arm, li, delay, window.floor_omega);
         std::sort(points.begin(), points.end(),
                   [](const GainScanPoint& a, const GainScanPoint& b) { return a.omega < b.omega; });
         for (const GainScanPoint& p : points) {

@@ -63,6 +63,11 @@ struct GainWindow {
   std::optional<double> greatest_omega, greatest_bracket;
   std::optional<double> uncertain_low, uncertain_high;
   std::optional<double> share_at_least;  // median feedback share at least_omega
+  // The numerical floor of the point's trials (StudyContext::trial_floor,
+  // trial 0 at the loop's own tolerances) at floor_omega: the least omega,
+  // or the grid's largest when none holds the step.
+  double floor_omega = 0;
+  StudyContext::TrialFloor floor;
 };
 
 struct GainScanResult {

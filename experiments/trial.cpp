@@ -133,6 +133,27 @@ TrialRecord StudyContext::run_tightened(std::size_t arm, std::size_t level_index
   return run_direct(study_.arms[arm], level_index, study_.levels.at(level_index), trial, factor);
 }
 
+StudyContext::TrialFloor StudyContext::trial_floor(std::size_t arm, std::size_t level_index,
+                                                   int trial) const {
+  constexpr double kFactor = 100;
+  const TrialRecord run = this->run(arm, level_index, trial);
+  const TrialRecord tight = run_tightened(arm, level_index, trial, kFactor);
+  const std::size_t n = std::min(run.deviation_curve.size(), tight.deviation_curve.size());
+  TrialFloor out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.floor_deg =
+        std::max(out.floor_deg, std::abs(run.deviation_curve[i] - tight.deviation_curve[i]));
+  }
+  const FeedbackSettings& loop = study_.arms[arm].direct.feedback;
+  const IntegratorSettings used =
+      loop.active() ? loop_integrator(study_.replay.integrator, loop) : study_.replay.integrator;
+  out.rtol = used.rtol;
+  out.atol = used.atol;
+  out.steps = run.steps.value_or(0);
+  out.tight_steps = tight.steps.value_or(0);
+  return out;
+}
+
 TrialRecord StudyContext::unperturbed(std::size_t arm) const {
   // Level 0 switches every perturbation off; index and trial 0 name it.
   return study_.arms.at(arm).side == StudySide::direct ? run_direct(study_.arms[arm], 0, 0.0, 0)

@@ -91,6 +91,16 @@ class StudyContext {
   // `factor`, the loop's included: what measures the trial's numerical floor.
   TrialRecord run_tightened(std::size_t arm, std::size_t level_index, int trial,
                             double factor) const;
+  // A direct trial's numerical floor: the trial against run_tightened(...,
+  // 100), the largest difference of their worst-joint deviation curves
+  // (deg; a lower bound on the angle error), at the arm's own rtol and atol
+  // (a loop's tolerance factor included).
+  struct TrialFloor {
+    double rtol = 0, atol = 0;
+    long steps = 0, tight_steps = 0;
+    double floor_deg = 0;
+  };
+  TrialFloor trial_floor(std::size_t arm, std::size_t level_index, int trial) const;
 
   // The scales the levels multiply, for reports: each joint's torque RMS
   // over the plan (N m), the angles' pooled RMS excursion (rad), and the

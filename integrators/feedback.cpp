@@ -87,16 +87,39 @@ FeedbackLoop::FeedbackLoop(const FiveLinkModel& controller, const PlannedMotion&
 
 FeedbackLoop::~FeedbackLoop() = default;
 
-void FeedbackLoop::accept(double t, const double* y, const double* ydot) {
-  Sample s{t, {}, {}};
+void FeedbackLoop::accept(double t, const double* y, const double* ydot, bool derivatives_jump) {
+  Sample s{t, derivatives_jump, {}, {}};
   std::copy(y, y + 10, s.y.begin());
   std::copy(ydot, ydot + 10, s.ydot.begin());
   history_.push_back(s);
 }
 
 void FeedbackLoop::forget_before(double t) {
-  while (history_.size() > 2 && history_[1].t < t - settings_.delay) history_.pop_front();
+  // Two samples at or before t - delay stay: the interpolant's third node.
+  while (history_.size() > 3 && history_[2].t < t - settings_.delay) history_.pop_front();
 }
+
+namespace {
+
+using State = Eigen::Array<double, 10, 1>;
+
+// The quintic through three step ends with their derivatives (Hermite
+// interpolation, Newton's divided differences on the doubled nodes t0 t0
+// t1 t1 t2 t2). Error (t-t0)^2 (t-t1)^2 (t-t2)^2 / 720 |x^(6)|: at most
+// 2.1e-4 h^6 |x^(6)| between equal steps h.
+State hermite_quintic(const double (&t)[3], const State (&y)[3], const State (&d)[3], double tm) {
+  const double h0 = t[1] - t[0], h1 = t[2] - t[1], h = t[2] - t[0];
+  const State s01 = (y[1] - y[0]) / h0, s12 = (y[2] - y[1]) / h1;
+  const State e0 = (s01 - d[0]) / h0, e1 = (d[1] - s01) / h0;
+  const State e2 = (s12 - d[1]) / h1, e3 = (d[2] - s12) / h1;
+  const State f0 = (e1 - e0) / h0, f1 = (e2 - e1) / h, f2 = (e3 - e2) / h1;
+  const State g0 = (f1 - f0) / h, g1 = (f2 - f1) / h;
+  const State k0 = (g1 - g0) / h;
+  const double a = tm - t[0], b = tm - t[1], c = tm - t[2];
+  return y[0] + a * (d[0] + a * (e0 + b * (f0 + b * (g0 + c * k0))));
+}
+
+}  // namespace
 
 void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5& qd) const {
   Eigen::Matrix<double, 10, 1> x = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(y);
@@ -105,23 +128,38 @@ void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5
     if (tm <= history_.front().t) {
       x = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(history_.front().y.data());
     } else {
-      // Cubic Hermite between the accepted steps around tm (the simulation
-      // keeps steps no longer than the delay, so tm is never past the last).
+      // Between the step ends around tm (the simulation keeps steps no
+      // longer than the delay, so tm is never past the last), with the one
+      // before them as the third node (or after, where the derivatives jump
+      // or at the start); cubic Hermite while only two are known on this
+      // side of a jump.
       auto hi = std::lower_bound(history_.begin(), history_.end(), tm,
                                  [](const Sample& s, double v) { return s.t < v; });
       if (hi == history_.end()) hi = std::prev(history_.end());
       const auto lo = hi == history_.begin() ? hi : std::prev(hi);
       const double h = hi->t - lo->t;
+      const auto state = [](const std::array<double, 10>& v) {
+        return State(Eigen::Map<const State>(v.data()));
+      };
+      State x_then;
       if (h <= 0) {
-        x = Eigen::Map<const Eigen::Matrix<double, 10, 1>>(hi->y.data());
+        x_then = state(hi->y);
+      } else if (const bool back = lo != history_.begin() && !lo->derivatives_jump;
+                 back || (std::next(hi) != history_.end() && !hi->derivatives_jump)) {
+        const auto first = back ? std::prev(lo) : lo;
+        const Sample* n[3] = {&*first, &*std::next(first), &*std::next(first, 2)};
+        const double ts[3] = {n[0]->t, n[1]->t, n[2]->t};
+        const State ys[3] = {state(n[0]->y), state(n[1]->y), state(n[2]->y)};
+        const State ds[3] = {state(n[0]->ydot), state(n[1]->ydot), state(n[2]->ydot)};
+        x_then = hermite_quintic(ts, ys, ds, tm);
       } else {
         const double s = std::clamp((tm - lo->t) / h, 0.0, 1.0);
         const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
         const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-        for (int i = 0; i < 10; ++i) {
-          x[i] = h00 * lo->y[i] + h10 * h * lo->ydot[i] + h01 * hi->y[i] + h11 * h * hi->ydot[i];
-        }
+        x_then = h00 * state(lo->y) + h10 * h * state(lo->ydot) + h01 * state(hi->y) +
+                 h11 * h * state(hi->ydot);
       }
+      x = x_then.matrix();
     }
   }
   q = x.head<5>();

@@ -127,16 +127,18 @@ class FeedbackLoop {
   // At t with the current state y = (q, qd): the state measured at
   // t - delay (from the history for a delay; before the start, the start).
   AppliedTorque torque(double t, const double* y) const;
-  // Records an accepted state (t increasing) with its derivative.
-  void accept(double t, const double* y, const double* ydot);
+  // Records an accepted state (t increasing) with its derivative;
+  // `derivatives_jump` marks a breaking point the interpolant must not span.
+  void accept(double t, const double* y, const double* ydot, bool derivatives_jump);
   // Nothing before t will be asked again (the start of the step just
-  // accepted): drops the history older than t - delay but one sample.
+  // accepted): drops the history older than t - delay but two samples.
   void forget_before(double t);
 
  private:
   struct Sample {
     double t;
-    std::array<double, 10> y, ydot;
+    bool derivatives_jump;           // a breaking point: no interpolant spans it
+    std::array<double, 10> y, ydot;  // x = (q, qd) and its derivative
   };
   void measured_state(double t, const double* y, Vector5& q, Vector5& qd) const;
 

@@ -76,7 +76,18 @@ class Run {
         integrator.max_step =
             integrator.max_step > 0 ? std::min(integrator.max_step, delay) : delay;
       }
-      if (delay > 0) accept(times_.front(), y_);
+      if (delay > 0) {
+        accept(times_.front(), y_, false);
+        // The delayed state switches from the start to the history at t0 +
+        // d, so the solution's derivatives jump there (the rates' second
+        // at t0 + d, the third at t0 + 2d, ...): the integrator stops at
+        // each, and the history's interpolant never spans one. Past 5d the
+        // jump is in the sixth derivative, which its error already holds.
+        for (int k = 1; k <= 5; ++k) {
+          const double t = times_.front() + k * delay;
+          if (t < times_.back() - 1e-9) breaks_.push_back(t);
+        }
+      }
       if (settings.deviation_coordinates) deviation_.emplace(ode_, *loop);
     }
     Eigen::Matrix<double, 10, 1> start = y_;
@@ -84,7 +95,7 @@ class Run {
     integrator_ =
         make_integrator(deviation_ ? static_cast<OdeSystem&>(*deviation_) : ode_, times_.front(),
                         std::span<const double>(start.data(), 10), integrator);
-    integrator_->set_stop_time(times_.back());
+    integrator_->set_stop_time(breaks_.empty() ? times_.back() : breaks_.front());
     result_.trajectory.reserve(times_.size() + 1);
   }
 
@@ -97,8 +108,15 @@ class Run {
     using Kind = OdeIntegrator::Step::Kind;
     while (next_ < times_.size() && !diverged()) {
       OdeIntegrator::Step step = integrator_->step(times_.back());
+      const bool at_break = step.kind == Kind::reached && next_break_ < breaks_.size();
+      if (at_break) {
+        step.kind = Kind::stepped;
+        ++next_break_;
+        integrator_->set_stop_time(next_break_ < breaks_.size() ? breaks_[next_break_]
+                                                                : times_.back());
+      }
       // Only a delayed loop reads the history.
-      if (delayed() && step.kind != OdeIntegrator::Step::Kind::failure) accept_step(step.t);
+      if (delayed() && step.kind != Kind::failure) accept_step(step.t, at_break);
       limit_work(step);
       if (step.kind != Kind::failure) record_outputs_passed(step);
       if (diverged()) break;
@@ -149,33 +167,25 @@ class Run {
   }
 
   // Tells the loop an accepted state (its derivative from the right-hand side).
-  void accept(double t, const Eigen::Matrix<double, 10, 1>& y) {
+  void accept(double t, const Eigen::Matrix<double, 10, 1>& y, bool at_break) {
     Eigen::Matrix<double, 10, 1> ydot;
     ode_.rhs(t, y.data(), ydot.data());
-    settings_.feedback->accept(t, y.data(), ydot.data());
+    settings_.feedback->accept(t, y.data(), ydot.data(), at_break);
     last_accepted_ = t;
   }
 
   bool delayed() const { return settings_.feedback && settings_.feedback->settings().delay > 0; }
 
-  // The step that just ended at t. A delayed loop reads its history by
-  // cubic Hermite interpolation; the method's own dense output at three
-  // interior points cuts that error 256-fold (from ~1e-5 to ~1e-7 of the
-  // correction at 10 ms steps), below the integrator's.
-  void accept_step(double t) {
+  // The step that just ended at t: its end state joins the loop's history
+  // (the loop interpolates between step ends, feedback.cpp). The method's
+  // dense output would cost ARKODE two right-hand sides per call.
+  void accept_step(double t, bool at_break) {
+    settings_.feedback->forget_before(last_accepted_);
     Eigen::Matrix<double, 10, 1> y;
-    const double t0 = last_accepted_;
-    // Outputs inside this step and the steps after it read from t0 - delay on.
-    settings_.feedback->forget_before(t0);
-    if (t > t0) {
-      for (int k = 1; k < 4; ++k) {
-        const double tk = t0 + (t - t0) * k / 4;
-        interpolate(tk, y);
-        accept(tk, y);
-      }
-    }
-    interpolate(t, y);
-    accept(t, y);
+    const std::span<const double> s = integrator_->state();
+    std::copy(s.begin(), s.end(), y.data());
+    if (deviation_) deviation_->to_state(t, y.data(), y.data());
+    accept(t, y, at_break);
   }
 
   bool diverged() const { return result_.status == SimulationStatus::diverged; }
@@ -261,6 +271,8 @@ class Run {
   std::unique_ptr<OdeIntegrator> integrator_;
   SimulationResult result_;
   double last_accepted_ = 0;    // the feedback loop's last history time
+  std::vector<double> breaks_;  // a delayed loop's breaking points, t0 + k d
+  std::size_t next_break_ = 0;  // the integrator's next stop among them
   std::size_t next_ = 1;        // the next output time to record
   long steps_toward_next_ = 0;  // steps since the last output
 };

@@ -25,7 +25,8 @@ struct SimulationSettings {
   bool planned_touchdown = false;
   // A closed loop around the input (integrators/feedback.hpp), or none. With
   // a delay, steps are kept no longer than the delay, so that the delayed
-  // state is always in the run's history.
+  // state is always in the run's history, and end at the breaking points
+  // t0 + k d (k <= 5), where the solution's derivatives jump.
   FeedbackLoop* feedback = nullptr;
   // With feedback: integrate the deviation from the loop's plan, z = x -
   // x_plan(t), with the error weighed on x (integrators/deviation_ode.hpp),

@@ -521,12 +521,18 @@ Table feedback_window_table(const fs::path& dir) {
   Table out{"feedback_window_" + stem,
             "How much feedback the direct approach needs (" + stem + ")",
             {"perturbation", "level", "delay (ms)", "least omega (rad/s)", "fails at",
-             "greatest omega (rad/s)", "fails again at", "undecided omegas", "feedback share"},
+             "greatest omega (rad/s)", "fails again at", "undecided omegas", "feedback share",
+             "floor (deg)"},
             {},
             ""};
   const auto cell = [&](const std::vector<std::string>& r, const char* c) {
     const std::string& v = r[w.column(c)];
     return v.empty() ? std::string("-") : significant(std::stod(v), 3);
+  };
+  // Files from before the scan measured its floor have no such column.
+  const auto floor_cell = [&](const std::vector<std::string>& r) {
+    return w.has_column("floor_deg") ? cell(r, "floor_deg") + " at " + cell(r, "floor_omega")
+                                     : std::string("-");
   };
   for (const auto& r : w.rows) {
     std::string undecided = "-";
@@ -538,7 +544,7 @@ Table feedback_window_table(const fs::path& dir) {
          significant(1000 * std::stod(r[w.column("delay_s")]), 3),
          r[w.column("least_omega")].empty() ? "none in the grid" : cell(r, "least_omega"),
          cell(r, "least_bracket"), cell(r, "greatest_omega"), cell(r, "greatest_bracket"),
-         undecided, cell(r, "share_at_least")});
+         undecided, cell(r, "share_at_least"), floor_cell(r)});
   }
   const Json& f = scan.at("feedback");
   out.note =
@@ -553,7 +559,10 @@ Table feedback_window_table(const fs::path& dir) {
       " bisection steps in ln omega between the grid's points (fails at: the bracket's "
       "other end). Undecided: the omegas whose 95 % Wilson interval of the rate holds the "
       "target. Feedback share: the median RMS of the feedback torque over the plan's, at "
-      "the least omega. " +
+      "the least omega. Floor: trial 0's worst-joint deviation against the same trial at 1/100 "
+      "of the loop's tolerances (deg, a lower bound on its angle error), at the least omega, or "
+      "the "
+      "grid's largest where none holds the step. " +
       std::to_string(file.json.at("record").at("settings").at("study").at("trials").get<int>()) +
       " trials per point on common random numbers. " +
       provenance_text(file.record, "From gaitlab gain-scan");

@@ -31,14 +31,16 @@ void write_gain_scan_result(const std::filesystem::path& out, ResultRecord recor
   write_text_csv(out / "scan.csv", points);
 
   TextTable windows{{"arm", "level", "delay_s", "least_omega", "least_bracket", "greatest_omega",
-                     "greatest_bracket", "uncertain_low", "uncertain_high", "share_at_least"},
+                     "greatest_bracket", "uncertain_low", "uncertain_high", "share_at_least",
+                     "floor_omega", "floor_deg"},
                     {}};
   Json window_json = Json::array();
   for (const GainWindow& w : result.windows) {
     windows.rows.push_back({w.arm, format_double(w.level), format_double(w.delay),
                             cell(w.least_omega), cell(w.least_bracket), cell(w.greatest_omega),
                             cell(w.greatest_bracket), cell(w.uncertain_low), cell(w.uncertain_high),
-                            cell(w.share_at_least)});
+                            cell(w.share_at_least), format_double(w.floor_omega),
+                            format_double(w.floor.floor_deg)});
     window_json.push_back({{"arm", w.arm},
                            {"level", w.level},
                            {"delay_s", w.delay},
@@ -48,7 +50,16 @@ void write_gain_scan_result(const std::filesystem::path& out, ResultRecord recor
                            {"greatest_bracket", value(w.greatest_bracket)},
                            {"uncertain_low", value(w.uncertain_low)},
                            {"uncertain_high", value(w.uncertain_high)},
-                           {"share_at_least", value(w.share_at_least)}});
+                           {"share_at_least", value(w.share_at_least)},
+                           // trial 0 at floor_omega against 1/100 of its tolerances
+                           {"floor",
+                            {{"omega_rad_per_s", w.floor_omega},
+                             {"trial", 0},
+                             {"rtol", w.floor.rtol},
+                             {"atol", w.floor.atol},
+                             {"steps", w.floor.steps},
+                             {"tight_steps", w.floor.tight_steps},
+                             {"floor_deg", w.floor.floor_deg}}}});
   }
   write_text_csv(out / "window.csv", windows);
 

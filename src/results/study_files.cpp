@@ -312,24 +312,11 @@ Json study_floors_json(const StudyContext& context) {
     for (std::size_t a = 0; a < study.arms.size(); ++a) {
       const StudyArm& arm = study.arms[a];
       if (arm.side != StudySide::direct) continue;
-      const TrialRecord run = context.run(a, level_index, 0);
-      const TrialRecord tight = context.run_tightened(a, level_index, 0, 100);
-      const std::size_t n = std::min(run.deviation_curve.size(), tight.deviation_curve.size());
-      double floor = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        floor = std::max(floor, std::abs(run.deviation_curve[i] - tight.deviation_curve[i]));
-      }
-      const IntegratorSettings used =
-          arm.direct.feedback.active()
-              ? loop_integrator(study.replay.integrator, arm.direct.feedback)
-              : study.replay.integrator;
-      trials[arm.name] = {{"level", *level},
-                          {"trial", 0},
-                          {"rtol", used.rtol},
-                          {"atol", used.atol},
-                          {"steps", run.steps.value_or(0)},
-                          {"tight_steps", tight.steps.value_or(0)},
-                          {"floor_deg", floor}};
+      const StudyContext::TrialFloor f = context.trial_floor(a, level_index, 0);
+      trials[arm.name] = {{"level", *level},         {"trial", 0},
+                          {"rtol", f.rtol},          {"atol", f.atol},
+                          {"steps", f.steps},        {"tight_steps", f.tight_steps},
+                          {"floor_deg", f.floor_deg}};
     }
     floors["trials"] = trials;
   }

@@ -150,6 +150,13 @@ TEST(CliFeedback, AGainScanWritesItsWindowAndJoinsThePairedTable) {
   EXPECT_EQ(record["run"]["points"], 3);  // two grid points and one bisection
   const std::string window = read_text(dir / "scan" / "window.csv");
   EXPECT_EQ(window.rfind("arm,level,delay_s,least_omega,", 0), 0u) << window;
+  // Each window's floor, at its least omega (40: the grid's passing point
+  // or the bisection's), with the loop's tolerances.
+  const Json& floor = record["windows"][0]["floor"];
+  EXPECT_EQ(floor["omega_rad_per_s"], record["windows"][0]["least_omega"]);
+  EXPECT_EQ(floor["rtol"], 1e-9);
+  EXPECT_GT(floor["tight_steps"].get<long>(), floor["steps"].get<long>());
+  EXPECT_NE(window.find(",floor_omega,floor_deg\n"), std::string::npos) << window;
 
   CommandResult r =
       gaitlab(dir, "tables " + (dir / "paired").string() + " " + (dir / "scan").string() +

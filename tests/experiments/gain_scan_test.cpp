@@ -66,6 +66,21 @@ TEST(GainScan, BisectsTheLeastOmegaBetweenAFailingAndAPassingPoint) {
   }
   EXPECT_EQ(r.points.front().rate, 1.0);  // omega 5 holds no trial
   EXPECT_EQ(r.points.back().rate, 0.0);
+  // The window's floor, at its least omega: trial 0 against the same trial
+  // at 1/100 of the default rtol 1e-9, with more steps. Local errors of
+  // 1e-9 amplified by at most the open loop's sigma_1 ~ 7e4 over the step
+  // (docs/sensitivity.md; the loop amplifies less) are < 1e-4 of the
+  // deviation the point reports (measured 2e-6 of it).
+  EXPECT_EQ(w.floor_omega, *w.least_omega);
+  EXPECT_EQ(w.floor.rtol, 1e-9);
+  EXPECT_GT(w.floor.steps, 0);
+  EXPECT_GT(w.floor.tight_steps, w.floor.steps);
+  for (const GainScanPoint& p : r.points) {
+    if (p.omega == *w.least_omega) {
+      EXPECT_GT(p.median_max_deviation, 0.1);  // deg: the regime the bound speaks of
+      EXPECT_LT(w.floor.floor_deg, 1e-4 * p.median_max_deviation);
+    }
+  }
 
   // The same points on two threads (each trial's record depends on its index).
   run.threads = 2;

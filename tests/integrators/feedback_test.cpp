@@ -124,11 +124,13 @@ TEST(Feedback, DelayReadsTheRunsOwnHistory) {
   // bias, a loop that holds the walker within a degree: the recorded
   // correction at each output time (every 10 ms) must be the law applied to
   // the trajectory's own sample one delay earlier. The loop reads its
-  // history by cubic Hermite interpolation on the method's dense output at
-  // quarter steps (steps no longer than the delay, so h / 4 <= 2.5 ms):
-  // error (h/4)^4 / 384 |x''''| ~ 1e-13 s^4 x 1e5 rad/s^5 = 1e-8 rad/s in
-  // the rates, times Kd M ~ 2 zeta w M ~ 800 N m s/rad: ~1e-5 N m, 1e-6 of
-  // the ~10 N m correction (measured 1.2e-6). Bound: 1e-5 of it.
+  // history by quintic Hermite interpolation over three step ends (steps
+  // no longer than the delay, h <= 10 ms), the integrator stopping at the
+  // breaking points t = k d: error 2.1e-4 h^6 |x^(6)|, with x^(6) of the
+  // rates ~ w^6 x 0.035 rad ~ 2e6 rad/s^7 (the loop's fastest mode on a 2
+  // deg error; the plan's harmonics are slower): ~5e-10 rad/s, times Kd M
+  // ~ 2 zeta w M ~ 800 N m s/rad: ~4e-7 N m, 4e-8 of the ~10 N m correction
+  // (measured 1.0e-8; 3e-5 without the breaking points). Bound: 1e-6 of it.
   const FiveLinkModel model;
   const PlannedMotion& plan = test::reference_plan();
   const PlanTorques exact(model, plan);
@@ -163,7 +165,7 @@ TEST(Feedback, DelayReadsTheRunsOwnHistory) {
   }
   EXPECT_LT(deviation, radians(2.0));  // the regime the bound assumes
   EXPECT_GT(scale, 1.0);
-  EXPECT_LT(worst, 1e-5 * scale);
+  EXPECT_LT(worst, 1e-6 * scale);
 }
 
 TEST(Feedback, TorqueLimitHoldsAndIsReported) {
