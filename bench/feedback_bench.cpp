@@ -2,9 +2,13 @@
 // default plan at the torque study's settings (100 Hz cubic samples, 1 %
 // white torque noise, ERK Fehlberg 7(8) at rtol 1e-9): one trial per
 // iteration, the trial index cycling so that every iteration is a new trial.
+// And the shipped gain scan, experiments/feedback.ini (issue: 200 trials per
+// point in under 2 minutes on 2 cores).
 #include <benchmark/benchmark.h>
 
 #include "bench/spec_plan.hpp"
+#include "experiments/gain_scan.hpp"
+#include "experiments/study_file.hpp"
 #include "experiments/trial.hpp"
 
 namespace gaitlab {
@@ -58,6 +62,35 @@ BENCHMARK(BM_DirectTrial)
     ->Args({2, 100})
     ->Args({3, 100})
     ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// Arg 0: trials per point; arg 1: threads. The file's study on the default
+// plan (the file names results/first_step, which make demo writes from the
+// same problem).
+void BM_GainScan(benchmark::State& state) {
+  StudyOverrides overrides;
+  overrides.trials = static_cast<int>(state.range(0));
+  const GainScanFile file = load_gain_scan_file(
+      std::filesystem::path(GAITLAB_SOURCE_DIR) / "experiments/feedback.ini", overrides);
+  RunSettings run;
+  run.threads = static_cast<unsigned>(state.range(1));
+  const PlannedMotion& plan = bench::default_plan();
+  std::size_t trials = 0, points = 0;
+  for (auto _ : state) {
+    const GainScanResult r = run_gain_scan(FiveLinkModel(), plan, file.study.study, file.scan, run);
+    trials += r.trials_run;
+    points += r.points.size();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(trials));
+  state.counters["points"] =
+      benchmark::Counter(static_cast<double>(points) / static_cast<double>(state.iterations()));
+  state.SetLabel("experiments/feedback.ini");
+}
+BENCHMARK(BM_GainScan)
+    ->ArgNames({"trials", "threads"})
+    ->Args({200, 2})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 }  // namespace
