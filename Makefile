@@ -64,8 +64,10 @@ reproduction: build
 results-doc: build
 	RESULTS=$(RESULTS) scripts/results-doc
 
+# Every benchmark, then the open issues' goals beside the medians.
 bench: build
-	$(BUILD)/bench/gaitlab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	scripts/bench-goals $(BUILD)/bench/gaitlab_bench --benchmark_repetitions=5 \
+	  --benchmark_report_aggregates_only=true
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -90,6 +90,7 @@ BENCHMARK(BM_GainScan)
     ->ArgNames({"trials", "threads"})
     ->Args({200, 2})
     ->Iterations(1)
+    ->Repetitions(1)  // 47 s here; make bench's five repetitions would take four minutes
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
