@@ -1,5 +1,6 @@
 // Cost of one evaluation of the paper's first-step NLP (issue goal: cost plus
-// constraints under 20 us at N = 100, K = 2), with and without gradients.
+// constraints under 6.5 us at N = 100, K = 2; 20 us with gradients), and how
+// it grows with N and K (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include "optim/first_step_problem.hpp"
@@ -12,17 +13,21 @@ namespace {
 void BM_FirstStepEvaluation(benchmark::State& state) {
   FirstStepDefinition d;
   d.intervals = static_cast<int>(state.range(0));
+  d.fourier_terms = static_cast<int>(state.range(1));
   const FirstStepProblem problem(FiveLinkModel(), d);
   std::vector<double> x = problem.nominal_start();
   NlpEvaluation e;
-  const bool gradients = state.range(1) != 0;
+  const bool gradients = state.range(2) != 0;
   for (auto _ : state) {
     x[0] += 1e-12;  // a new point each time, as an optimizer gives
     problem.evaluate(x, gradients, e);
     benchmark::DoNotOptimize(e.cost);
   }
 }
-BENCHMARK(BM_FirstStepEvaluation)->ArgNames({"N", "gradients"})->Args({100, 0})->Args({100, 1});
+BENCHMARK(BM_FirstStepEvaluation)
+    ->ArgNames({"N", "K", "gradients"})
+    ->ArgsProduct({{40, 100, 200}, {2}, {0, 1}})
+    ->ArgsProduct({{100}, {4}, {0, 1}});
 
 // The paper's simplex made to work (issue: 120,000 evaluations in under 2 s):
 // Nelder-Mead by penalty continuation from the nominal start, one start.
