@@ -64,10 +64,12 @@ reproduction: build
 results-doc: build
 	RESULTS=$(RESULTS) scripts/results-doc
 
-# Every benchmark, then the open issues' goals beside the medians.
+# Every benchmark, then the open issues' goals beside the medians; the
+# repetitions interleaved at random, so that a ratio of two benchmarks is
+# not a drift of the machine's load between them.
 bench: build
 	scripts/bench-goals $(BUILD)/bench/gaitlab_bench --benchmark_repetitions=5 \
-	  --benchmark_report_aggregates_only=true
+	  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
