@@ -102,12 +102,14 @@ void FeedbackLoop::forget_before(double t) {
 namespace {
 
 using State = Eigen::Array<double, 10, 1>;
+using StateMap = Eigen::Map<const State>;
 
-// The quintic through three step ends with their derivatives (Hermite
+// The quintic through three step ends (t, x, x') at tm (Hermite
 // interpolation, Newton's divided differences on the doubled nodes t0 t0
 // t1 t1 t2 t2). Error (t-t0)^2 (t-t1)^2 (t-t2)^2 / 720 |x^(6)|: at most
 // 2.1e-4 h^6 |x^(6)| between equal steps h.
-State hermite_quintic(const double (&t)[3], const State (&y)[3], const State (&d)[3], double tm) {
+State hermite_quintic(const double (&t)[3], const StateMap (&y)[3], const StateMap (&d)[3],
+                      double tm) {
   const double h0 = t[1] - t[0], h1 = t[2] - t[1], h = t[2] - t[0];
   const State s01 = (y[1] - y[0]) / h0, s12 = (y[2] - y[1]) / h1;
   const State e0 = (s01 - d[0]) / h0, e1 = (d[1] - s01) / h0;
@@ -138,28 +140,25 @@ void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5
       if (hi == history_.end()) hi = std::prev(history_.end());
       const auto lo = hi == history_.begin() ? hi : std::prev(hi);
       const double h = hi->t - lo->t;
-      const auto state = [](const std::array<double, 10>& v) {
-        return State(Eigen::Map<const State>(v.data()));
-      };
-      State x_then;
       if (h <= 0) {
-        x_then = state(hi->y);
+        x = StateMap(hi->y.data()).matrix();
       } else if (const bool back = lo != history_.begin() && !lo->derivatives_jump;
                  back || (std::next(hi) != history_.end() && !hi->derivatives_jump)) {
-        const auto first = back ? std::prev(lo) : lo;
-        const Sample* n[3] = {&*first, &*std::next(first), &*std::next(first, 2)};
-        const double ts[3] = {n[0]->t, n[1]->t, n[2]->t};
-        const State ys[3] = {state(n[0]->y), state(n[1]->y), state(n[2]->y)};
-        const State ds[3] = {state(n[0]->ydot), state(n[1]->ydot), state(n[2]->ydot)};
-        x_then = hermite_quintic(ts, ys, ds, tm);
+        const Sample& a = back ? *std::prev(lo) : *lo;
+        const Sample& b = back ? *lo : *hi;
+        const Sample& c = back ? *hi : *std::next(hi);
+        x = hermite_quintic(
+                {a.t, b.t, c.t}, {StateMap(a.y.data()), StateMap(b.y.data()), StateMap(c.y.data())},
+                {StateMap(a.ydot.data()), StateMap(b.ydot.data()), StateMap(c.ydot.data())}, tm)
+                .matrix();
       } else {
         const double s = std::clamp((tm - lo->t) / h, 0.0, 1.0);
         const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
         const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-        x_then = h00 * state(lo->y) + h10 * h * state(lo->ydot) + h01 * state(hi->y) +
-                 h11 * h * state(hi->ydot);
+        x = (h00 * StateMap(lo->y.data()) + h10 * h * StateMap(lo->ydot.data()) +
+             h01 * StateMap(hi->y.data()) + h11 * h * StateMap(hi->ydot.data()))
+                .matrix();
       }
-      x = x_then.matrix();
     }
   }
   q = x.head<5>();

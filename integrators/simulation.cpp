@@ -182,19 +182,18 @@ class Run {
   void accept_step(double t, bool at_break) {
     settings_.feedback->forget_before(last_accepted_);
     Eigen::Matrix<double, 10, 1> y;
-    const std::span<const double> s = integrator_->state();
-    std::copy(s.begin(), s.end(), y.data());
-    if (deviation_) deviation_->to_state(t, y.data(), y.data());
+    state_now(y);
     accept(t, y, at_break);
   }
 
   bool diverged() const { return result_.status == SimulationStatus::diverged; }
 
-  // The integrator's state, and its interpolant at t, as x = (q, qd).
-  void load_state() {
+  // The integrator's state (into y_, or y), and its interpolant at t, as x = (q, qd).
+  void load_state() { state_now(y_); }
+  void state_now(Eigen::Matrix<double, 10, 1>& y) const {
     const std::span<const double> s = integrator_->state();
-    std::copy(s.begin(), s.end(), y_.data());
-    if (deviation_) deviation_->to_state(integrator_->time(), y_.data(), y_.data());
+    std::copy(s.begin(), s.end(), y.data());
+    if (deviation_) deviation_->to_state(integrator_->time(), y.data(), y.data());
   }
   void interpolate(double t, Eigen::Matrix<double, 10, 1>& y) const {
     integrator_->interpolate(t, std::span<double>(y.data(), 10));

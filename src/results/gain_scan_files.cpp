@@ -36,6 +36,9 @@ void write_gain_scan_result(const std::filesystem::path& out, ResultRecord recor
                     {}};
   Json window_json = Json::array();
   for (const GainWindow& w : result.windows) {
+    // trial 0 at floor_omega against 1/100 of its tolerances
+    Json floor = trial_floor_json(w.floor);
+    floor["omega_rad_per_s"] = w.floor_omega;
     windows.rows.push_back({w.arm, format_double(w.level), format_double(w.delay),
                             cell(w.least_omega), cell(w.least_bracket), cell(w.greatest_omega),
                             cell(w.greatest_bracket), cell(w.uncertain_low), cell(w.uncertain_high),
@@ -51,15 +54,7 @@ void write_gain_scan_result(const std::filesystem::path& out, ResultRecord recor
                            {"uncertain_low", value(w.uncertain_low)},
                            {"uncertain_high", value(w.uncertain_high)},
                            {"share_at_least", value(w.share_at_least)},
-                           // trial 0 at floor_omega against 1/100 of its tolerances
-                           {"floor",
-                            {{"omega_rad_per_s", w.floor_omega},
-                             {"trial", 0},
-                             {"rtol", w.floor.rtol},
-                             {"atol", w.floor.atol},
-                             {"steps", w.floor.steps},
-                             {"tight_steps", w.floor.tight_steps},
-                             {"floor_deg", w.floor.floor_deg}}}});
+                           {"floor", floor}});
   }
   write_text_csv(out / "window.csv", windows);
 

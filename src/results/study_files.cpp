@@ -266,6 +266,15 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
   write_text_csv(path, summary_table(rows).table);
 }
 
+Json trial_floor_json(const StudyContext::TrialFloor& floor) {
+  return {{"trial", 0},
+          {"rtol", floor.rtol},
+          {"atol", floor.atol},
+          {"steps", floor.steps},
+          {"tight_steps", floor.tight_steps},
+          {"floor_deg", floor.floor_deg}};
+}
+
 Json study_floors_json(const StudyContext& context) {
   const StudyDefinition& study = context.study();
   Json floors = Json::object();
@@ -312,11 +321,9 @@ Json study_floors_json(const StudyContext& context) {
     for (std::size_t a = 0; a < study.arms.size(); ++a) {
       const StudyArm& arm = study.arms[a];
       if (arm.side != StudySide::direct) continue;
-      const StudyContext::TrialFloor f = context.trial_floor(a, level_index, 0);
-      trials[arm.name] = {{"level", *level},         {"trial", 0},
-                          {"rtol", f.rtol},          {"atol", f.atol},
-                          {"steps", f.steps},        {"tight_steps", f.tight_steps},
-                          {"floor_deg", f.floor_deg}};
+      Json floor = trial_floor_json(context.trial_floor(a, level_index, 0));
+      floor["level"] = *level;
+      trials[arm.name] = floor;
     }
     floors["trials"] = trials;
   }

@@ -49,6 +49,9 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
 // "unperturbed", each arm at level 0 (the direct side's input with no
 // perturbation, the inverse side's estimate from noise-free samples).
 Json study_floors_json(const StudyContext& context);
+// One trial's floor (StudyContext::trial_floor) for a result file: trial 0,
+// its rtol and atol, both runs' steps and floor_deg.
+Json trial_floor_json(const StudyContext::TrialFloor& floor);
 
 // The study definition as JSON (the record's settings; `gaitlab merge`
 // compares the parts' for equality).

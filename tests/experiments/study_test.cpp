@@ -86,16 +86,23 @@ TEST(Study, OneAndTwoThreadsGiveIdenticalTrials) {
   EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
 }
 
+// One level (1 %) of `trials` trials on 100 Hz cubic torque samples, seed 5:
+// the closed-loop tests' study, its arms added by each test.
+StudyDefinition sampled_noise_study(int trials) {
+  StudyDefinition s;
+  s.levels = {0.01};
+  s.trials = trials;
+  s.seed = 5;
+  s.replay.input = ReplayInput::sampled;
+  return s;
+}
+
 TEST(Study, ClosedLoopArmsAreDeterministicAndPairedWithTheOpenLoop) {
   // Torque noise on an open-loop arm and on the same arm with a noisy
   // computed-torque loop: the loop's record columns and rows, one and two
   // threads identical, the trials file read back whole, and the loop
   // holding the plan far closer than the open loop on the same noise.
-  StudyDefinition s;
-  s.levels = {0.01};
-  s.trials = 4;
-  s.seed = 5;
-  s.replay.input = ReplayInput::sampled;
+  StudyDefinition s = sampled_noise_study(4);
   DirectPerturbation open, closed;
   open.torque_noise = closed.torque_noise = 1;
   closed.feedback.law = FeedbackLaw::computed_torque;
@@ -147,11 +154,7 @@ TEST(Study, ALoopsToleranceFactorLoosensItsTrialsAndItsFloorIsMeasuredThere) {
   // integration error was measured at ~1e-6 deg (three seeds, against rtol
   // 1e-13); 1e-4 deg leaves two decades and is still four below the 1 deg
   // threshold the study reports times to.
-  StudyDefinition s;
-  s.levels = {0.01};
-  s.trials = 1;
-  s.seed = 5;
-  s.replay.input = ReplayInput::sampled;
+  StudyDefinition s = sampled_noise_study(1);
   DirectPerturbation open, closed, loose;
   open.torque_noise = closed.torque_noise = loose.torque_noise = 1;
   closed.feedback.law = loose.feedback.law = FeedbackLaw::pd;
