@@ -167,6 +167,7 @@ target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_
 
 # Direct dynamics: the integrators (ARKODE ERKStep, CVODE), torque inputs, events, replay.
 gaitlab_library(gaitlab_integrators
+  integrators/serial_vector_ops.cpp
   integrators/sundials_handles.cpp
   integrators/ode_integrator.cpp
   integrators/cvode_integrator.cpp

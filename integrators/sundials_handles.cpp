@@ -1,5 +1,7 @@
 #include "integrators/sundials_handles.hpp"
 
+#include "integrators/serial_vector_ops.hpp"
+
 #include <arkode/arkode.h>
 #include <cvodes/cvodes.h>
 
@@ -14,6 +16,7 @@ Vector serial_vector(sunindextype n, SUNContext context, const double* values) {
   if (N_VEnableFusedOps_Serial(v.get(), SUNTRUE) != 0) {
     throw std::runtime_error("SUNDIALS refused fused vector operations");
   }
+  use_compiled_serial_ops(v.get());
   return v;
 }
 

@@ -31,6 +31,7 @@ add_executable(gaitlab_tests
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
   integrators/sensitivity_test.cpp
+  integrators/serial_vector_ops_test.cpp
   integrators/linear_propagation_test.cpp
   integrators/feedback_test.cpp
   integrators/deviation_ode_test.cpp
