@@ -204,6 +204,7 @@ gaitlab_library(gaitlab_experiments
   experiments/study_file.cpp
   experiments/trial.cpp
   experiments/study_runner.cpp
+  experiments/study_summary.cpp
   experiments/linear_prediction.cpp
   experiments/gain_scan.cpp
   experiments/sensitivity_report.cpp

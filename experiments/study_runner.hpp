@@ -1,7 +1,7 @@
 // Runs a study's trials on several threads, or a deterministic shard of them,
 // and summarizes them: per arm and level, the mean, median and 95th
 // percentile of each metric, each violation's rate with a 95 % Wilson
-// interval, and the median time to it.
+// interval, and the median time to it (experiments/study_summary.hpp).
 #pragma once
 
 #include <atomic>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/study_summary.hpp"
 #include "experiments/trial.hpp"
 
 namespace gaitlab {
@@ -36,15 +37,26 @@ class StudyCancelled : public std::runtime_error {
   StudyCancelled() : std::runtime_error("study: interrupted") {}
 };
 
-// Every (arm, level, trial) of the study in this shard, in the study's order
-// (arm, then level, then trial); the records do not depend on the threads.
-// Throws std::invalid_argument, before allocating, when this part's records
-// would need more than kMaxTrialMemoryBytes (trial_memory_estimate).
+// Runs every (arm, level, trial) of the study in this shard and hands each
+// record to `sink` in the study's order (arm, then level, then trial),
+// whatever the threads: a reorder buffer keeps the records finished ahead
+// of the next one, and a worker waits before starting a trial more than
+// kReorderWindow ahead of it, so at most kReorderWindow + threads records
+// are held at once. `sink` is called under a lock (one call at a time); an
+// exception it throws stops the run and is rethrown. Returns the trials run.
+using TrialSink = std::function<void(TrialRecord&&)>;
+std::size_t stream_trials(const StudyContext& context, const RunSettings& settings,
+                          const TrialSink& sink);
+inline constexpr std::size_t kReorderWindow = 256;
+
+// The same records collected in memory (tests, benchmarks, the Python
+// module). Throws std::invalid_argument, before running, when this part's
+// records would need more than kMaxTrialMemoryBytes (trial_memory_estimate).
 std::vector<TrialRecord> run_trials(const StudyContext& context, const RunSettings& settings);
 
-// The records of one part live in memory until they are written: each holds
-// its metrics and, on the direct side, a deviation curve of output-points
-// doubles. 4 GiB is a sixth of these machines; a larger study runs in shards.
+// run_trials holds every record: each holds its metrics and, on the direct
+// side, a deviation curve of output-points doubles. 4 GiB is a sixth of
+// these machines; `gaitlab study` streams and has no such limit.
 inline constexpr std::size_t kMaxTrialMemoryBytes = std::size_t{4} << 30;
 // Bytes of the records of shard `shard` of `study` (an estimate from above).
 std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& shard);
@@ -52,26 +64,5 @@ std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& sha
 // Puts records from shards back in the study's order; throws
 // std::invalid_argument on a duplicate (arm, level, trial).
 void sort_trials(std::vector<TrialRecord>& records, const StudyDefinition& study);
-
-// One statistic row: for a distribution metric mean, median and p95 are set
-// and rate is empty; for an event metric rate and its interval are set and
-// mean, median, p95 describe the event's time among the trials that had it.
-struct SummaryRow {
-  std::string arm;
-  StudySide side;
-  double level;
-  std::string metric;
-  std::size_t n;  // trials (distribution) or trials with the event (event)
-  std::optional<double> mean, median, p95;
-  std::optional<double> rate, rate_low, rate_high;
-};
-
-// `sorted_records` in the study's order (run_trials or sort_trials).
-std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& sorted_records);
-
-// Wilson score interval at 95 % (z = 1.96) for k successes in n trials.
-std::pair<double, double> wilson_interval(std::size_t k, std::size_t n);
-// Linear interpolation between order statistics (R's type 7), p in [0, 1].
-double percentile(std::vector<double> values, double p);
 
 }  // namespace gaitlab

@@ -47,8 +47,10 @@ std::unique_ptr<std::remove_pointer_t<T>, D> owned(T handle, const char* what) {
 }
 
 // A serial vector of n entries, copied from `values` (n of them) when given,
-// with fused kernels on: for a 10-state system the integrators' per-step
-// vector work, not the right-hand side, is most of the cost.
+// with fused kernels on and its arithmetic compiled with this project
+// (integrators/serial_vector_ops.hpp: Debian's library is built without
+// optimisation): for a 10-state system the integrators' per-step vector
+// work, not the right-hand side, was most of the cost.
 Vector serial_vector(sunindextype n, SUNContext context, const double* values = nullptr);
 
 // What the callbacks reach through user_data (pass a CallbackState*): the

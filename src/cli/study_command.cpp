@@ -66,19 +66,17 @@ int run(const po::variables_map& vm, const Context& context) {
   ResultDirectory set(out);
   const PlanFile plan = resolve_study_plan(definition.plan, set, record);
 
-  const auto began = std::chrono::steady_clock::now();
   const StudyContext context_of_trials(FiveLinkModel(plan.model), plan.plan, study,
                                        plan.continuation);
-  const std::vector<TrialRecord> records = run_trials(context_of_trials, run);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  write_study_result(set.path(), record, context_of_trials, records, run, seconds);
+  // The trials stream into the files as they finish (memory does not grow
+  // with their number).
+  const StudyRunResult ran = run_study(set.path(), record, context_of_trials, run);
   set.commit();
 
   std::printf("study %s: %zu trials (%zu arms x %zu levels x %d, shard %d/%d) in %.2f s, %.0f/s\n",
-              study.name.c_str(), records.size(), study.arms.size(), study.levels.size(),
-              study.trials, run.shard.index, run.shard.count, seconds,
-              records.size() / std::max(seconds, 1e-9));
+              study.name.c_str(), ran.trials, study.arms.size(), study.levels.size(),
+              study.trials, run.shard.index, run.shard.count, ran.seconds,
+              ran.trials / std::max(ran.seconds, 1e-9));
   std::printf("  wrote %s/{trials.csv, deviation_curves.csv, summary.csv, study.json}\n",
               out.c_str());
   return kExitOk;

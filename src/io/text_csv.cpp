@@ -54,91 +54,123 @@ std::string one_line(const std::string& text) {
 
 }  // namespace
 
-TextTable read_text_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
-
-  TextTable table;
+CsvReader::CsvReader(const std::filesystem::path& path)
+    : path_(path), in_(path, std::ios::binary), buffer_(std::size_t{1} << 16) {
+  if (!in_) throw std::runtime_error(path.string() + ": cannot open for reading");
+  if (peek() == 0xEF) {  // a UTF-8 byte-order mark
+    const std::size_t at = position_;
+    if (filled_ - at >= 3 && static_cast<unsigned char>(buffer_[at + 1]) == 0xBB &&
+        static_cast<unsigned char>(buffer_[at + 2]) == 0xBF) {
+      position_ += 3;
+    }
+  }
   std::vector<std::string> row;
-  std::string cell;
-  std::size_t line = 1, row_line = 1;
-  bool quoted = false, any = false;
-  const auto end_row = [&]() {
-    row.push_back(cell);
-    cell.clear();
-    if (!(row.size() == 1 && row[0].empty())) {  // skip blank lines
-      if (table.columns.empty()) {
-        std::unordered_set<std::string> seen;  // one pass: a wide header stays linear
-        for (const std::string& name : row) {
-          if (!seen.insert(name).second) {
-            throw std::runtime_error(path.string() + ":" + std::to_string(row_line) + ": column '" +
-                                     one_line(name) + "' appears twice in the header");
-          }
-        }
-        table.columns = row;
-      } else if (row.size() != table.columns.size()) {
-        throw std::runtime_error(path.string() + ":" + std::to_string(row_line) + ": " +
-                                 std::to_string(row.size()) + " cells, but the header has " +
-                                 std::to_string(table.columns.size()) + " columns");
-      } else {
-        table.rows.push_back(row);
+  while (read_row(row)) {
+    if (row.size() == 1 && row[0].empty()) continue;  // blank lines
+    std::unordered_set<std::string> seen;             // one pass: a wide header stays linear
+    for (const std::string& name : row) {
+      if (!seen.insert(name).second) {
+        throw std::runtime_error(path_.string() + ":" + std::to_string(row_line_) + ": column '" +
+                                 one_line(name) + "' appears twice in the header");
       }
     }
-    row.clear();
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
+    columns_ = std::move(row);
+    return;
+  }
+  throw std::runtime_error(path_.string() + ": empty file, expected a header line");
+}
+
+int CsvReader::peek() {
+  if (position_ == filled_) {
+    in_.read(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    filled_ = static_cast<std::size_t>(in_.gcount());
+    position_ = 0;
+    if (filled_ == 0) return -1;
+  }
+  return static_cast<unsigned char>(buffer_[position_]);
+}
+
+int CsvReader::get() {
+  const int c = peek();
+  if (c >= 0) ++position_;
+  return c;
+}
+
+bool CsvReader::read_row(std::vector<std::string>& row) {
+  row.clear();
+  std::string cell;
+  bool quoted = false, any = false;
+  row_line_ = line_;
+  for (int c; (c = get()) >= 0;) {
     any = true;
     if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+      if (c == '"' && peek() == '"') {
         cell += '"';
-        ++i;
+        get();
       } else if (c == '"') {
         quoted = false;
       } else {
-        if (c == '\n') ++line;
-        cell += c;
+        if (c == '\n') ++line_;
+        cell += static_cast<char>(c);
       }
     } else if (c == '"' && cell.empty()) {
       quoted = true;
     } else if (c == ',') {
-      row.push_back(cell);
+      row.push_back(std::move(cell));
       cell.clear();
     } else if (c == '\n') {
       if (!cell.empty() && cell.back() == '\r') cell.pop_back();
-      end_row();
-      row_line = ++line;
+      row.push_back(std::move(cell));
+      ++line_;
+      return true;
     } else {
-      cell += c;
+      cell += static_cast<char>(c);
     }
   }
-  if (quoted)
-    throw std::runtime_error(path.string() + ":" + std::to_string(row_line) +
+  if (quoted) {
+    throw std::runtime_error(path_.string() + ":" + std::to_string(row_line_) +
                              ": unterminated quote");
-  if (any && (!cell.empty() || !row.empty())) end_row();
-  if (table.columns.empty())
-    throw std::runtime_error(path.string() + ": empty file, expected a header line");
+  }
+  if (!any) return false;
+  row.push_back(std::move(cell));
+  return true;
+}
+
+bool CsvReader::next(std::vector<std::string>& row) {
+  while (read_row(row)) {
+    if (row.size() == 1 && row[0].empty()) continue;  // blank lines
+    if (row.size() != columns_.size()) {
+      throw std::runtime_error(path_.string() + ":" + std::to_string(row_line_) + ": " +
+                               std::to_string(row.size()) + " cells, but the header has " +
+                               std::to_string(columns_.size()) + " columns");
+    }
+    return true;
+  }
+  return false;
+}
+
+TextTable read_text_csv(const std::filesystem::path& path) {
+  CsvReader reader(path);
+  TextTable table{reader.columns(), {}};
+  for (std::vector<std::string> row; reader.next(row);) table.rows.push_back(std::move(row));
   return table;
+}
+
+void write_csv_line(std::ostream& out, const std::vector<std::string>& cells) {
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) out << ',';
+    write_cell(out, cells[i]);
+  }
+  out << '\n';
 }
 
 void write_text_csv(const std::filesystem::path& path, const TextTable& table) {
   write_file_atomically(path, [&](std::ostream& out) {
-    const auto line = [&](const std::vector<std::string>& cells) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (i) out << ',';
-        write_cell(out, cells[i]);
-      }
-      out << '\n';
-    };
-    line(table.columns);
+    write_csv_line(out, table.columns);
     for (const std::vector<std::string>& row : table.rows) {
       if (row.size() != table.columns.size())
         throw std::logic_error("text table row of the wrong length");
-      line(row);
+      write_csv_line(out, row);
     }
   });
 }

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -21,5 +23,32 @@ struct TextTable {
 // unterminated quote or a row of the wrong length.
 TextTable read_text_csv(const std::filesystem::path& path);
 void write_text_csv(const std::filesystem::path& path, const TextTable& table);
+
+// One line of cells as write_text_csv writes it (for writers that stream
+// their rows into write_file_atomically's stream).
+void write_csv_line(std::ostream& out, const std::vector<std::string>& cells);
+
+// A CSV file read row by row, by read_text_csv's rules and with its errors,
+// holding one buffer and one row (files larger than memory).
+class CsvReader {
+ public:
+  // Opens `path` and reads its header.
+  explicit CsvReader(const std::filesystem::path& path);
+  const std::vector<std::string>& columns() const { return columns_; }
+  // The next data row (blank lines skipped) into `row`; false at the end.
+  bool next(std::vector<std::string>& row);
+
+ private:
+  bool read_row(std::vector<std::string>& row);  // any row; false at the end
+  int get();                                     // the next byte, or -1
+  int peek();
+
+  std::filesystem::path path_;
+  std::ifstream in_;
+  std::vector<char> buffer_;
+  std::size_t position_ = 0, filled_ = 0;
+  std::size_t line_ = 1, row_line_ = 1;
+  std::vector<std::string> columns_;
+};
 
 }  // namespace gaitlab

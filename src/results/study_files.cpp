@@ -1,13 +1,18 @@
 #include "results/study_files.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <queue>
 #include <stdexcept>
 #include <tuple>
 
+#include "io/atomic_file.hpp"
 #include "io/file_error.hpp"
 #include "io/numeric_csv.hpp"
 #include "io/text_csv.hpp"
@@ -62,40 +67,49 @@ ColumnKind trial_column_kind(const std::string& column) {
   return ColumnKind::number;
 }
 
+namespace {
+
+std::vector<std::string> trial_row(const TrialRecord& r, bool feedback) {
+  std::vector<std::string> row{r.arm,
+                               study_side_name(r.side),
+                               std::to_string(r.level_index),
+                               format_double(r.level),
+                               std::to_string(r.trial),
+                               r.status,
+                               cell(r.end_time),
+                               cell(r.max_deviation),
+                               cell(r.final_deviation)};
+  for (const auto& e : r.exceeds) row.push_back(cell(e));
+  const std::optional<std::size_t> first = r.first_violation_kind();
+  row.push_back(first ? event_name(kViolationKinds[*first]) : "");
+  row.push_back(cell(r.first_violation()));
+  for (const auto& v : r.violation_times) row.push_back(cell(v));
+  row.push_back(cell(r.steps));
+  for (const auto& e : r.rms_error) row.push_back(cell(e));
+  for (const auto& e : r.peak_error) row.push_back(cell(e));
+  for (const auto& e : r.interior_rms_error) row.push_back(cell(e));
+  for (const auto& e : r.own_relative_rms_error) row.push_back(cell(e));
+  row.insert(row.end(), {cell(r.relative_rms_error), cell(r.relative_peak_error),
+                         cell(r.interior_relative_rms_error),
+                         r.worst_joint ? "T" + std::to_string(kLinkNumber[*r.worst_joint]) : "",
+                         cell(r.worst_joint_relative_rms_error), r.message});
+  if (feedback) row.insert(row.end(), {cell(r.feedback_share), cell(r.torque_limit_share)});
+  return row;
+}
+
+// trials.csv has the closed-loop columns when any of its trials ran a loop.
+bool any_feedback(const std::vector<TrialRecord>& records) {
+  return std::any_of(records.begin(), records.end(),
+                     [](const TrialRecord& r) { return r.feedback_share.has_value(); });
+}
+
+}  // namespace
+
 StudyTable trials_table(const std::vector<TrialRecord>& records) {
-  const bool feedback = std::any_of(records.begin(), records.end(), [](const TrialRecord& r) {
-    return r.feedback_share.has_value();
-  });
+  const bool feedback = any_feedback(records);
   StudyTable out{{trial_columns(feedback), {}}, {}};
   for (const std::string& c : out.table.columns) out.kinds.push_back(trial_column_kind(c));
-  TextTable& t = out.table;
-  for (const TrialRecord& r : records) {
-    std::vector<std::string> row{r.arm,
-                                 study_side_name(r.side),
-                                 std::to_string(r.level_index),
-                                 format_double(r.level),
-                                 std::to_string(r.trial),
-                                 r.status,
-                                 cell(r.end_time),
-                                 cell(r.max_deviation),
-                                 cell(r.final_deviation)};
-    for (const auto& e : r.exceeds) row.push_back(cell(e));
-    const std::optional<std::size_t> first = r.first_violation_kind();
-    row.push_back(first ? event_name(kViolationKinds[*first]) : "");
-    row.push_back(cell(r.first_violation()));
-    for (const auto& v : r.violation_times) row.push_back(cell(v));
-    row.push_back(cell(r.steps));
-    for (const auto& e : r.rms_error) row.push_back(cell(e));
-    for (const auto& e : r.peak_error) row.push_back(cell(e));
-    for (const auto& e : r.interior_rms_error) row.push_back(cell(e));
-    for (const auto& e : r.own_relative_rms_error) row.push_back(cell(e));
-    row.insert(row.end(), {cell(r.relative_rms_error), cell(r.relative_peak_error),
-                           cell(r.interior_relative_rms_error),
-                           r.worst_joint ? "T" + std::to_string(kLinkNumber[*r.worst_joint]) : "",
-                           cell(r.worst_joint_relative_rms_error), r.message});
-    if (feedback) row.insert(row.end(), {cell(r.feedback_share), cell(r.torque_limit_share)});
-    t.rows.push_back(std::move(row));
-  }
+  for (const TrialRecord& r : records) out.table.rows.push_back(trial_row(r, feedback));
   return out;
 }
 
@@ -130,89 +144,117 @@ int cell_index(const std::string& s, const std::string& where) {
 
 }  // namespace
 
-std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
-  const TextTable t = read_text_csv(path);
-  const bool feedback = t.columns == trial_columns(true);
-  const std::vector<std::string> expected = trial_columns(feedback);
-  if (t.columns != expected) {
+namespace {
+
+// trials.csv's columns: with or without the closed-loop ones; else FileError.
+bool trial_file_feedback(const std::vector<std::string>& columns,
+                         const std::filesystem::path& path) {
+  const bool feedback = columns == trial_columns(true);
+  if (columns != trial_columns(feedback)) {
     throw FileError(path.string() + ":1: not a gaitlab trials.csv (columns differ)");
   }
+  return feedback;
+}
+
+// Data row `number` (1-based) of trials.csv, whose cells are `row`.
+TrialRecord trial_from_row(const std::vector<std::string>& row, bool feedback,
+                           const std::filesystem::path& path, std::size_t number) {
+  const std::vector<std::string> expected = trial_columns(feedback);
+  std::size_t c = 0;
+  const auto where = [&](std::size_t column) {
+    return path.string() + ": data row " + std::to_string(number) + ", column '" +
+           expected[column] + "'";
+  };
+  const auto number_cell = [&]() -> std::optional<double> {
+    ++c;
+    return cell_number(row[c - 1], where(c - 1));
+  };
+  const auto required = [&]() {
+    const std::optional<double> v = number_cell();
+    if (!v) throw FileError(where(c - 1) + ": empty");
+    return *v;
+  };
+  const auto index = [&]() {
+    ++c;
+    return cell_index(row[c - 1], where(c - 1));
+  };
+  TrialRecord x;
+  x.arm = row[c++];
+  try {
+    x.side = parse_study_side(row[c++]);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(where(c - 1) + ": " + e.what());
+  }
+  x.level_index = index();
+  x.level = required();
+  x.trial = index();
+  x.status = row[c++];
+  x.end_time = number_cell();
+  x.max_deviation = number_cell();
+  x.final_deviation = number_cell();
+  for (auto& e : x.exceeds) e = number_cell();
+  c += 2;  // first_violation and its time follow from the per-event times
+  for (auto& v : x.violation_times) v = number_cell();
+  x.steps = number_cell();
+  for (auto& e : x.rms_error) e = number_cell();
+  for (auto& e : x.peak_error) e = number_cell();
+  for (auto& e : x.interior_rms_error) e = number_cell();
+  for (auto& e : x.own_relative_rms_error) e = number_cell();
+  x.relative_rms_error = number_cell();
+  x.relative_peak_error = number_cell();
+  x.interior_relative_rms_error = number_cell();
+  if (const std::string& joint = row[c++]; !joint.empty()) {
+    for (std::size_t j = 0; j < 5; ++j) {
+      if (joint == "T" + std::to_string(kLinkNumber[j])) x.worst_joint = static_cast<int>(j);
+    }
+    if (!x.worst_joint) throw FileError(where(c - 1) + ": '" + joint + "' is not a joint");
+  }
+  x.worst_joint_relative_rms_error = number_cell();
+  x.message = row[c++];
+  if (feedback) {
+    x.feedback_share = number_cell();
+    x.torque_limit_share = number_cell();
+  }
+  return x;
+}
+
+}  // namespace
+
+std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
+  CsvReader reader(path);
+  const bool feedback = trial_file_feedback(reader.columns(), path);
   std::vector<TrialRecord> records;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const std::vector<std::string>& row = t.rows[r];
-    std::size_t c = 0;
-    const auto where = [&](std::size_t column) {
-      return path.string() + ": data row " + std::to_string(r + 1) + ", column '" +
-             expected[column] + "'";
-    };
-    const auto number = [&]() -> std::optional<double> {
-      ++c;
-      return cell_number(row[c - 1], where(c - 1));
-    };
-    const auto required = [&]() {
-      const std::optional<double> v = number();
-      if (!v) throw FileError(where(c - 1) + ": empty");
-      return *v;
-    };
-    const auto index = [&]() {
-      ++c;
-      return cell_index(row[c - 1], where(c - 1));
-    };
-    TrialRecord x;
-    x.arm = row[c++];
-    try {
-      x.side = parse_study_side(row[c++]);
-    } catch (const std::invalid_argument& e) {
-      throw FileError(where(c - 1) + ": " + e.what());
-    }
-    x.level_index = index();
-    x.level = required();
-    x.trial = index();
-    x.status = row[c++];
-    x.end_time = number();
-    x.max_deviation = number();
-    x.final_deviation = number();
-    for (auto& e : x.exceeds) e = number();
-    c += 2;  // first_violation and its time follow from the per-event times
-    for (auto& v : x.violation_times) v = number();
-    x.steps = number();
-    for (auto& e : x.rms_error) e = number();
-    for (auto& e : x.peak_error) e = number();
-    for (auto& e : x.interior_rms_error) e = number();
-    for (auto& e : x.own_relative_rms_error) e = number();
-    x.relative_rms_error = number();
-    x.relative_peak_error = number();
-    x.interior_relative_rms_error = number();
-    if (const std::string& joint = row[c++]; !joint.empty()) {
-      for (std::size_t j = 0; j < 5; ++j) {
-        if (joint == "T" + std::to_string(kLinkNumber[j])) x.worst_joint = static_cast<int>(j);
-      }
-      if (!x.worst_joint) throw FileError(where(c - 1) + ": '" + joint + "' is not a joint");
-    }
-    x.worst_joint_relative_rms_error = number();
-    x.message = row[c++];
-    if (feedback) {
-      x.feedback_share = number();
-      x.torque_limit_share = number();
-    }
-    records.push_back(std::move(x));
+  for (std::vector<std::string> row; reader.next(row);) {
+    records.push_back(trial_from_row(row, feedback, path, records.size() + 1));
   }
   return records;
 }
 
+namespace {
+
+std::vector<std::string> curve_columns(int points) {
+  std::vector<std::string> columns{"arm", "level_index", "trial"};
+  for (int i = 0; i < points; ++i) columns.push_back("d" + std::to_string(i));
+  return columns;
+}
+
+std::vector<std::string> curve_row(const TrialRecord& r, int points) {
+  std::vector<std::string> row{r.arm, std::to_string(r.level_index), std::to_string(r.trial)};
+  for (int i = 0; i < points; ++i) {
+    row.push_back(i < static_cast<int>(r.deviation_curve.size())
+                      ? format_double(r.deviation_curve[static_cast<std::size_t>(i)])
+                      : "");
+  }
+  return row;
+}
+
+}  // namespace
+
 void write_deviation_curves_csv(const std::filesystem::path& path,
                                 const std::vector<TrialRecord>& records, int points) {
-  TextTable t{{"arm", "level_index", "trial"}, {}};
-  for (int i = 0; i < points; ++i) t.columns.push_back("d" + std::to_string(i));
+  TextTable t{curve_columns(points), {}};
   for (const TrialRecord& r : records) {
-    if (r.side != StudySide::direct) continue;
-    std::vector<std::string> row{r.arm, std::to_string(r.level_index), std::to_string(r.trial)};
-    for (int i = 0; i < points; ++i) {
-      row.push_back(i < static_cast<int>(r.deviation_curve.size())
-                        ? format_double(r.deviation_curve[i])
-                        : "");
-    }
-    t.rows.push_back(std::move(row));
+    if (r.side == StudySide::direct) t.rows.push_back(curve_row(r, points));
   }
   write_text_csv(path, t);
 }
@@ -417,60 +459,6 @@ PlanFile study_plan(const PlanSource& source, const std::filesystem::path& out,
 
 namespace {
 
-// The linear theory beside the Monte Carlo (study linear = on): the
-// measured deviation at fixed fractions of the step, and the prediction's.
-constexpr std::array<int, 2> kFixedPercents{25, 50};
-
-std::string at_percent(int percent) {
-  return "deviation_deg_at_" + std::to_string(percent) + "pct_tf";
-}
-
-std::size_t percent_index(int percent, int points) {
-  return static_cast<std::size_t>(std::lround(percent / 100.0 * (points - 1)));
-}
-
-// Per direct arm and level, the trials' deviation (deg) at each fixed
-// time, among the trials still running there (n says how many).
-std::vector<SummaryRow> fixed_time_rows(const std::vector<TrialRecord>& records,
-                                        const StudyDefinition& study) {
-  std::vector<SummaryRow> rows;
-  for (const StudyArm& arm : study.arms) {
-    if (arm.side != StudySide::direct) continue;
-    for (std::size_t l = 0; l < study.levels.size(); ++l) {
-      for (int percent : kFixedPercents) {
-        const std::size_t i = percent_index(percent, study.replay.output_points);
-        std::vector<double> values;
-        for (const TrialRecord& r : records) {
-          if (r.arm == arm.name && r.level_index == static_cast<int>(l) &&
-              r.deviation_curve.size() > i) {
-            values.push_back(r.deviation_curve[i]);
-          }
-        }
-        SummaryRow row{arm.name,
-                       StudySide::direct,
-                       study.levels[l],
-                       at_percent(percent),
-                       values.size(),
-                       {},
-                       {},
-                       {},
-                       {},
-                       {},
-                       {}};
-        if (!values.empty()) {
-          double sum = 0;
-          for (double v : values) sum += v;
-          row.mean = sum / static_cast<double>(values.size());
-          row.median = percentile(values, 0.5);
-          row.p95 = percentile(values, 0.95);
-        }
-        rows.push_back(row);
-      }
-    }
-  }
-  return rows;
-}
-
 // Each direct arm's prediction per level, and its summary rows:
 // linear_exceeds_1deg (rate: the largest share of draws at or above 1 deg;
 // median: the predicted median's first crossing of 1 deg) and
@@ -519,16 +507,55 @@ std::vector<SummaryRow> linear_rows(const StudyContext& context,
 
 }  // namespace
 
-void write_study_result(const std::filesystem::path& out, ResultRecord record,
-                        const StudyContext& context, const std::vector<TrialRecord>& records,
-                        const RunSettings& run, double seconds) {
+namespace {
+
+// trials.csv and deviation_curves.csv written row by row as `produce` hands
+// records to its sink, in the study's order, and the summary built beside
+// them; both files are renamed into place when produce returns (and
+// removed if it throws).
+struct TrialFiles {
+  std::size_t trials = 0;
+  std::vector<SummaryRow> summary;
+};
+using RecordSink = std::function<void(const TrialRecord&)>;
+
+TrialFiles write_trial_files(const std::filesystem::path& out, bool feedback, int points,
+                             const StudyDefinition* fixed_times,
+                             const std::function<void(const RecordSink&)>& produce) {
+  TrialFiles files;
+  SummaryBuilder summary(fixed_times);
+  bool any_loop = false;
+  write_file_atomically(out / "trials.csv", [&](std::ostream& trials) {
+    write_file_atomically(out / "deviation_curves.csv", [&](std::ostream& curves) {
+      write_csv_line(trials, trial_columns(feedback));
+      write_csv_line(curves, curve_columns(points));
+      produce([&](const TrialRecord& r) {
+        if (r.feedback_share && !feedback) {
+          throw std::logic_error("study files: a closed-loop trial in a study without loops");
+        }
+        any_loop = any_loop || r.feedback_share.has_value();
+        write_csv_line(trials, trial_row(r, feedback));
+        if (r.side == StudySide::direct) write_csv_line(curves, curve_row(r, points));
+        summary.add(r);
+        ++files.trials;
+      });
+      // The closed-loop columns appear exactly when a trial ran a loop.
+      if (feedback && !any_loop && files.trials > 0) {
+        throw std::logic_error("study files: loop columns but no closed-loop trial");
+      }
+    });
+  });
+  files.summary = summary.finish();
+  return files;
+}
+
+// summary.csv (with linear = on the prediction's rows and linear.csv) and
+// study.json, after the trials' files.
+void write_study_summary(const std::filesystem::path& out, ResultRecord record,
+                         const StudyContext& context, std::vector<SummaryRow> rows,
+                         const RunSettings& run, std::size_t trials, double seconds) {
   const StudyDefinition& study = context.study();
-  write_trials_csv(out / "trials.csv", records);
-  write_deviation_curves_csv(out / "deviation_curves.csv", records, study.replay.output_points);
-  std::vector<SummaryRow> rows = summarize(records);
   if (study.linear) {
-    const std::vector<SummaryRow> fixed = fixed_time_rows(records, study);
-    rows.insert(rows.end(), fixed.begin(), fixed.end());
     std::vector<ArmPrediction> predictions;
     const std::vector<SummaryRow> linear = linear_rows(context, predictions);
     rows.insert(rows.end(), linear.begin(), linear.end());
@@ -550,10 +577,96 @@ void write_study_result(const std::filesystem::path& out, ResultRecord record,
                        {"measured_record", measured_record_json(context.record())},
                        {"floors", study_floors_json(context)},
                        {"run",
-                        {{"trials", records.size()},
+                        {{"trials", trials},
                          {"wall_time_s", seconds},
-                         {"trials_per_second", records.size() / std::max(seconds, 1e-9)}}}};
+                         {"trials_per_second", trials / std::max(seconds, 1e-9)}}}};
   write_json_file(out / "study.json", result);
+}
+
+// Whether any trial of this shard runs a loop (the trials.csv columns).
+bool shard_has_loops(const StudyDefinition& study, const Shard& shard) {
+  const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
+  for (std::size_t a = 0; a < study.arms.size(); ++a) {
+    const StudyArm& arm = study.arms[a];
+    const bool loop = arm.side == StudySide::direct &&
+                      (arm.direct.feedback.active() || study.replay.feedback.active());
+    if (!loop || per_arm == 0) continue;
+    // The arm's global indices a*per_arm .. (a+1)*per_arm - 1 hold one of
+    // the shard's when they span its count or reach its index mod count.
+    const auto count = static_cast<std::size_t>(shard.count);
+    const std::size_t first = a * per_arm,
+                      offset =
+                          (static_cast<std::size_t>(shard.index) + count - first % count) % count;
+    if (offset < per_arm) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void write_study_result(const std::filesystem::path& out, ResultRecord record,
+                        const StudyContext& context, const std::vector<TrialRecord>& records,
+                        const RunSettings& run, double seconds) {
+  const StudyDefinition& study = context.study();
+  TrialFiles files =
+      write_trial_files(out, any_feedback(records), study.replay.output_points,
+                        study.linear ? &study : nullptr, [&](const RecordSink& sink) {
+                          for (const TrialRecord& r : records) sink(r);
+                        });
+  write_study_summary(out, std::move(record), context, std::move(files.summary), run, files.trials,
+                      seconds);
+}
+
+namespace {
+
+// What trials.csv and deviation_curves.csv will take, from above: a trial
+// row is under 600 bytes (45 cells, most of them empty or shortest-round-
+// trip numbers of at most 24 characters, and a message), a curve value
+// under 25 bytes with its comma.
+std::uintmax_t study_file_bytes(const StudyDefinition& study, const Shard& shard) {
+  const std::uintmax_t per_arm = study.levels.size() * static_cast<std::uintmax_t>(study.trials);
+  const auto count = static_cast<std::uintmax_t>(shard.count);
+  std::uintmax_t bytes = 0;
+  for (const StudyArm& arm : study.arms) {
+    std::uintmax_t per_trial = 600;
+    if (arm.side == StudySide::direct) {
+      per_trial += 64 + 25 * static_cast<std::uintmax_t>(std::max(0, study.replay.output_points));
+    }
+    bytes += (per_arm + count - 1) / count * per_trial;
+  }
+  return bytes;
+}
+
+}  // namespace
+
+StudyRunResult run_study(const std::filesystem::path& out, ResultRecord record,
+                         const StudyContext& context, const RunSettings& run) {
+  const StudyDefinition& study = context.study();
+  // Memory no longer bounds a study; the disk does: refuse at once what
+  // would fill it rather than fail after hours.
+  std::error_code ec;
+  const std::filesystem::space_info space = std::filesystem::space(out, ec);
+  const std::uintmax_t bytes = study_file_bytes(study, run.shard);
+  if (!ec && bytes > space.available) {
+    throw std::invalid_argument(
+        "study: " + std::to_string(study.arms.size()) + " arms x " +
+        std::to_string(study.levels.size()) + " levels x " + std::to_string(study.trials) +
+        " trials in " + std::to_string(run.shard.count) + " part(s) would write ~" +
+        std::to_string(bytes >> 20) + " MiB per part, more than the " +
+        std::to_string(space.available >> 20) + " MiB free on the disk of " + out.string() +
+        ": fewer trials or output points, or --shard I/N with the parts on other disks");
+  }
+  const auto began = std::chrono::steady_clock::now();
+  TrialFiles files =
+      write_trial_files(out, shard_has_loops(study, run.shard), study.replay.output_points,
+                        study.linear ? &study : nullptr, [&](const RecordSink& sink) {
+                          stream_trials(context, run, [&](TrialRecord&& r) { sink(r); });
+                        });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  write_study_summary(out, std::move(record), context, std::move(files.summary), run, files.trials,
+                      seconds);
+  return {files.trials, seconds};
 }
 
 namespace {
@@ -586,14 +699,19 @@ std::string plan_hash(const ResultRecord& r) {
 
 namespace {
 
-// One part as merge reads it: its study.json, its record, its shard and
-// its trials.
+// One part as merge reads it: its study.json, its record and shard, and
+// its trials.csv and deviation_curves.csv read one trial ahead.
 struct StudyPart {
   std::filesystem::path dir;
   Json result;
   ResultRecord record;
   Shard shard;
-  std::vector<TrialRecord> trials;
+  std::unique_ptr<CsvReader> trials, curves;
+  bool feedback = false;
+  std::size_t rows = 0, curve_rows = 0;  // data rows read
+  std::vector<std::string> curve;        // the next curve row (empty: none left)
+  std::optional<TrialRecord> head;       // the next trial, its curve filled
+  std::size_t head_index = 0;            // its global index in the study
 };
 
 StudyPart read_study_part(const std::filesystem::path& dir) {
@@ -611,48 +729,116 @@ StudyPart read_study_part(const std::filesystem::path& dir) {
     }
     p.result.at("run").at("wall_time_s").get<double>();
   });
-  p.trials = read_trials_csv(dir / "trials.csv");
-  if (p.trials.empty()) {
-    throw FileError((dir / "trials.csv").string() +
-                    ": holds no trials (a header alone: an interrupted or empty part)");
-  }
-  read_deviation_curves_csv(dir / "deviation_curves.csv", p.trials);
   return p;
 }
 
-// Every trial of the part is one of the study's and one of its shard's:
-// a known arm on its side, a level index and trial in range whose level is
-// the study's, and a global index that the part's shard runs.
-void check_part_trials(const StudyPart& part, const StudyDefinition& study) {
-  const std::string file = (part.dir / "trials.csv").string();
+// The next curve row of the part, if any.
+void next_curve(StudyPart& p) {
+  if (p.curves->next(p.curve)) {
+    ++p.curve_rows;
+  } else {
+    p.curve.clear();
+  }
+}
+
+void open_part_files(StudyPart& p) {
+  const std::filesystem::path trials = p.dir / "trials.csv",
+                              curves = p.dir / "deviation_curves.csv";
+  p.trials = std::make_unique<CsvReader>(trials);
+  p.feedback = trial_file_feedback(p.trials->columns(), trials);
+  p.curves = std::make_unique<CsvReader>(curves);
+  const std::vector<std::string>& c = p.curves->columns();
+  if (c.size() < 3 || c[0] != "arm" || c[1] != "level_index" || c[2] != "trial") {
+    throw FileError(curves.string() +
+                    ":1: not a gaitlab deviation_curves.csv (arm, level_index, trial, d0, d1, "
+                    "...)");
+  }
+  next_curve(p);
+}
+
+// The part's next trial into head (none at the end), checked: one of the
+// study's and of the part's shard (a known arm on its side, a level index
+// and trial in range whose level is the study's, a global index the shard
+// runs), after the one before it in the study's order; its curve the next
+// curve row when that row is the trial's.
+void advance(StudyPart& part, const StudyDefinition& study) {
+  const std::filesystem::path file = part.dir / "trials.csv";
+  std::vector<std::string> cells;
+  if (!part.trials->next(cells)) {
+    part.head.reset();
+    if (!part.curve.empty()) {
+      throw FileError((part.dir / "deviation_curves.csv").string() + ": data row " +
+                      std::to_string(part.curve_rows) +
+                      ": a curve of no trial in trials.csv, or out of its order");
+    }
+    return;
+  }
+  ++part.rows;
+  TrialRecord t = trial_from_row(cells, part.feedback, file, part.rows);
+  const std::string where = file.string() + ": data row " + std::to_string(part.rows) + ": ";
   const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
-  for (std::size_t r = 0; r < part.trials.size(); ++r) {
-    const TrialRecord& t = part.trials[r];
-    const std::string where = file + ": data row " + std::to_string(r + 1) + ": ";
-    std::size_t arm = 0;
-    while (arm < study.arms.size() && study.arms[arm].name != t.arm) ++arm;
-    if (arm == study.arms.size() || study.arms[arm].side != t.side) {
-      throw FileError(where + "arm '" + t.arm + "' (" + study_side_name(t.side) +
-                      ") is not one of the study's");
-    }
-    if (static_cast<std::size_t>(t.level_index) >= study.levels.size() ||
-        t.level != study.levels[t.level_index]) {
-      throw FileError(where + "level_index " + std::to_string(t.level_index) + " (level " +
-                      format_double(t.level) + ") is not one of the study's " +
-                      std::to_string(study.levels.size()) + " levels");
-    }
-    if (t.trial >= study.trials) {
-      throw FileError(where + "trial " + std::to_string(t.trial) + " is beyond the study's " +
-                      std::to_string(study.trials) + " trials per level");
-    }
-    const std::size_t global = arm * per_arm +
-                               static_cast<std::size_t>(t.level_index) * study.trials +
-                               static_cast<std::size_t>(t.trial);
-    if (global % part.shard.count != static_cast<std::size_t>(part.shard.index)) {
-      throw FileError(where + "a trial of another shard than the part's " +
-                      std::to_string(part.shard.index) + "/" + std::to_string(part.shard.count));
+  std::size_t arm = 0;
+  while (arm < study.arms.size() && study.arms[arm].name != t.arm) ++arm;
+  if (arm == study.arms.size() || study.arms[arm].side != t.side) {
+    throw FileError(where + "arm '" + t.arm + "' (" + study_side_name(t.side) +
+                    ") is not one of the study's");
+  }
+  if (static_cast<std::size_t>(t.level_index) >= study.levels.size() ||
+      t.level != study.levels[static_cast<std::size_t>(t.level_index)]) {
+    throw FileError(where + "level_index " + std::to_string(t.level_index) + " (level " +
+                    format_double(t.level) + ") is not one of the study's " +
+                    std::to_string(study.levels.size()) + " levels");
+  }
+  if (t.trial >= study.trials) {
+    throw FileError(where + "trial " + std::to_string(t.trial) + " is beyond the study's " +
+                    std::to_string(study.trials) + " trials per level");
+  }
+  const std::size_t global = arm * per_arm +
+                             static_cast<std::size_t>(t.level_index) * study.trials +
+                             static_cast<std::size_t>(t.trial);
+  if (global % part.shard.count != static_cast<std::size_t>(part.shard.index)) {
+    throw FileError(where + "a trial of another shard than the part's " +
+                    std::to_string(part.shard.index) + "/" + std::to_string(part.shard.count));
+  }
+  if (part.head || part.rows > 1) {
+    if (global <= part.head_index) {
+      throw FileError(where + "trial " + std::to_string(t.trial) + " of arm " + t.arm + ", level " +
+                      format_double(t.level) +
+                      (global == part.head_index ? " appears twice"
+                                                 : " comes before the row above it in the "
+                                                   "study's order (arm, level, trial)"));
     }
   }
+  if (t.side == StudySide::direct && !part.curve.empty()) {
+    const std::filesystem::path curves = part.dir / "deviation_curves.csv";
+    const std::string at = curves.string() + ": data row " + std::to_string(part.curve_rows);
+    const std::vector<std::string>& row = part.curve;
+    if (row[0] == t.arm && cell_index(row[1], at + ", column 'level_index'") == t.level_index &&
+        cell_index(row[2], at + ", column 'trial'") == t.trial) {
+      for (std::size_t c = 3; c < row.size() && !row[c].empty(); ++c) {
+        t.deviation_curve.push_back(
+            *cell_number(row[c], at + ", column '" + part.curves->columns()[c] + "'"));
+      }
+      next_curve(part);
+    }
+  }
+  part.head = std::move(t);
+  part.head_index = global;
+}
+
+// A merge holds two open files per part: the soft limit raised to the hard
+// one when that is needed, a clear error when even that is too few.
+void ensure_open_files(std::size_t parts) {
+  const rlim_t needed = 2 * static_cast<rlim_t>(parts) + 64;
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur >= needed) return;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < needed) {
+    throw FileError("merge: " + std::to_string(parts) + " parts need " + std::to_string(needed) +
+                    " open files, more than this system allows (" + std::to_string(limit.rlim_max) +
+                    ", ulimit -Hn): merge fewer parts");
+  }
+  limit.rlim_cur = needed;
+  ::setrlimit(RLIMIT_NOFILE, &limit);
 }
 
 // The parts are the shards 0 .. N-1 of one N, each once: a duplicate or a
@@ -708,34 +894,51 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
     }
   }
   const Json& study_settings = first.record.settings.at("study");
-  const StudyDefinition study =
+  StudyDefinition study =
       named_with_file(first.dir / "study.json", [&] { return definition_from(study_settings); });
+  study.replay.output_points = study_settings.at("output_points").get<int>();
   MergeSummary summary;
   summary.missing_shards = check_shards(read, allow_incomplete);
-  std::vector<TrialRecord> records;
+  // Every part's first trial before anything is written: an unreadable or
+  // empty part fails here; a bad row further on fails the merge, whose
+  // result directory is then never committed.
+  ensure_open_files(read.size());
   Json shards = Json::array();
   double seconds = 0;
+  bool feedback = false;
   for (StudyPart& p : read) {
-    check_part_trials(p, study);
+    open_part_files(p);
+    advance(p, study);
+    if (!p.head) {
+      throw FileError((p.dir / "trials.csv").string() +
+                      ": holds no trials (a header alone: an interrupted or empty part)");
+    }
+    feedback = feedback || p.feedback;
     shards.push_back(p.record.settings.at("run").at("shard"));
     seconds += p.result.at("run").at("wall_time_s").get<double>();
-    records.insert(records.end(), std::make_move_iterator(p.trials.begin()),
-                   std::make_move_iterator(p.trials.end()));
   }
-  sort_trials(records, study);  // each trial is in its shard: no duplicates left
-  summary.trials = records.size();
+  // The parts' trials in the study's order: each part is in that order, so
+  // the next trial is the least of the parts' next ones.
+  TrialFiles files = write_trial_files(
+      out, feedback, study.replay.output_points,
+      study_settings.contains("linear") ? &study : nullptr, [&](const RecordSink& sink) {
+        using Next = std::pair<std::size_t, std::size_t>;  // global index, part
+        std::priority_queue<Next, std::vector<Next>, std::greater<>> next;
+        for (std::size_t p = 0; p < read.size(); ++p) next.emplace(read[p].head_index, p);
+        while (!next.empty()) {
+          StudyPart& p = read[next.top().second];
+          next.pop();
+          sink(*p.head);
+          advance(p, study);
+          if (p.head) next.emplace(p.head_index, static_cast<std::size_t>(&p - read.data()));
+        }
+      });
+  summary.trials = files.trials;
   summary.expected = study.arms.size() * study.levels.size() * study.trials;
-  write_trials_csv(out / "trials.csv", records);
-  write_deviation_curves_csv(out / "deviation_curves.csv", records,
-                             study_settings.at("output_points").get<int>());
-  std::vector<SummaryRow> rows = summarize(records);
+  std::vector<SummaryRow> rows = std::move(files.summary);
   if (study_settings.contains("linear")) {
-    // The measured rows again from all trials; the prediction's rows and
-    // linear.csv depend on the study and plan alone, the same in every part.
-    StudyDefinition with_points = study;
-    with_points.replay.output_points = study_settings.at("output_points").get<int>();
-    const std::vector<SummaryRow> fixed = fixed_time_rows(records, with_points);
-    rows.insert(rows.end(), fixed.begin(), fixed.end());
+    // The prediction's rows and linear.csv depend on the study and plan
+    // alone, the same in every part.
     const TextTable part = read_text_csv(first.dir / "summary.csv");
     for (const auto& cells : part.rows) {
       if (cells.at(part.column("metric")).rfind("linear_", 0) != 0) continue;
@@ -760,7 +963,7 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
   merged["run"] = {{"parts", Json::array()},
                    {"shards", shards},
                    {"missing_shards", summary.missing_shards},
-                   {"trials", records.size()},
+                   {"trials", files.trials},
                    {"complete", summary.trials == summary.expected},
                    {"wall_time_s_summed", seconds}};
   for (const std::filesystem::path& p : parts) merged["run"]["parts"].push_back(p.string());

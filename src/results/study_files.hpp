@@ -64,17 +64,35 @@ Json study_json(const StudyDefinition& study);
 PlanFile study_plan(const PlanSource& source, const std::filesystem::path& out,
                     ResultRecord record);
 
-// The directory of a study (or one shard of it): the files above.
+// The directory of a study (or one shard of it): the files above, from
+// records in memory in the study's order (run_trials).
 void write_study_result(const std::filesystem::path& out, ResultRecord record,
                         const StudyContext& context, const std::vector<TrialRecord>& records,
                         const RunSettings& run, double seconds);
 
+// Runs the study (stream_trials) and writes the same directory as its trials
+// finish: trials.csv and deviation_curves.csv row by row, the summary from
+// one arm and level's metric values at a time (experiments/study_summary.hpp),
+// so that memory does not grow with the number of trials. The files are
+// byte for byte those of run_trials and write_study_result (but for the
+// run's wall time in study.json).
+struct StudyRunResult {
+  std::size_t trials = 0;
+  double seconds = 0;  // running and writing the trials
+};
+StudyRunResult run_study(const std::filesystem::path& out, ResultRecord record,
+                         const StudyContext& context, const RunSettings& run);
+
 // The shards of one study (the same study and the same plan by content)
-// merged into `out`, in the study's order. Each part is checked whole
-// before anything is written: its study.json and trials.csv readable
-// (FileError naming the file, row and column), at least one trial, every
-// trial one of the study's and of the part's shard; the shards 0 .. N-1
-// each once (a missing one is a FileError too, unless allow_incomplete).
+// merged into `out`, in the study's order, streaming: each part's files are
+// read row by row in a k-way merge (two open files per part, one trial of
+// each held), so 1,000 shards merge in the memory of one. Checked: every
+// part's study.json, its shard (0 .. N-1 each once; a missing one is a
+// FileError too, unless allow_incomplete) and a first trial before anything
+// is written; then every trial as it is merged, one of the study's and of
+// the part's shard and after the part's row before it (FileError naming
+// the file, row and column). `out` is the result directory's temporary: a
+// failed merge leaves nothing at the final path.
 struct MergeSummary {
   std::size_t trials = 0;
   std::size_t expected = 0;         // arms x levels x trials

@@ -289,9 +289,11 @@ TEST(Reliability, Defect8SizesAreBoundedWithTheLimitInTheMessage) {
   write_text(dir / "s.ini",
              "[study]\nplan = " + kPlan.string() + "\nlevels = 0\n[arm.a]\nside = direct\n");
   const std::string study = "study " + (dir / "s.ini").string() + " --out " + (dir / "s").string();
+  // 2^31 - 1 trials stream (memory does not grow with them), but their
+  // files would take ~9 TB: refused before the first trial.
   CommandResult r = gaitlab_within(dir, 20, study + " --trials 2147483647");
   EXPECT_EQ(r.status, 2);
-  expect_one_line_naming(r, "more than the limit of 4096 MiB");
+  expect_one_line_naming(r, "MiB free on the disk of");
   for (const char* key : {"fs = 1e9", "points = 100000000"}) {
     write_text(dir / "s.ini", "[study]\nplan = " + kPlan.string() + "\nlevels = 0\n" + key +
                                   "\n[arm.a]\nside = direct\n");
