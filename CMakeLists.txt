@@ -25,6 +25,9 @@ find_package(SUNDIALS 6.4 REQUIRED CONFIG
   COMPONENTS cvodes arkode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED)
+# SHA-1 of the input files a result records (libcrypto: ~10x the speed of
+# Boost's internal sha1 on a 14 MB kinematics file).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 # The Python module links the same static libraries into a shared object, so
 # they are built position-independent. Debian's interpreter, whose numpy and
 # pytest scripts/install-deps installs, unless told otherwise.
@@ -138,7 +141,7 @@ gaitlab_library(gaitlab_io
   src/io/opensim_table.cpp
   src/io/opensim_files.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory nlohmann_json::nlohmann_json
-                      PRIVATE Boost::program_options Boost::headers)
+                      PRIVATE Boost::program_options Boost::headers OpenSSL::Crypto)
 
 # Filters, differentiators and noise for measured kinematics and torques.
 gaitlab_library(gaitlab_signal

@@ -1,29 +1,63 @@
 #include "io/result_record.hpp"
 
-#include <boost/uuid/detail/sha1.hpp>
+#include <openssl/evp.h>
+
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace gaitlab {
 
+namespace {
+
+// libcrypto's SHA-1 over chunks fed by `feed(update)`, as 40 hex digits.
+template <typename Feed>
+std::string sha1_of(Feed&& feed) {
+  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(),
+                                                                        &EVP_MD_CTX_free);
+  if (!context || EVP_DigestInit_ex(context.get(), EVP_sha1(), nullptr) != 1) {
+    throw std::runtime_error("libcrypto could not start a SHA-1");
+  }
+  feed([&](const char* data, std::size_t size) {
+    if (EVP_DigestUpdate(context.get(), data, size) != 1) {
+      throw std::runtime_error("libcrypto's SHA-1 failed");
+    }
+  });
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_DigestFinal_ex(context.get(), digest, &length) != 1 || length != 20) {
+    throw std::runtime_error("libcrypto's SHA-1 failed");
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string hex(40, '0');
+  for (unsigned int i = 0; i < 20; ++i) {
+    hex[2 * i] = kHex[digest[i] >> 4];
+    hex[2 * i + 1] = kHex[digest[i] & 15];
+  }
+  return hex;
+}
+
+}  // namespace
+
 std::string sha1_hex(const std::string& bytes) {
-  boost::uuids::detail::sha1 sha;
-  sha.process_bytes(bytes.data(), bytes.size());
-  boost::uuids::detail::sha1::digest_type digest;
-  sha.get_digest(digest);
-  char hex[41];
-  for (int i = 0; i < 5; ++i) std::snprintf(hex + 8 * i, 9, "%08x", digest[i]);
-  return std::string(hex, 40);
+  return sha1_of([&](const auto& update) { update(bytes.data(), bytes.size()); });
 }
 
 InputFile input_file(std::string role, const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot read the input to hash it");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return {std::move(role), path.string(), sha1_hex(bytes.str())};
+  // In chunks: a large input is not copied whole into memory to be hashed.
+  std::string sha1 = sha1_of([&](const auto& update) {
+    std::vector<char> buffer(std::size_t{1} << 16);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+      update(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    }
+  });
+  if (in.bad()) throw std::runtime_error(path.string() + ": cannot read the input to hash it");
+  return {std::move(role), path.string(), std::move(sha1)};
 }
 
 Json record_json(const ResultRecord& r) {

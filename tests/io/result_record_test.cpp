@@ -15,6 +15,15 @@ TEST(ResultRecord, Sha1MatchesTheStandardsTestVectors) {
   EXPECT_EQ(sha1_hex(""), "da39a3ee5e6b4b0d3255bfef95601890afd80709");
 }
 
+TEST(ResultRecord, AFileIsHashedInChunksToTheStandardsLongVector) {
+  // FIPS 180-2, Appendix A.3: a million 'a's, read in 64 KiB chunks (15
+  // whole ones and a part) by input_file.
+  test::TempDir dir;
+  test::write_text(dir / "a.txt", std::string(1000000, 'a'));
+  EXPECT_EQ(input_file("plan", dir / "a.txt").sha1, "34aa973cd4c4daa4f61eeb2bdbad27316534016f");
+  EXPECT_EQ(sha1_hex(std::string(1000000, 'a')), "34aa973cd4c4daa4f61eeb2bdbad27316534016f");
+}
+
 TEST(ResultRecord, RoundTripsThroughJsonAndHashesItsInputs) {
   test::TempDir dir;
   test::write_text(dir / "plan.json", "{}");
