@@ -243,6 +243,7 @@ TEST(StudyFiles, TheSummaryHoldsOneGroupAtATime) {
 #endif
 #endif
 
+#ifndef GAITLAB_ASAN
 // Bytes of this process's address space now (/proc/self/statm).
 std::size_t address_space_bytes() {
   std::ifstream statm("/proc/self/statm");
@@ -276,6 +277,8 @@ std::size_t address_space_bytes() {
   }
   std::_Exit(0);
 }
+
+#endif  // GAITLAB_ASAN
 
 // Constant memory per trial, measured: 10^5 trials (100 levels of 1,000)
 // stream to their files within 48 MiB more than the process holds before,
