@@ -1,5 +1,6 @@
 #include "io/text_csv.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -54,8 +55,10 @@ std::string one_line(const std::string& text) {
 
 }  // namespace
 
-CsvReader::CsvReader(const std::filesystem::path& path)
-    : path_(path), in_(path, std::ios::binary), buffer_(std::size_t{1} << 16) {
+CsvReader::CsvReader(const std::filesystem::path& path, std::size_t buffer_bytes)
+    : path_(path), buffer_(std::max<std::size_t>(buffer_bytes, 64)) {
+  in_.rdbuf()->pubsetbuf(nullptr, 0);  // the reader's buffer is the only one
+  in_.open(path, std::ios::binary);
   if (!in_) throw std::runtime_error(path.string() + ": cannot open for reading");
   if (peek() == 0xEF) {  // a UTF-8 byte-order mark
     const std::size_t at = position_;

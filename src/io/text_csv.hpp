@@ -32,8 +32,9 @@ void write_csv_line(std::ostream& out, const std::vector<std::string>& cells);
 // holding one buffer and one row (files larger than memory).
 class CsvReader {
  public:
-  // Opens `path` and reads its header.
-  explicit CsvReader(const std::filesystem::path& path);
+  // Opens `path` and reads its header, through a buffer of `buffer_bytes`
+  // (a merge holds two readers per part: a small buffer each).
+  explicit CsvReader(const std::filesystem::path& path, std::size_t buffer_bytes = 1 << 16);
   const std::vector<std::string>& columns() const { return columns_; }
   // The next data row (blank lines skipped) into `row`; false at the end.
   bool next(std::vector<std::string>& row);

@@ -744,9 +744,11 @@ void next_curve(StudyPart& p) {
 void open_part_files(StudyPart& p) {
   const std::filesystem::path trials = p.dir / "trials.csv",
                               curves = p.dir / "deviation_curves.csv";
-  p.trials = std::make_unique<CsvReader>(trials);
+  // 4 KiB buffers: two readers per part, a thousand parts in ~8 MB.
+  constexpr std::size_t kBuffer = 4096;
+  p.trials = std::make_unique<CsvReader>(trials, kBuffer);
   p.feedback = trial_file_feedback(p.trials->columns(), trials);
-  p.curves = std::make_unique<CsvReader>(curves);
+  p.curves = std::make_unique<CsvReader>(curves, kBuffer);
   const std::vector<std::string>& c = p.curves->columns();
   if (c.size() < 3 || c[0] != "arm" || c[1] != "level_index" || c[2] != "trial") {
     throw FileError(curves.string() +
@@ -880,19 +882,35 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
                                const std::filesystem::path& out, ResultRecord record,
                                bool allow_incomplete) {
   if (parts.empty()) throw std::invalid_argument("merge: no parts");
+  // Each part's study.json checked against the first's as it is read; of
+  // the others only the shard and the wall time are kept (a thousand
+  // records would be tens of MB).
   std::vector<StudyPart> read;
-  for (const std::filesystem::path& dir : parts) read.push_back(read_study_part(dir));
-  const StudyPart& first = read.front();
-  for (const StudyPart& p : read) {
-    if (p.record.settings.at("study") != first.record.settings.at("study")) {
-      throw FileError((p.dir / "study.json").string() + ": a different study from " +
-                      (first.dir / "study.json").string());
+  Json shards = Json::array();
+  double seconds = 0;
+  read.reserve(parts.size());
+  for (const std::filesystem::path& dir : parts) {
+    StudyPart p = read_study_part(dir);
+    if (!read.empty()) {
+      const StudyPart& first = read.front();
+      if (p.record.settings.at("study") != first.record.settings.at("study")) {
+        throw FileError((p.dir / "study.json").string() + ": a different study from " +
+                        (first.dir / "study.json").string());
+      }
+      if (plan_hash(p.record) != plan_hash(first.record)) {
+        throw FileError((p.dir / "study.json").string() + ": a different plan (by content) from " +
+                        (first.dir / "study.json").string());
+      }
     }
-    if (plan_hash(p.record) != plan_hash(first.record)) {
-      throw FileError((p.dir / "study.json").string() + ": a different plan (by content) from " +
-                      (first.dir / "study.json").string());
+    shards.push_back(p.record.settings.at("run").at("shard"));
+    seconds += p.result.at("run").at("wall_time_s").get<double>();
+    if (!read.empty()) {
+      p.result = Json();
+      p.record = ResultRecord{};
     }
+    read.push_back(std::move(p));
   }
+  const StudyPart& first = read.front();
   const Json& study_settings = first.record.settings.at("study");
   StudyDefinition study =
       named_with_file(first.dir / "study.json", [&] { return definition_from(study_settings); });
@@ -903,8 +921,6 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
   // empty part fails here; a bad row further on fails the merge, whose
   // result directory is then never committed.
   ensure_open_files(read.size());
-  Json shards = Json::array();
-  double seconds = 0;
   bool feedback = false;
   for (StudyPart& p : read) {
     open_part_files(p);
@@ -914,8 +930,6 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
                       ": holds no trials (a header alone: an interrupted or empty part)");
     }
     feedback = feedback || p.feedback;
-    shards.push_back(p.record.settings.at("run").at("shard"));
-    seconds += p.result.at("run").at("wall_time_s").get<double>();
   }
   // The parts' trials in the study's order: each part is in that order, so
   // the next trial is the least of the parts' next ones.
