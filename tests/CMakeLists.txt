@@ -6,6 +6,7 @@ add_executable(gaitlab_tests
   model/parameters_test.cpp
   model/kinematics_test.cpp
   model/dynamics_test.cpp
+  model/link_trig_test.cpp
   model/leg_swap_test.cpp
   model/joint_angles_test.cpp
   trajectory/trajectory_test.cpp
