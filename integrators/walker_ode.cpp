@@ -66,7 +66,7 @@ void WalkerOde::roots(double, const double* y, double* g) {
   const Vector5 q = angles(y);
   // Heights straight from the chain (spec: H = K1 + L2 u(th2), A2 = K2 - L4 u(th4)).
   const ModelParameters& p = model_.parameters();
-  const LinkTrig t = link_trig(q);
+  const LinkTrig t = recent_link_trig(q);
   const double hip = p.L1 * t.sin_q(kLink1) + p.L2 * t.sin_q(kLink2);
   const double ankle = hip - p.L3 * t.sin_q(kLink3) - p.L4 * t.sin_q(kLink4);
   constexpr double upright = std::numbers::pi / 2;

@@ -7,10 +7,12 @@
 namespace gaitlab {
 
 LinkTrig link_trig(const Vector5& q) {
-  // The walker's right-hand side, a loop's law at the measured state and
-  // the event check at a step's end often ask for the same angles one after
-  // another: the last two answers are kept per thread. A hit compares the
-  // bytes (so -0 is not +0) and returns the same bits sincos gave.
+  LinkTrig t;
+  for (Eigen::Index j = 0; j < 5; ++j) ::sincos(q(j), &t.sin_q(j), &t.cos_q(j));
+  return t;
+}
+
+LinkTrig recent_link_trig(const Vector5& q) {
   thread_local struct {
     Vector5 q[2];
     LinkTrig trig[2];
@@ -22,8 +24,7 @@ LinkTrig link_trig(const Vector5& q) {
       return memo.trig[i];
     }
   }
-  LinkTrig t;
-  for (Eigen::Index j = 0; j < 5; ++j) ::sincos(q(j), &t.sin_q(j), &t.cos_q(j));
+  const LinkTrig t = link_trig(q);
   const int i = memo.older;
   memo.q[i] = q;
   memo.trig[i] = t;

@@ -15,4 +15,12 @@ struct LinkTrig {
 
 LinkTrig link_trig(const Vector5& q);
 
+// link_trig with a memo of its last two answers per thread, for the
+// dynamics functions that take angles (the simulation asks for the same
+// state several times in a row: the walker's right-hand side, a feedback
+// law at the measured state, the event check at a step's end). A hit
+// compares the bytes (so -0 is not +0) and returns sincos's own bits. The
+// optimizer, whose every node is new, calls link_trig.
+LinkTrig recent_link_trig(const Vector5& q);
+
 }  // namespace gaitlab
