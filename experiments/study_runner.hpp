@@ -1,7 +1,7 @@
-// Runs a study's trials on several threads, or a deterministic shard of them,
-// and summarizes them: per arm and level, the mean, median and 95th
-// percentile of each metric, each violation's rate with a 95 % Wilson
-// interval, and the median time to it (experiments/study_summary.hpp).
+// Runs a study's trials on several threads, or a deterministic shard of
+// them, handing each record on in the study's order as it finishes
+// (stream_trials: what `gaitlab study` writes from), or collecting them all
+// (run_trials). The summary of the records is experiments/study_summary.hpp.
 #pragma once
 
 #include <atomic>

@@ -1,6 +1,7 @@
 // CSV tables whose cells may be text or empty (study results: arm names,
-// statuses, events that did not happen). Cells holding a comma, a quote or a
-// line break are quoted, quotes doubled (RFC 4180).
+// statuses, events that did not happen), whole (TextTable) or row by row
+// (CsvReader, write_csv_line: files larger than memory). Cells holding a
+// comma, a quote or a line break are quoted, quotes doubled (RFC 4180).
 #pragma once
 
 #include <algorithm>
