@@ -1,12 +1,9 @@
 #include "experiments/study_runner.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <cmath>
 #include <condition_variable>
 #include <map>
 #include <mutex>
-#include <numeric>
 #include <stdexcept>
 #include <tuple>
 
@@ -33,18 +30,26 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& shard) {
+std::size_t shard_trials_of_arm(const StudyDefinition& study, const Shard& shard, std::size_t arm) {
   const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
   const auto count = static_cast<std::size_t>(shard.count);
+  const std::size_t first = arm * per_arm;
+  // The arm's first global index that is the shard's index mod count.
+  const std::size_t offset =
+      (static_cast<std::size_t>(shard.index) + count - first % count) % count;
+  return offset < per_arm ? 1 + (per_arm - 1 - offset) / count : 0;
+}
+
+std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& shard) {
   std::size_t bytes = 0;
-  for (const StudyArm& arm : study.arms) {
-    // Strings (arm, status, message) beyond the struct, and the index list.
-    std::size_t per_trial = sizeof(TrialRecord) + 96 + sizeof(std::size_t);
-    if (arm.side == StudySide::direct) {
+  for (std::size_t a = 0; a < study.arms.size(); ++a) {
+    // Strings (arm, status, message) beyond the struct.
+    std::size_t per_trial = sizeof(TrialRecord) + 96;
+    if (study.arms[a].side == StudySide::direct) {
       per_trial +=
           sizeof(double) * static_cast<std::size_t>(std::max(0, study.replay.output_points));
     }
-    bytes += (per_arm + count - 1) / count * per_trial;
+    bytes += shard_trials_of_arm(study, shard, a) * per_trial;
   }
   return bytes;
 }

@@ -58,6 +58,9 @@ std::vector<TrialRecord> run_trials(const StudyContext& context, const RunSettin
 // side, a deviation curve of output-points doubles. 4 GiB is a sixth of
 // these machines; `gaitlab study` streams and has no such limit.
 inline constexpr std::size_t kMaxTrialMemoryBytes = std::size_t{4} << 30;
+// How many trials of arm `arm` (global indices arm L T .. (arm + 1) L T - 1
+// for L levels of T trials) shard `shard` runs.
+std::size_t shard_trials_of_arm(const StudyDefinition& study, const Shard& shard, std::size_t arm);
 // Bytes of the records of shard `shard` of `study` (an estimate from above).
 std::size_t trial_memory_estimate(const StudyDefinition& study, const Shard& shard);
 

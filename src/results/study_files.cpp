@@ -120,26 +120,35 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
 namespace {
 
 // A cell's number: its whole text, from_chars (no locale, no "0x", no
-// trailing text); "" when the cell is empty.
-std::optional<double> cell_number(const std::string& s, const std::string& where) {
+// trailing text); "" when the cell is empty. where() names the cell, called
+// only for the error (merges read millions of cells).
+template <typename Where>
+std::optional<double> cell_number(const std::string& s, const Where& where) {
   if (s.empty()) return std::nullopt;
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-    throw FileError(where + ": '" + s + "' is not a finite number");
+    throw FileError(where() + ": '" + s + "' is not a finite number");
   }
   return v;
 }
 
 // An index cell (level_index, trial): a whole number 0 .. 2^31 - 1, checked
 // before the cast (1e300 or -1 cast to int is undefined).
-int cell_index(const std::string& s, const std::string& where) {
+template <typename Where>
+int cell_index(const std::string& s, const Where& where) {
   int v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 0) {
-    throw FileError(where + ": '" + s + "' is not an index (a whole number 0 .. 2147483647)");
+    throw FileError(where() + ": '" + s + "' is not an index (a whole number 0 .. 2147483647)");
   }
   return v;
+}
+
+// "PATH: data row N, column 'NAME'", for a cell's error.
+std::string cell_place(const std::filesystem::path& path, std::size_t row,
+                       const std::string& column) {
+  return path.string() + ": data row " + std::to_string(row) + ", column '" + column + "'";
 }
 
 }  // namespace
@@ -156,18 +165,17 @@ bool trial_file_feedback(const std::vector<std::string>& columns,
   return feedback;
 }
 
-// Data row `number` (1-based) of trials.csv, whose cells are `row`.
-TrialRecord trial_from_row(const std::vector<std::string>& row, bool feedback,
+// Data row `number` (1-based) of trials.csv, whose cells are `row` under
+// `columns` (trial_columns(feedback)).
+TrialRecord trial_from_row(const std::vector<std::string>& row,
+                           const std::vector<std::string>& columns,
                            const std::filesystem::path& path, std::size_t number) {
-  const std::vector<std::string> expected = trial_columns(feedback);
+  const bool feedback = columns.back() == std::end(kFeedbackColumns)[-1];
   std::size_t c = 0;
-  const auto where = [&](std::size_t column) {
-    return path.string() + ": data row " + std::to_string(number) + ", column '" +
-           expected[column] + "'";
-  };
+  const auto where = [&](std::size_t column) { return cell_place(path, number, columns[column]); };
   const auto number_cell = [&]() -> std::optional<double> {
-    ++c;
-    return cell_number(row[c - 1], where(c - 1));
+    const std::size_t at = c++;
+    return cell_number(row[at], [&] { return where(at); });
   };
   const auto required = [&]() {
     const std::optional<double> v = number_cell();
@@ -175,8 +183,8 @@ TrialRecord trial_from_row(const std::vector<std::string>& row, bool feedback,
     return *v;
   };
   const auto index = [&]() {
-    ++c;
-    return cell_index(row[c - 1], where(c - 1));
+    const std::size_t at = c++;
+    return cell_index(row[at], [&] { return where(at); });
   };
   TrialRecord x;
   x.arm = row[c++];
@@ -222,10 +230,10 @@ TrialRecord trial_from_row(const std::vector<std::string>& row, bool feedback,
 
 std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path) {
   CsvReader reader(path);
-  const bool feedback = trial_file_feedback(reader.columns(), path);
+  trial_file_feedback(reader.columns(), path);
   std::vector<TrialRecord> records;
   for (std::vector<std::string> row; reader.next(row);) {
-    records.push_back(trial_from_row(row, feedback, path, records.size() + 1));
+    records.push_back(trial_from_row(row, reader.columns(), path, records.size() + 1));
   }
   return records;
 }
@@ -250,42 +258,57 @@ std::vector<std::string> curve_row(const TrialRecord& r, int points) {
 
 }  // namespace
 
-void write_deviation_curves_csv(const std::filesystem::path& path,
-                                const std::vector<TrialRecord>& records, int points) {
-  TextTable t{curve_columns(points), {}};
-  for (const TrialRecord& r : records) {
-    if (r.side == StudySide::direct) t.rows.push_back(curve_row(r, points));
+namespace {
+
+// deviation_curves.csv's header (arm, level_index, trial, d0, ...); else
+// FileError.
+void check_curve_columns(const std::vector<std::string>& c, const std::filesystem::path& path) {
+  if (c.size() < 3 || c[0] != "arm" || c[1] != "level_index" || c[2] != "trial") {
+    throw FileError(path.string() +
+                    ":1: not a gaitlab deviation_curves.csv (arm, level_index, trial, d0, d1, "
+                    "...)");
   }
-  write_text_csv(path, t);
 }
+
+// Data row `number` (1-based) of deviation_curves.csv: whose trial, and its
+// values up to the first empty cell (where the run ended).
+struct CurveRow {
+  std::string arm;
+  int level_index = 0, trial = 0;
+  std::vector<double> values;
+};
+
+CurveRow curve_from_row(const std::vector<std::string>& row,
+                        const std::vector<std::string>& columns, const std::filesystem::path& path,
+                        std::size_t number) {
+  const auto where = [&](std::size_t c) {
+    return [&, c] { return cell_place(path, number, columns[c]); };
+  };
+  CurveRow r{row[0], cell_index(row[1], where(1)), cell_index(row[2], where(2)), {}};
+  for (std::size_t c = 3; c < row.size() && !row[c].empty(); ++c) {
+    r.values.push_back(*cell_number(row[c], where(c)));
+  }
+  return r;
+}
+
+}  // namespace
 
 void read_deviation_curves_csv(const std::filesystem::path& path,
                                std::vector<TrialRecord>& records) {
-  const TextTable t = read_text_csv(path);
-  if (t.columns.size() < 3 || t.columns[0] != "arm" || t.columns[1] != "level_index" ||
-      t.columns[2] != "trial") {
-    throw FileError(path.string() +
-                    ":1: not a gaitlab deviation_curves.csv (arm, level_index, "
-                    "trial, d0, d1, ...)");
-  }
-  std::map<std::tuple<std::string, int, int>, std::size_t> rows;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const std::vector<std::string>& row = t.rows[r];
-    const std::string where = path.string() + ": data row " + std::to_string(r + 1);
-    const auto key = std::tuple(row[0], cell_index(row[1], where + ", column 'level_index'"),
-                                cell_index(row[2], where + ", column 'trial'"));
-    if (!rows.emplace(key, r).second) throw FileError(where + ": a trial's curve twice");
+  CsvReader reader(path);
+  check_curve_columns(reader.columns(), path);
+  std::map<std::tuple<std::string, int, int>, std::vector<double>> curves;
+  std::size_t number = 0;
+  for (std::vector<std::string> row; reader.next(row);) {
+    CurveRow r = curve_from_row(row, reader.columns(), path, ++number);
+    if (!curves.emplace(std::tuple(r.arm, r.level_index, r.trial), std::move(r.values)).second) {
+      throw FileError(path.string() + ": data row " + std::to_string(number) +
+                      ": a trial's curve twice");
+    }
   }
   for (TrialRecord& r : records) {
-    const auto it = rows.find({r.arm, r.level_index, r.trial});
-    if (it == rows.end()) continue;
-    const std::vector<std::string>& row = t.rows[it->second];
-    r.deviation_curve.clear();
-    for (std::size_t c = 3; c < row.size() && !row[c].empty(); ++c) {
-      r.deviation_curve.push_back(*cell_number(row[c], path.string() + ": data row " +
-                                                           std::to_string(it->second + 1) +
-                                                           ", column '" + t.columns[c] + "'"));
-    }
+    const auto it = curves.find({r.arm, r.level_index, r.trial});
+    if (it != curves.end()) r.deviation_curve = it->second;
   }
 }
 
@@ -585,19 +608,11 @@ void write_study_summary(const std::filesystem::path& out, ResultRecord record,
 
 // Whether any trial of this shard runs a loop (the trials.csv columns).
 bool shard_has_loops(const StudyDefinition& study, const Shard& shard) {
-  const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
   for (std::size_t a = 0; a < study.arms.size(); ++a) {
     const StudyArm& arm = study.arms[a];
     const bool loop = arm.side == StudySide::direct &&
                       (arm.direct.feedback.active() || study.replay.feedback.active());
-    if (!loop || per_arm == 0) continue;
-    // The arm's global indices a*per_arm .. (a+1)*per_arm - 1 hold one of
-    // the shard's when they span its count or reach its index mod count.
-    const auto count = static_cast<std::size_t>(shard.count);
-    const std::size_t first = a * per_arm,
-                      offset =
-                          (static_cast<std::size_t>(shard.index) + count - first % count) % count;
-    if (offset < per_arm) return true;
+    if (loop && shard_trials_of_arm(study, shard, a) > 0) return true;
   }
   return false;
 }
@@ -624,15 +639,13 @@ namespace {
 // trip numbers of at most 24 characters, and a message), a curve value
 // under 25 bytes with its comma.
 std::uintmax_t study_file_bytes(const StudyDefinition& study, const Shard& shard) {
-  const std::uintmax_t per_arm = study.levels.size() * static_cast<std::uintmax_t>(study.trials);
-  const auto count = static_cast<std::uintmax_t>(shard.count);
   std::uintmax_t bytes = 0;
-  for (const StudyArm& arm : study.arms) {
+  for (std::size_t a = 0; a < study.arms.size(); ++a) {
     std::uintmax_t per_trial = 600;
-    if (arm.side == StudySide::direct) {
+    if (study.arms[a].side == StudySide::direct) {
       per_trial += 64 + 25 * static_cast<std::uintmax_t>(std::max(0, study.replay.output_points));
     }
-    bytes += (per_arm + count - 1) / count * per_trial;
+    bytes += shard_trials_of_arm(study, shard, a) * per_trial;
   }
   return bytes;
 }
@@ -709,7 +722,7 @@ struct StudyPart {
   std::unique_ptr<CsvReader> trials, curves;
   bool feedback = false;
   std::size_t rows = 0, curve_rows = 0;  // data rows read
-  std::vector<std::string> curve;        // the next curve row (empty: none left)
+  std::optional<CurveRow> curve;         // the next curve row, if any
   std::optional<TrialRecord> head;       // the next trial, its curve filled
   std::size_t head_index = 0;            // its global index in the study
 };
@@ -734,10 +747,11 @@ StudyPart read_study_part(const std::filesystem::path& dir) {
 
 // The next curve row of the part, if any.
 void next_curve(StudyPart& p) {
-  if (p.curves->next(p.curve)) {
-    ++p.curve_rows;
-  } else {
-    p.curve.clear();
+  std::vector<std::string> cells;
+  p.curve.reset();
+  if (p.curves->next(cells)) {
+    p.curve =
+        curve_from_row(cells, p.curves->columns(), p.dir / "deviation_curves.csv", ++p.curve_rows);
   }
 }
 
@@ -749,12 +763,7 @@ void open_part_files(StudyPart& p) {
   p.trials = std::make_unique<CsvReader>(trials, kBuffer);
   p.feedback = trial_file_feedback(p.trials->columns(), trials);
   p.curves = std::make_unique<CsvReader>(curves, kBuffer);
-  const std::vector<std::string>& c = p.curves->columns();
-  if (c.size() < 3 || c[0] != "arm" || c[1] != "level_index" || c[2] != "trial") {
-    throw FileError(curves.string() +
-                    ":1: not a gaitlab deviation_curves.csv (arm, level_index, trial, d0, d1, "
-                    "...)");
-  }
+  check_curve_columns(p.curves->columns(), curves);
   next_curve(p);
 }
 
@@ -768,7 +777,7 @@ void advance(StudyPart& part, const StudyDefinition& study) {
   std::vector<std::string> cells;
   if (!part.trials->next(cells)) {
     part.head.reset();
-    if (!part.curve.empty()) {
+    if (part.curve) {
       throw FileError((part.dir / "deviation_curves.csv").string() + ": data row " +
                       std::to_string(part.curve_rows) +
                       ": a curve of no trial in trials.csv, or out of its order");
@@ -776,53 +785,46 @@ void advance(StudyPart& part, const StudyDefinition& study) {
     return;
   }
   ++part.rows;
-  TrialRecord t = trial_from_row(cells, part.feedback, file, part.rows);
-  const std::string where = file.string() + ": data row " + std::to_string(part.rows) + ": ";
+  TrialRecord t = trial_from_row(cells, part.trials->columns(), file, part.rows);
+  const auto where = [&] {
+    return file.string() + ": data row " + std::to_string(part.rows) + ": ";
+  };
   const std::size_t per_arm = study.levels.size() * static_cast<std::size_t>(study.trials);
   std::size_t arm = 0;
   while (arm < study.arms.size() && study.arms[arm].name != t.arm) ++arm;
   if (arm == study.arms.size() || study.arms[arm].side != t.side) {
-    throw FileError(where + "arm '" + t.arm + "' (" + study_side_name(t.side) +
+    throw FileError(where() + "arm '" + t.arm + "' (" + study_side_name(t.side) +
                     ") is not one of the study's");
   }
   if (static_cast<std::size_t>(t.level_index) >= study.levels.size() ||
       t.level != study.levels[static_cast<std::size_t>(t.level_index)]) {
-    throw FileError(where + "level_index " + std::to_string(t.level_index) + " (level " +
+    throw FileError(where() + "level_index " + std::to_string(t.level_index) + " (level " +
                     format_double(t.level) + ") is not one of the study's " +
                     std::to_string(study.levels.size()) + " levels");
   }
   if (t.trial >= study.trials) {
-    throw FileError(where + "trial " + std::to_string(t.trial) + " is beyond the study's " +
+    throw FileError(where() + "trial " + std::to_string(t.trial) + " is beyond the study's " +
                     std::to_string(study.trials) + " trials per level");
   }
   const std::size_t global = arm * per_arm +
                              static_cast<std::size_t>(t.level_index) * study.trials +
                              static_cast<std::size_t>(t.trial);
   if (global % part.shard.count != static_cast<std::size_t>(part.shard.index)) {
-    throw FileError(where + "a trial of another shard than the part's " +
+    throw FileError(where() + "a trial of another shard than the part's " +
                     std::to_string(part.shard.index) + "/" + std::to_string(part.shard.count));
   }
-  if (part.head || part.rows > 1) {
-    if (global <= part.head_index) {
-      throw FileError(where + "trial " + std::to_string(t.trial) + " of arm " + t.arm + ", level " +
-                      format_double(t.level) +
-                      (global == part.head_index ? " appears twice"
-                                                 : " comes before the row above it in the "
-                                                   "study's order (arm, level, trial)"));
-    }
+  if (part.rows > 1 && global <= part.head_index) {  // head_index: the row above
+    throw FileError(where() + "trial " + std::to_string(t.trial) + " of arm " + t.arm + ", level " +
+                    format_double(t.level) +
+                    (global == part.head_index ? " appears twice"
+                                               : " comes before the row above it in the "
+                                                 "study's order (arm, level, trial)"));
   }
-  if (t.side == StudySide::direct && !part.curve.empty()) {
-    const std::filesystem::path curves = part.dir / "deviation_curves.csv";
-    const std::string at = curves.string() + ": data row " + std::to_string(part.curve_rows);
-    const std::vector<std::string>& row = part.curve;
-    if (row[0] == t.arm && cell_index(row[1], at + ", column 'level_index'") == t.level_index &&
-        cell_index(row[2], at + ", column 'trial'") == t.trial) {
-      for (std::size_t c = 3; c < row.size() && !row[c].empty(); ++c) {
-        t.deviation_curve.push_back(
-            *cell_number(row[c], at + ", column '" + part.curves->columns()[c] + "'"));
-      }
-      next_curve(part);
-    }
+  const std::optional<CurveRow>& curve = part.curve;
+  if (t.side == StudySide::direct && curve && curve->arm == t.arm &&
+      curve->level_index == t.level_index && curve->trial == t.trial) {
+    t.deviation_curve = std::move(part.curve->values);
+    next_curve(part);
   }
   part.head = std::move(t);
   part.head_index = global;
@@ -940,11 +942,11 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
         std::priority_queue<Next, std::vector<Next>, std::greater<>> next;
         for (std::size_t p = 0; p < read.size(); ++p) next.emplace(read[p].head_index, p);
         while (!next.empty()) {
-          StudyPart& p = read[next.top().second];
+          const std::size_t i = next.top().second;
           next.pop();
-          sink(*p.head);
-          advance(p, study);
-          if (p.head) next.emplace(p.head_index, static_cast<std::size_t>(&p - read.data()));
+          sink(*read[i].head);
+          advance(read[i], study);
+          if (read[i].head) next.emplace(read[i].head_index, i);
         }
       });
   summary.trials = files.trials;
@@ -958,7 +960,7 @@ MergeSummary merge_study_parts(const std::vector<std::filesystem::path>& parts,
       if (cells.at(part.column("metric")).rfind("linear_", 0) != 0) continue;
       const std::string where = (first.dir / "summary.csv").string();
       const auto number = [&](const char* c) {
-        return cell_number(cells.at(part.column(c)), where);
+        return cell_number(cells.at(part.column(c)), [&] { return where; });
       };
       rows.push_back({cells.at(part.column("arm")), StudySide::direct, *number("level"),
                       cells.at(part.column("metric")), static_cast<std::size_t>(*number("n")),

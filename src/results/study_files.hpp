@@ -33,11 +33,11 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Trial
 // number 0 .. 2^31 - 1, an unknown side or joint.
 std::vector<TrialRecord> read_trials_csv(const std::filesystem::path& path);
 
-// arm,level_index,trial,d0..d(P-1): each direct trial's deviation curve (deg)
-// at the replay's P output times, empty after the run ended.
-void write_deviation_curves_csv(const std::filesystem::path& path,
-                                const std::vector<TrialRecord>& records, int points);
-// Fills the deviation_curve of the matching records (same arm, level, trial).
+// deviation_curves.csv, arm,level_index,trial,d0..d(P-1): each direct
+// trial's deviation curve (deg) at the replay's P output times, empty after
+// the run ended (written with trials.csv by run_study and the merge, whose
+// row parser this reader shares). Fills the deviation_curve of the matching
+// records (same arm, level, trial).
 void read_deviation_curves_csv(const std::filesystem::path& path,
                                std::vector<TrialRecord>& records);
 

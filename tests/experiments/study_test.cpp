@@ -6,6 +6,7 @@
 #include "optim/first_step_problem.hpp"
 #include "results/study_files.hpp"
 #include "support/plans.hpp"
+#include "support/studies.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gaitlab {
@@ -48,6 +49,26 @@ StudyDefinition small_study() {
   return s;
 }
 
+// A shard's trials of each arm, against counting the global indices.
+TEST(Study, ShardTrialsOfAnArmCountTheShardsIndices) {
+  StudyDefinition s;
+  s.levels = {0, 0.01, 0.02};
+  s.trials = 7;
+  s.arms.resize(3);
+  const std::size_t per_arm = 21;
+  for (int count : {1, 2, 5, 21, 40, 70}) {
+    for (int index = 0; index < count; ++index) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        std::size_t n = 0;
+        for (std::size_t g = a * per_arm; g < (a + 1) * per_arm; ++g) {
+          n += g % static_cast<std::size_t>(count) == static_cast<std::size_t>(index);
+        }
+        EXPECT_EQ(shard_trials_of_arm(s, {index, count}, a), n) << index << "/" << count;
+      }
+    }
+  }
+}
+
 TEST(Study, ZeroNoiseReproducesTheUnperturbedReplayExactly) {
   const FiveLinkModel model;
   const PlannedMotion plan = rough_plan();
@@ -86,16 +107,8 @@ TEST(Study, OneAndTwoThreadsGiveIdenticalTrials) {
   EXPECT_EQ(read_text(dir / "one.csv"), read_text(dir / "two.csv"));
 }
 
-// One level (1 %) of `trials` trials on 100 Hz cubic torque samples, seed 5:
-// the closed-loop tests' study, its arms added by each test.
-StudyDefinition sampled_noise_study(int trials) {
-  StudyDefinition s;
-  s.levels = {0.01};
-  s.trials = trials;
-  s.seed = 5;
-  s.replay.input = ReplayInput::sampled;
-  return s;
-}
+// The closed-loop tests' study (seed 5), its arms added by each test.
+StudyDefinition sampled_noise_study(int trials) { return test::sampled_study(trials, 5); }
 
 TEST(Study, ClosedLoopArmsAreDeterministicAndPairedWithTheOpenLoop) {
   // Torque noise on an open-loop arm and on the same arm with a noisy

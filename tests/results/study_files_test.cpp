@@ -55,7 +55,8 @@ TEST(StudyFiles, MergedShardsGiveTheUnshardedFilesBitForBit) {
     shard.shard = {i, 3};
     write_trials_csv(dir / ("part" + std::to_string(i) + ".csv"), run_trials(context, shard));
   }
-  // As gaitlab merge does: read the parts back, sort, summarize.
+  // The parts read back, sorted and summarized in memory: what the k-way
+  // merge (merge_study_parts) must equal.
   for (int i = 2; i >= 0; --i) {
     const std::vector<TrialRecord> p = read_trials_csv(dir / ("part" + std::to_string(i) + ".csv"));
     parts.insert(parts.end(), p.begin(), p.end());
