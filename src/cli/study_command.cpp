@@ -74,8 +74,8 @@ int run(const po::variables_map& vm, const Context& context) {
   set.commit();
 
   std::printf("study %s: %zu trials (%zu arms x %zu levels x %d, shard %d/%d) in %.2f s, %.0f/s\n",
-              study.name.c_str(), ran.trials, study.arms.size(), study.levels.size(),
-              study.trials, run.shard.index, run.shard.count, ran.seconds,
+              study.name.c_str(), ran.trials, study.arms.size(), study.levels.size(), study.trials,
+              run.shard.index, run.shard.count, ran.seconds,
               ran.trials / std::max(ran.seconds, 1e-9));
   std::printf("  wrote %s/{trials.csv, deviation_curves.csv, summary.csv, study.json}\n",
               out.c_str());

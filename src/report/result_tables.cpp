@@ -561,8 +561,7 @@ Table feedback_window_table(const fs::path& dir) {
       "target. Feedback share: the median RMS of the feedback torque over the plan's, at "
       "the least omega. Floor: trial 0's worst-joint deviation against the same trial at 1/100 "
       "of the loop's tolerances (deg, a lower bound on its angle error), at the least omega, or "
-      "the "
-      "grid's largest where none holds the step. " +
+      "the grid's largest where none holds the step. " +
       std::to_string(file.json.at("record").at("settings").at("study").at("trials").get<int>()) +
       " trials per point on common random numbers. " +
       provenance_text(file.record, "From gaitlab gain-scan");

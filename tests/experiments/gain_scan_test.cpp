@@ -5,16 +5,13 @@
 #include <stdexcept>
 
 #include "support/plans.hpp"
+#include "support/studies.hpp"
 
 namespace gaitlab {
 namespace {
 
 StudyDefinition torque_noise_study(int trials) {
-  StudyDefinition s;
-  s.levels = {0.01};
-  s.trials = trials;
-  s.seed = 4;
-  s.replay.input = ReplayInput::sampled;
+  StudyDefinition s = test::sampled_study(trials, 4);
   StudyArm arm;
   arm.name = "noise";
   arm.direct.torque_noise = 1;
