@@ -176,6 +176,7 @@ gaitlab_library(gaitlab_integrators
   integrators/cvode_integrator.cpp
   integrators/erk_integrator.cpp
   integrators/torque_input.cpp
+  integrators/cubic_b_splines.cpp
   integrators/feedback.cpp
   integrators/deviation_ode.cpp
   integrators/walker_ode.cpp

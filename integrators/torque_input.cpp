@@ -1,10 +1,10 @@
 #include "integrators/torque_input.hpp"
 
 #include <algorithm>
-#include <boost/math/interpolators/cardinal_cubic_b_spline.hpp>
 #include <cmath>
 #include <stdexcept>
 
+#include "integrators/cubic_b_splines.hpp"
 #include "model/dynamics.hpp"
 #include "util/format_double.hpp"
 #include "util/named_values.hpp"
@@ -30,10 +30,6 @@ Interpolation parse_interpolation(const std::string& name) {
 }
 std::string interpolation_name(Interpolation i) { return name_of(kInterpolations, i); }
 
-struct SampledTorques::Splines {
-  std::vector<boost::math::interpolators::cardinal_cubic_b_spline<double>> joint;
-};
-
 SampledTorques::SampledTorques(std::vector<double> times, std::vector<Vector5> torques,
                                Interpolation interpolation)
     : times_(std::move(times)), torques_(std::move(torques)), interpolation_(interpolation) {
@@ -56,13 +52,8 @@ SampledTorques::SampledTorques(std::vector<double> times, std::vector<Vector5> t
             "cubic interpolation needs uniformly spaced times; use linear, or resample the table");
       }
     }
-    splines_ = std::make_unique<Splines>();
-    std::vector<double> column(times_.size());
-    for (Eigen::Index j = 0; j < 5; ++j) {
-      for (std::size_t i = 0; i < times_.size(); ++i) column[i] = torques_[i](j);
-      // End derivatives left to Boost's estimate from the data.
-      splines_->joint.emplace_back(column.data(), column.size(), times_.front(), h);
-    }
+    // End derivatives estimated from the data, as Boost's spline does.
+    splines_ = std::make_unique<CubicBSplines>(torques_, times_.front(), h);
   }
 }
 
@@ -71,11 +62,7 @@ SampledTorques::SampledTorques(SampledTorques&&) noexcept = default;
 
 Vector5 SampledTorques::torque(double t) const {
   t = std::clamp(t, times_.front(), times_.back());
-  if (interpolation_ == Interpolation::cubic) {
-    Vector5 T;
-    for (Eigen::Index j = 0; j < 5; ++j) T(j) = splines_->joint[j](t);
-    return T;
-  }
+  if (interpolation_ == Interpolation::cubic) return (*splines_)(t);
   // The interval [t_k, t_k+1) holding t.
   const auto upper = std::upper_bound(times_.begin(), times_.end(), t);
   const std::size_t k = std::min<std::size_t>(

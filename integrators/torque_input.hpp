@@ -35,6 +35,8 @@ class PlanTorques final : public TorqueInput {
   PlannedMotion plan_;
 };
 
+class CubicBSplines;  // integrators/cubic_b_splines.hpp
+
 enum class Interpolation {
   zero_order_hold,  // the last sample's value until the next (a DAC)
   linear,
@@ -63,8 +65,7 @@ class SampledTorques final : public TorqueInput {
   std::vector<double> times_;
   std::vector<Vector5> torques_;
   Interpolation interpolation_;
-  struct Splines;
-  std::unique_ptr<Splines> splines_;  // one per joint, for cubic
+  std::unique_ptr<CubicBSplines> splines_;  // the five joints' splines, for cubic
 };
 
 // The most sampling intervals of a torque table (48 bytes a sample, 0.5 GB):

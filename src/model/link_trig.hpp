@@ -4,6 +4,8 @@
 // state (the optimizer's nodes).
 #pragma once
 
+#include <vector>
+
 #include "model/types.hpp"
 
 namespace gaitlab {
@@ -14,6 +16,14 @@ struct LinkTrig {
 };
 
 LinkTrig link_trig(const Vector5& q);
+
+// link_trig of every row of Q (a row per state, q order), into out. Where an
+// angle has the same bits as in the row before, its sine and cosine are
+// copied from there rather than recomputed: a coordinate held fixed (the
+// trunk's th6 in the paper's problem) repeats along the optimizer's nodes.
+// The result is link_trig's, bit for bit.
+void link_trig_rows(const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 5>>& Q,
+                    std::vector<LinkTrig>& out);
 
 // link_trig with a memo of its last two answers per thread, for the
 // dynamics functions that take angles (the simulation asks for the same

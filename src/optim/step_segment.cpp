@@ -176,7 +176,7 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
 // The joint angles of paper eqs. 2-4 at the nodes, in QuinticFourierBasis
 // form: q = B W, qd = B' W / tf, qdd = B'' W / tf^2 (tau = t / tf).
 StepSegment::Workspace StepSegment::node_kinematics(std::span<const double> x) const {
-  const int n = settings_.intervals + 1, nb = basis_.size();
+  const int nb = basis_.size();
   Workspace ws(duration(x));
   const double tf = ws.tf;
   ws.W.resize(nb, 5);
@@ -186,8 +186,7 @@ StepSegment::Workspace StepSegment::node_kinematics(std::span<const double> x) c
   ws.Q = basis_value_.lazyProduct(ws.W);
   ws.QD = basis_d1_.lazyProduct(ws.W) / tf;
   ws.QDD = basis_d2_.lazyProduct(ws.W) / (tf * tf);
-  ws.node_trig.resize(n);
-  for (int i = 0; i < n; ++i) ws.node_trig[i] = link_trig(ws.Q.row(i).transpose());
+  link_trig_rows(ws.Q, ws.node_trig);
   return ws;
 }
 
