@@ -473,6 +473,15 @@ TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {
   const Trajectory planned = read_trajectory_csv(dir / "plan" / "trajectory.csv");
   EXPECT_EQ(replayed.front().q, planned.front().q);
   EXPECT_EQ(gaitlab(dir, "replay --plan " + (dir / "nowhere").string()).status, 1);
+  // Too few samples for the cubic's end-derivative estimates (4 Hz over a
+  // 0.5 s step): a bad value, one line naming it, and no result directory.
+  const CommandResult few =
+      gaitlab(dir, "replay --plan " + (dir / "plan").string() +
+                       " --input sampled --fs 4 --interp cubic --out " + (dir / "few").string());
+  EXPECT_EQ(few.status, 2) << few.err;
+  EXPECT_NE(few.err.find("cubic interpolation needs at least 5 samples"), std::string::npos)
+      << few.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "few"));
 }
 
 TEST(CliInverse, DifferentiatesAnglesOnlyFiles) {
