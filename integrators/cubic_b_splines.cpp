@@ -105,13 +105,13 @@ CubicBSplines::CubicBSplines(const std::vector<Vector5>& samples, double a, doub
   }
   a_ = a;
   h_inv_ = 1 / h;
-  coefficients_ = length + 2;
-  beta_.resize(5 * coefficients_);
+  const std::size_t coefficients = length + 2;
+  beta_.resize(5 * coefficients);
   std::vector<double> column(length), beta;
   for (Eigen::Index j = 0; j < 5; ++j) {
     for (std::size_t i = 0; i < length; ++i) column[i] = samples[i](j);
     fit_channel(column, h, h_inv_, average_(j), beta);
-    for (std::size_t k = 0; k < coefficients_; ++k)
+    for (std::size_t k = 0; k < coefficients; ++k)
       beta_[5 * k + static_cast<std::size_t>(j)] = beta[k];
   }
 }
@@ -119,10 +119,11 @@ CubicBSplines::CubicBSplines(const std::vector<Vector5>& samples, double a, doub
 Vector5 CubicBSplines::operator()(double x) const {
   // Boost's operator(): the at most five coefficients whose support holds x.
   const double t = h_inv_ * (x - a_) + 1;
+  const std::size_t coefficients = beta_.size() / 5;
   const auto k_min = static_cast<std::size_t>(
       std::max(static_cast<long>(0), boost::math::ltrunc(std::ceil(t - 2))));
   const auto k_max = static_cast<std::size_t>(std::max(
-      std::min(static_cast<long>(coefficients_ - 1), boost::math::ltrunc(std::floor(t + 2))),
+      std::min(static_cast<long>(coefficients - 1), boost::math::ltrunc(std::floor(t + 2))),
       static_cast<long>(0)));
   Vector5 z = average_;
   for (std::size_t k = k_min; k <= k_max; ++k) {

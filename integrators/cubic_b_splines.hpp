@@ -33,8 +33,7 @@ class CubicBSplines {
   // is channel j's coefficient k (n + 2 of them), so one grid point's five
   // coefficients are adjacent.
   std::vector<double> beta_;
-  std::size_t coefficients_ = 0;  // n + 2
-  Vector5 average_;               // each channel's mean, subtracted before the fit
+  Vector5 average_;  // each channel's mean, subtracted before the fit
   double a_ = 0, h_inv_ = 0;
 };
 
