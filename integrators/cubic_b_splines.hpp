@@ -9,7 +9,6 @@
 // (docs/performance.md).
 #pragma once
 
-#include <array>
 #include <vector>
 
 #include "model/types.hpp"
