@@ -29,7 +29,7 @@ SimplexResult adaptive_nelder_mead(const std::function<double(std::span<const do
   for (std::size_t i = 0; i <= n; ++i) fv[i] = value(vertex[i]);
 
   std::vector<std::size_t> order(n + 1);
-  std::vector<double> centroid(n), reflected(n), trial(n);
+  std::vector<double> centroid(n), reflected(n), trial(n), spread(n);
   const auto along = [&](double t, const std::vector<double>& from, std::vector<double>& to) {
     for (std::size_t k = 0; k < n; ++k) to[k] = centroid[k] + t * (from[k] - centroid[k]);
   };
@@ -38,10 +38,16 @@ SimplexResult adaptive_nelder_mead(const std::function<double(std::span<const do
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return fv[a] < fv[b]; });
     const std::size_t best = order[0], worst = order[n], second = order[n - 1];
-    double size = 0;
+    // The largest |v_k - best_k|, per coordinate first: a maximum does not
+    // depend on the order it is taken in (std::max keeps the non-NaN side),
+    // and per coordinate the loop vectorizes instead of one long chain.
+    std::fill(spread.begin(), spread.end(), 0.0);
     for (const std::vector<double>& v : vertex) {
-      for (std::size_t k = 0; k < n; ++k) size = std::max(size, std::abs(v[k] - vertex[best][k]));
+      for (std::size_t k = 0; k < n; ++k) {
+        spread[k] = std::max(spread[k], std::abs(v[k] - vertex[best][k]));
+      }
     }
+    const double size = *std::max_element(spread.begin(), spread.end());
     if (size < settings.size_tolerance ||
         fv[worst] - fv[best] <= settings.value_tolerance * std::abs(fv[best])) {
       out.converged = true;

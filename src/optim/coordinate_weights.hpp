@@ -45,19 +45,30 @@ class CoordinateWeights {
 
   // Adds factor * dF/dx to gradient, given dF/dw (the derivative with respect
   // to this coordinate's weights, tf held fixed). The weights' own dependence
-  // on tf goes to gradient[tf_variable] when tf_variable >= 0.
+  // on tf goes to gradient[tf_variable] when tf_variable >= 0; no source may
+  // be tf itself (the caller checks). That entry is summed in a register, in
+  // the same order as through memory: there each += waited on the one
+  // before, a third of a constraint Jacobian's time.
   template <typename Derived>
   void add_gradient(const Eigen::MatrixBase<Derived>& d_weights, double factor,
                     std::span<const double> x, const DurationPowers& tf, int tf_variable,
                     double* gradient) const {
+    double d_tf = tf_variable >= 0 ? gradient[tf_variable] : 0.0;
     for (std::size_t m = 0; m < sources_.size(); ++m) {
       const WeightSource& s = sources_[m];
       const double dw = factor * d_weights(static_cast<Eigen::Index>(m));
       if (s.variable >= 0) gradient[s.variable] += dw * tf.power[s.tf_power];
-      if (tf_variable >= 0 && s.tf_power > 0) {
-        gradient[tf_variable] += dw * value(m, x) * tf.derivative[s.tf_power];
-      }
+      if (tf_variable >= 0 && s.tf_power > 0) d_tf += dw * value(m, x) * tf.derivative[s.tf_power];
     }
+    if (tf_variable >= 0) gradient[tf_variable] = d_tf;
+  }
+
+  // Whether some weight is variable `variable` itself.
+  bool uses_variable(int variable) const {
+    for (const WeightSource& s : sources_) {
+      if (s.variable == variable) return true;
+    }
+    return false;
   }
 
   // The same coordinate's motion as a QuinticFourier (boundary states in time

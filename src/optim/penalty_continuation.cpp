@@ -52,7 +52,12 @@ class PenalizedCost {
     if (!std::isfinite(evaluation_.cost)) return HUGE_VAL;
     double violation = outside;
     for (double h : evaluation_.equality) violation += h * h;
-    for (double g : evaluation_.inequality) violation += g > 0 ? g * g : 0.0;
+    // Only the violated rows: adding the others' 0 changes no bit of the sum
+    // (it is never -0), and most rows hold, so the running sum's chain of
+    // dependent additions is the violated rows alone.
+    for (double g : evaluation_.inequality) {
+      if (g > 0) violation += g * g;
+    }
     return evaluation_.cost / scale_ + weight_ * violation;
   }
 

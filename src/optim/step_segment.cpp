@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "model/dynamics.hpp"
 #include "model/kinematics.hpp"
@@ -19,14 +20,26 @@ struct IndexTerms {
   Vector5 d_rate;
 };
 
+// sum_m sqrt(P_m^2 + s^2) - s with P_m = T_m w_m: |P| smoothed at the
+// origin so the gradient exists; w = actuator_rates(qd), whose transpose map
+// is generalized_forces(). Returns the roots r_m.
+Vector5 smoothed_power(double smoothing, const Vector5& P) {
+  return (P.array().square() + smoothing * smoothing).sqrt();
+}
+
+// phi alone, by the same expressions as index_terms(): an evaluation without
+// gradients skips the partials (returning them cost 4 % of it).
+double index_value(bool absolute_work, double smoothing, const Vector5& T, const Vector5& qd) {
+  if (!absolute_work) return T.squaredNorm();
+  const Vector5 r = smoothed_power(smoothing, T.cwiseProduct(actuator_rates(qd)));
+  return (r.array() - smoothing).sum();
+}
+
 IndexTerms index_terms(bool absolute_work, double smoothing, const Vector5& T, const Vector5& qd) {
   if (!absolute_work) return {T.squaredNorm(), 2.0 * T, Vector5::Zero()};
-  // sum_m sqrt(P_m^2 + s^2) - s with P_m = T_m w_m: |P| smoothed at the
-  // origin so the gradient exists; w = actuator_rates(qd), whose transpose
-  // map is generalized_forces().
   const Vector5 w = actuator_rates(qd);
   const Vector5 P = T.cwiseProduct(w);
-  const Vector5 r = (P.array().square() + smoothing * smoothing).sqrt();
+  const Vector5 r = smoothed_power(smoothing, P);
   const Vector5 slope = P.cwiseQuotient(r);
   return {(r.array() - smoothing).sum(), slope.cwiseProduct(w),
           generalized_forces(slope.cwiseProduct(T))};
@@ -43,6 +56,12 @@ StepSegment::StepSegment(const FiveLinkModel& model, const SegmentSettings& sett
       duration_variable_(duration_variable),
       fixed_duration_(duration),
       basis_(settings.fourier_terms) {
+  // CoordinateWeights::add_gradient sums the tf entry apart from the weights'.
+  for (const CoordinateWeights& c : coordinates_) {
+    if (duration_variable >= 0 && c.uses_variable(duration_variable)) {
+      throw std::logic_error("step segment: a joint weight is the duration variable itself");
+    }
+  }
   const int n = settings_.intervals + 1, nb = basis_.size();
   basis_value_.resize(n, nb);
   basis_d1_.resize(n, nb);
@@ -219,7 +238,7 @@ double StepSegment::index_integral(Workspace& ws, bool gradients) const {
     if (!gradients) {
       const Vector5 T = inverse_dynamics(model_, trig, qd, qdd);
       if (keep) ws.node_torque[at] = T;
-      energy += w * index_terms(s.absolute_work, s.power_smoothing, T, qd).value;
+      energy += w * index_value(s.absolute_work, s.power_smoothing, T, qd);
       continue;
     }
     const InverseDynamicsDerivatives D = inverse_dynamics_derivatives(model_, trig, qd, qdd);

@@ -6,6 +6,7 @@
 
 #include "model/dynamics.hpp"
 #include "optim/first_step_solution.hpp"
+#include "optim/problem_presets.hpp"
 #include "support/temp_dir.hpp"
 #include "trajectory/quadrature.hpp"
 
@@ -131,6 +132,41 @@ TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForThePhysiologicalBounds)
   d.steady_steps = 1;
   const FirstStepProblem periodic(FiveLinkModel(), d);
   expect_gradients_match(periodic, near_nominal(periodic, 48));
+}
+
+// An optimizer asks for values with gradients (SLSQP) or without (the
+// simplex); the two are separate arithmetic (inverse_dynamics() against the
+// generalized forces of inverse_dynamics_derivatives() mapped to joints, and
+// the index's value alone against its value with partials), so they agree to
+// rounding, not bit for bit. T sums gravity moments up to ~750 N m into
+// values ~10 times smaller, so each T carries ~10^2 eps relative; the
+// tolerance is 10^4 eps relative on the cost and 10^4 eps on a row (rows are
+// O(1): angles, heights in m, (T/limit)^2 - 1). Every named reading, and the
+// work index.
+TEST(FirstStepProblem, ValuesWithoutGradientsAreTheValuesWithThemToRounding) {
+  std::vector<FirstStepDefinition> definitions;
+  for (const ProblemPreset& preset : problem_presets()) definitions.push_back(preset.definition());
+  FirstStepDefinition work;
+  work.index = PerformanceIndex::absolute_work_per_distance;
+  definitions.push_back(work);
+  const double tolerance = 1e4 * std::numeric_limits<double>::epsilon();
+  std::uint64_t seed = 50;
+  for (const FirstStepDefinition& d : definitions) {
+    const FirstStepProblem p(FiveLinkModel(), d);
+    const std::vector<double> x = near_nominal(p, seed++);
+    NlpEvaluation with, without;
+    p.evaluate(x, true, with);
+    p.evaluate(x, false, without);
+    EXPECT_NEAR(without.cost, with.cost, tolerance * std::abs(with.cost));
+    ASSERT_EQ(without.equality.size(), with.equality.size());
+    for (std::size_t r = 0; r < with.equality.size(); ++r) {
+      EXPECT_NEAR(without.equality[r], with.equality[r], tolerance) << p.equality_names()[r];
+    }
+    ASSERT_EQ(without.inequality.size(), with.inequality.size());
+    for (std::size_t r = 0; r < with.inequality.size(); ++r) {
+      EXPECT_NEAR(without.inequality[r], with.inequality[r], tolerance) << p.inequality_name(r, x);
+    }
+  }
 }
 
 TEST(FirstStepProblem, ContinuationVariablesAndConstraints) {
