@@ -6,6 +6,7 @@
 #include "optim/first_step_problem.hpp"
 #include "optim/first_step_solution.hpp"
 #include "optim/problem_presets.hpp"
+#include "optim/starts.hpp"
 
 namespace gaitlab {
 namespace {
@@ -126,6 +127,32 @@ void BM_OptimizePreset(benchmark::State& state) {
 // 4: the physiological reading (issue: 8 starts in under 2 s), both stages.
 BENCHMARK(BM_OptimizePreset)
     ->DenseRange(1, 4)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// SLSQP from one start on the spec reading (issue 15: median < 0.07 s,
+// slowest < 0.2 s over the 8 starts `gaitlab optimize` uses), one start per
+// run, on one thread: scripts/bench-goals takes the median and the slowest.
+void BM_SlsqpOneStart(benchmark::State& state) {
+  const FirstStepProblem problem(FiveLinkModel(), problem_preset("spec"));
+  const MultiStartSettings m;
+  const std::vector<double> start = perturbed_starts(problem, problem.nominal_start(), m.starts,
+                                                     m.spread, m.seed)[state.range(0)];
+  SolveResult r;
+  for (auto _ : state) r = solve(problem, start, SolverOptions{});
+  state.SetLabel("J = " + std::to_string(r.cost) + ", " + std::to_string(r.evaluations) +
+                 " evaluations");
+}
+BENCHMARK(BM_SlsqpOneStart)
+    ->ArgName("start")
+    ->DenseRange(0, 7)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
