@@ -12,14 +12,30 @@ namespace {
 
 // Arg 0: 0 modeling error with exact torques, 1 white torque noise on 100 Hz
 // cubic samples, 2 the inverse side with Butterworth, 3 with the quintic
-// spline (GCV), 4 with the quintic spline (known variance); arg 1: threads.
+// spline (GCV), 4 with the quintic spline (known variance), 5 the paired
+// study's three arms (experiments/paired.ini: kinds 1, 2 and 3 together, 200
+// trials each); arg 1: threads.
 void BM_StudyTrials(benchmark::State& state) {
   StudyDefinition s;
   s.levels = {0.01};
   s.trials = 200;
   StudyArm arm;
   arm.name = "arm";
+  if (state.range(0) == 5) {
+    s.replay.input = ReplayInput::sampled;
+    StudyArm direct = arm, butterworth = arm, spline = arm;
+    direct.name = "direct_torque_noise";
+    direct.direct.torque_noise = 1;
+    butterworth.name = "inverse_butterworth";
+    butterworth.side = StudySide::inverse;
+    spline.name = "inverse_spline";
+    spline.side = StudySide::inverse;
+    spline.inverse.method = Differentiation::spline;
+    s.arms = {direct, butterworth, spline};
+  }
   switch (state.range(0)) {
+    case 5:
+      break;
     case 0:
       s.replay.input = ReplayInput::exact;
       arm.direct.model_error = 1;
@@ -35,20 +51,23 @@ void BM_StudyTrials(benchmark::State& state) {
         arm.inverse.settings.spline.criterion = SplineCriterion::known_variance;
       }
   }
-  s.arms = {arm};
+  if (s.arms.empty()) s.arms = {arm};
   const StudyContext context(FiveLinkModel(), bench::spec_plan(), s);
   RunSettings run;
   run.threads = static_cast<unsigned>(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(run_trials(context, run).size());
-  state.SetItemsProcessed(state.iterations() * s.trials);
-  const char* kinds[] = {"direct, model error, exact torques", "direct, torque noise, 100 Hz cubic",
-                         "inverse, butterworth", "inverse, quintic spline (GCV)",
-                         "inverse, quintic spline (known variance)"};
+  state.SetItemsProcessed(state.iterations() * s.trials * static_cast<std::int64_t>(s.arms.size()));
+  const char* kinds[] = {"direct, model error, exact torques",
+                         "direct, torque noise, 100 Hz cubic",
+                         "inverse, butterworth",
+                         "inverse, quintic spline (GCV)",
+                         "inverse, quintic spline (known variance)",
+                         "paired: torque noise, butterworth, quintic spline (GCV)"};
   state.SetLabel(kinds[state.range(0)]);
 }
 BENCHMARK(BM_StudyTrials)
     ->ArgNames({"kind", "threads"})
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
