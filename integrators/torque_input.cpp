@@ -1,7 +1,9 @@
 #include "integrators/torque_input.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "integrators/cubic_b_splines.hpp"
@@ -11,12 +13,40 @@
 
 namespace gaitlab {
 
-PlanTorques::PlanTorques(FiveLinkModel model, PlannedMotion plan)
-    : model_(std::move(model)), plan_(std::move(plan)) {}
+namespace {
+std::atomic<std::uint64_t> next_plan_torques_identity{1};
+}  // namespace
 
-Vector5 PlanTorques::torque(double t) const {
+PlanTorques::PlanTorques(FiveLinkModel model, PlannedMotion plan)
+    : model_(std::move(model)), plan_(std::move(plan)), identity_(next_plan_torques_identity++) {}
+
+Vector5 PlanTorques::evaluate(double t) const {
   const KinematicSample s = plan_.at(std::clamp(t, 0.0, plan_.duration()));
   return inverse_dynamics(model_, s.q, s.qd, s.qdd);
+}
+
+Vector5 PlanTorques::torque(double t) const {
+  // A step's 13 stage times fit; a repeat is 4 to 11 calls back.
+  constexpr int kKept = 16;
+  thread_local struct {
+    std::uint64_t owner = 0;
+    double t[kKept];
+    Vector5 torque[kKept];
+    int filled = 0, next = 0;
+  } memo;
+  if (memo.owner != identity_) {
+    memo.owner = identity_;
+    memo.filled = memo.next = 0;
+  }
+  for (int i = 0; i < memo.filled; ++i) {
+    if (std::memcmp(&memo.t[i], &t, sizeof t) == 0) return memo.torque[i];  // bytes: -0 is not +0
+  }
+  const Vector5 T = evaluate(t);
+  memo.t[memo.next] = t;
+  memo.torque[memo.next] = T;
+  memo.next = (memo.next + 1) % kKept;
+  memo.filled = std::min(memo.filled + 1, kKept);
+  return T;
 }
 
 namespace {

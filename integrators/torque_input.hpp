@@ -4,6 +4,7 @@
 // between its samples.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,10 @@ class TorqueInput {
 };
 
 // The inverse dynamics of a planned motion, evaluated exactly at every t.
+// An explicit Runge-Kutta step asks for some times more than once (Fehlberg
+// 7(8)'s stages at c = 0, 1/6 and 1 twice each, and the next step starts at
+// this one's end): the last answers are kept per thread and returned for a
+// time with the same bits, the same value a new evaluation gives.
 class PlanTorques final : public TorqueInput {
  public:
   PlanTorques(FiveLinkModel model, PlannedMotion plan);
@@ -31,8 +36,13 @@ class PlanTorques final : public TorqueInput {
   double end_time() const override { return plan_.duration(); }
 
  private:
+  Vector5 evaluate(double t) const;
+
   FiveLinkModel model_;
   PlannedMotion plan_;
+  // Names this model and plan for the per-thread memo; copies share it, as
+  // they share the answers.
+  std::uint64_t identity_;
 };
 
 class CubicBSplines;  // integrators/cubic_b_splines.hpp

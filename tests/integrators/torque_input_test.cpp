@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <thread>
 
 #include "support/compare.hpp"
+#include "support/plans.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gaitlab {
@@ -67,6 +70,58 @@ TEST(TorqueInput, SamplingAPlanHitsTheClockAndKeepsTheEnd) {
   const SampledTorques odd = sample_torques(source, 7.5, Interpolation::linear);
   EXPECT_EQ(odd.times().back(), 1.0);  // 0, 1/7.5, ..., 7/7.5, then the end
   EXPECT_EQ(odd.times().size(), 9u);
+}
+
+// PlanTorques keeps its last answers per thread, because a Runge-Kutta step
+// asks for some times twice. A repeated time must give what a fresh
+// evaluation gives, bit for bit; another plan's or model's answers must
+// never come back; a neighbouring double is another time; and two threads
+// on one object each get the right answers.
+TEST(TorqueInput, PlanTorquesRepeatsAreFreshEvaluationsBitForBit) {
+  const PlannedMotion plan = test::rough_plan();
+  ModelParameters heavier;
+  heavier.M2 *= 1.5;
+  // Times as a step asks for them: new ones, then some again, 1 to 12 back,
+  // and the neighbouring double of one.
+  std::vector<double> times;
+  for (int k = 0; k < 24; ++k) times.push_back(0.011 * k);
+  for (int back : {1, 4, 11, 12, 3}) times.push_back(times[times.size() - back]);
+  // Its neighbouring double, and a time 1e-13 s on, where T moves ~1e-9
+  // N m, some 10^5 ulp: a memo matching times approximately returns t's.
+  times.push_back(std::nextafter(times[5], 1.0));
+  times.push_back(times[5] + 1e-13);
+  times.push_back(times[5]);
+  const auto bytes_equal = [](const Vector5& x, const Vector5& y) {
+    return std::memcmp(x.data(), y.data(), sizeof(double) * 5) == 0;
+  };
+  // Expected values from a new object per time: nothing kept to reuse.
+  const auto fresh = [&](const FiveLinkModel& model) {
+    std::vector<Vector5> out;
+    for (double t : times) out.push_back(PlanTorques(model, plan).torque(t));
+    return out;
+  };
+  const std::vector<Vector5> light = fresh(FiveLinkModel()), heavy = fresh(FiveLinkModel(heavier));
+  ASSERT_FALSE(bytes_equal(light[10], heavy[10]));  // the models differ there
+  ASSERT_FALSE(bytes_equal(light[5], light[light.size() - 2]));  // and t, t + 1e-13
+
+  const PlanTorques a(FiveLinkModel(), plan), b(FiveLinkModel(heavier), plan);
+  const auto run = [&](const PlanTorques& input, const std::vector<Vector5>& expected) {
+    int wrong = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      wrong += !bytes_equal(input.torque(times[i]), expected[i]);
+    }
+    return wrong;
+  };
+  EXPECT_EQ(run(a, light), 0);
+  EXPECT_EQ(run(b, heavy), 0);  // b after a, at a's times
+  EXPECT_EQ(run(a, light), 0);
+  const PlanTorques copy = a;  // a copy answers as the original
+  EXPECT_EQ(run(copy, light), 0);
+  int wrong_on_threads[2] = {0, 0};
+  std::thread other([&] { wrong_on_threads[1] = run(a, light) + run(b, heavy); });
+  wrong_on_threads[0] = run(b, heavy) + run(a, light);
+  other.join();
+  EXPECT_EQ(wrong_on_threads[0] + wrong_on_threads[1], 0);
 }
 
 // Reliability defect 1: floor(tf fs) of a huge span was cast to long (UB
