@@ -168,27 +168,31 @@ void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5
   if (rate_noise_) qd += rate_noise_->torque(std::min(at, rate_noise_->end_time()));
 }
 
-const KinematicSample& FeedbackLoop::plan_at(double t) const {
-  for (int i = 0; i < 2; ++i) {
-    if (plan_t_[i] == t) return plan_samples_[i];
+FeedbackLoop::PlanEntry& FeedbackLoop::plan_entry(double t) const {
+  for (PlanEntry& e : plan_memo_) {
+    if (e.t == t) return e;
   }
-  const int i = plan_older_;
-  plan_samples_[i] = plan_.at(t);
-  plan_t_[i] = t;
-  plan_older_ = 1 - i;
-  return plan_samples_[i];
+  PlanEntry& e = plan_memo_[static_cast<std::size_t>(plan_next_)];
+  plan_next_ = (plan_next_ + 1) % kKept;
+  e.t = t;
+  e.sample = plan_.at(t);
+  e.have_terms = false;
+  return e;
 }
 
+const KinematicSample& FeedbackLoop::plan_at(double t) const { return plan_entry(t).sample; }
+
 const FeedbackLoop::PlanTerms& FeedbackLoop::plan_terms(double t) const {
-  if (t != terms_.t) {
-    const KinematicSample& p = plan_at(t);
-    if (settings_.law == FeedbackLaw::pd) terms_.mass = mass_matrix(controller_, p.q);
+  PlanEntry& e = plan_entry(t);
+  if (!e.have_terms) {
+    const KinematicSample& p = e.sample;
+    if (settings_.law == FeedbackLaw::pd) e.terms.mass = mass_matrix(controller_, p.q);
     if (settings_.law == FeedbackLaw::computed_torque) {
-      terms_.plan_torque = inverse_dynamics(controller_, p.q, p.qd, p.qdd);
+      e.terms.plan_torque = inverse_dynamics(controller_, p.q, p.qd, p.qdd);
     }
-    terms_.t = t;
+    e.have_terms = true;
   }
-  return terms_;
+  return e.terms;
 }
 
 AppliedTorque FeedbackLoop::torque(double t, const double* y) const {

@@ -120,9 +120,10 @@ class FeedbackLoop {
 
   const FeedbackSettings& settings() const { return settings_; }
   const PlannedMotion& plan() const { return plan_; }
-  // The plan at t, kept for the last two t asked: within one right-hand
-  // side a deviation-coordinate integrator asks for t, the loop for t -
-  // delay (the same t without a delay).
+  // The plan at t, kept for the last 16 t asked (below): within one
+  // right-hand side a deviation-coordinate integrator asks for t, the loop
+  // for t - delay (the same t without a delay). The reference holds until
+  // 16 other times have been asked.
   const KinematicSample& plan_at(double t) const;
   // At t with the current state y = (q, qd): the state measured at
   // t - delay (from the history for a delay; before the start, the start).
@@ -149,18 +150,25 @@ class FeedbackLoop {
   std::unique_ptr<SampledTorques> angle_noise_, rate_noise_;  // 5 channels each
   std::deque<Sample> history_;
   // What the law derives from the plan at t alone: pd's mass matrix,
-  // computed torque's ID_c on the plan (kept for the last t).
+  // computed torque's ID_c on the plan.
   struct PlanTerms {
-    double t;
     Matrix5 mass;
     Vector5 plan_torque;
   };
   const PlanTerms& plan_terms(double t) const;
-  mutable std::array<KinematicSample, 2> plan_samples_{};
-  mutable std::array<double, 2> plan_t_{std::numeric_limits<double>::quiet_NaN(),
-                                        std::numeric_limits<double>::quiet_NaN()};
-  mutable int plan_older_ = 0;  // the entry a miss replaces
-  mutable PlanTerms terms_{std::numeric_limits<double>::quiet_NaN(), {}, {}};
+  // The plan and its terms at the last kKept times: an explicit Runge-Kutta
+  // step asks for some times twice (Fehlberg 7(8): c = 0, 1/6 and 1 twice
+  // each, and the next step starts at this one's end), up to 11 calls apart.
+  static constexpr int kKept = 16;
+  struct PlanEntry {
+    double t = std::numeric_limits<double>::quiet_NaN();  // matches no time
+    KinematicSample sample{};
+    bool have_terms = false;
+    PlanTerms terms{};
+  };
+  PlanEntry& plan_entry(double t) const;
+  mutable std::array<PlanEntry, kKept> plan_memo_{};
+  mutable int plan_next_ = 0;  // the entry a miss replaces
 };
 
 }  // namespace gaitlab

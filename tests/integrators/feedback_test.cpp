@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "integrators/replay.hpp"
@@ -343,6 +344,44 @@ TEST(Feedback, PdGainsFromTheWholeMassMatrixOrItsDiagonal) {
   EXPECT_LT((full - joint_torques(M * v)).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((diagonal - joint_torques(M.diagonal().cwiseProduct(v))).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_GT((full - diagonal).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// The loop keeps the plan and its terms (pd's mass matrix, computed torque's
+// plan torque) for its last 16 times. Every answer must be what a fresh
+// loop gives, bit for bit: repeats 1 to 12 calls back, one 20 back (evicted
+// by then), at states that differ between the calls.
+TEST(Feedback, KeptPlanTermsAreFreshOnesBitForBit) {
+  const FiveLinkModel model;
+  const PlannedMotion plan = test::rough_plan();
+  const PlanTorques input(model, plan);
+  std::vector<double> times;
+  for (int k = 0; k < 30; ++k) times.push_back(0.017 * k);
+  for (int back : {1, 12, 4, 20, 2}) times.push_back(times[times.size() - back]);
+  for (FeedbackLaw law : {FeedbackLaw::pd, FeedbackLaw::computed_torque}) {
+    FeedbackSettings s;
+    s.law = law;
+    s.omega = 20;
+    const FeedbackLoop kept(model, plan, input, s);
+    int wrong = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const KinematicSample p = plan.at(times[i]);
+      Eigen::Matrix<double, 10, 1> y;
+      y << p.q, p.qd;
+      y[i % 10] += 1e-3 * static_cast<double>(i + 1);  // a state error that changes
+      const Vector5 a = kept.torque(times[i], y.data()).feedback;
+      const Vector5 b = FeedbackLoop(model, plan, input, s).torque(times[i], y.data()).feedback;
+      wrong += std::memcmp(a.data(), b.data(), sizeof(double) * 5) != 0;
+      const KinematicSample& q = kept.plan_at(times[i]);
+      wrong += std::memcmp(q.q.data(), p.q.data(), sizeof(double) * 5) != 0;
+    }
+    EXPECT_EQ(wrong, 0) << (law == FeedbackLaw::pd ? "pd" : "computed torque");
+  }
 }
 
 }  // namespace
