@@ -26,7 +26,7 @@ Vector5 PlanTorques::evaluate(double t) const {
 }
 
 Vector5 PlanTorques::torque(double t) const {
-  // A step's 13 stage times fit; a repeat is 4 to 11 calls back.
+  // A step's 13 stage times fit; a repeat is 1 to 11 calls back.
   constexpr int kKept = 16;
   thread_local struct {
     std::uint64_t owner = 0;
