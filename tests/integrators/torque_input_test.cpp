@@ -101,7 +101,7 @@ TEST(TorqueInput, PlanTorquesRepeatsAreFreshEvaluationsBitForBit) {
     return out;
   };
   const std::vector<Vector5> light = fresh(FiveLinkModel()), heavy = fresh(FiveLinkModel(heavier));
-  ASSERT_FALSE(bytes_equal(light[10], heavy[10]));  // the models differ there
+  ASSERT_FALSE(bytes_equal(light[10], heavy[10]));               // the models differ there
   ASSERT_FALSE(bytes_equal(light[5], light[light.size() - 2]));  // and t, t + 1e-13
 
   const PlanTorques a(FiveLinkModel(), plan), b(FiveLinkModel(heavier), plan);
