@@ -21,21 +21,20 @@ void BM_StudyTrials(benchmark::State& state) {
   s.trials = 200;
   StudyArm arm;
   arm.name = "arm";
-  if (state.range(0) == 5) {
-    s.replay.input = ReplayInput::sampled;
-    StudyArm direct = arm, butterworth = arm, spline = arm;
-    direct.name = "direct_torque_noise";
-    direct.direct.torque_noise = 1;
-    butterworth.name = "inverse_butterworth";
-    butterworth.side = StudySide::inverse;
-    spline.name = "inverse_spline";
-    spline.side = StudySide::inverse;
-    spline.inverse.method = Differentiation::spline;
-    s.arms = {direct, butterworth, spline};
-  }
   switch (state.range(0)) {
-    case 5:
+    case 5: {
+      s.replay.input = ReplayInput::sampled;
+      StudyArm direct = arm, butterworth = arm, spline = arm;
+      direct.name = "direct_torque_noise";
+      direct.direct.torque_noise = 1;
+      butterworth.name = "inverse_butterworth";
+      butterworth.side = StudySide::inverse;
+      spline.name = "inverse_spline";
+      spline.side = StudySide::inverse;
+      spline.inverse.method = Differentiation::spline;
+      s.arms = {direct, butterworth, spline};
       break;
+    }
     case 0:
       s.replay.input = ReplayInput::exact;
       arm.direct.model_error = 1;

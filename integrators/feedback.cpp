@@ -169,13 +169,10 @@ void FeedbackLoop::measured_state(double t, const double* y, Vector5& q, Vector5
 }
 
 FeedbackLoop::PlanEntry& FeedbackLoop::plan_entry(double t) const {
-  for (PlanEntry& e : plan_memo_) {
-    if (e.t == t) return e;
-  }
-  PlanEntry& e = plan_memo_[static_cast<std::size_t>(plan_next_)];
-  plan_next_ = (plan_next_ + 1) % kKept;
-  e.t = t;
-  e.sample = plan_.at(t);
+  if (PlanEntry* kept = plan_memo_.find(t)) return *kept;
+  const KinematicSample sample = plan_.at(t);  // before add(), as in PlanTorques
+  PlanEntry& e = plan_memo_.add(t);
+  e.sample = sample;
   e.have_terms = false;
   return e;
 }

@@ -21,12 +21,12 @@
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "integrators/ode_integrator.hpp"
+#include "integrators/recent_by_time.hpp"
 #include "integrators/torque_input.hpp"
 #include "model/five_link_model.hpp"
 #include "trajectory/planned_motion.hpp"
@@ -156,19 +156,14 @@ class FeedbackLoop {
     Vector5 plan_torque;
   };
   const PlanTerms& plan_terms(double t) const;
-  // The plan and its terms at the last kKept times: an explicit Runge-Kutta
-  // step asks for some times twice (Fehlberg 7(8): c = 0, 1/6 and 1 twice
-  // each, and the next step starts at this one's end), up to 11 calls apart.
-  static constexpr int kKept = 16;
+  // The plan and its terms at the last 16 times (integrators/recent_by_time.hpp).
   struct PlanEntry {
-    double t = std::numeric_limits<double>::quiet_NaN();  // matches no time
     KinematicSample sample{};
     bool have_terms = false;
     PlanTerms terms{};
   };
   PlanEntry& plan_entry(double t) const;
-  mutable std::array<PlanEntry, kKept> plan_memo_{};
-  mutable int plan_next_ = 0;  // the entry a miss replaces
+  mutable RecentByTime<PlanEntry, 16> plan_memo_;
 };
 
 }  // namespace gaitlab

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 #include "integrators/cubic_b_splines.hpp"
+#include "integrators/recent_by_time.hpp"
 #include "model/dynamics.hpp"
 #include "util/format_double.hpp"
 #include "util/named_values.hpp"
@@ -26,27 +26,17 @@ Vector5 PlanTorques::evaluate(double t) const {
 }
 
 Vector5 PlanTorques::torque(double t) const {
-  // A step's 13 stage times fit; a repeat is 1 to 11 calls back.
-  constexpr int kKept = 16;
   thread_local struct {
     std::uint64_t owner = 0;
-    double t[kKept];
-    Vector5 torque[kKept];
-    int filled = 0, next = 0;
+    RecentByTime<Vector5, 16> kept;  // a step's 13 stage times fit
   } memo;
   if (memo.owner != identity_) {
     memo.owner = identity_;
-    memo.filled = memo.next = 0;
+    memo.kept.clear();
   }
-  for (int i = 0; i < memo.filled; ++i) {
-    if (std::memcmp(&memo.t[i], &t, sizeof t) == 0) return memo.torque[i];  // bytes: -0 is not +0
-  }
-  const Vector5 T = evaluate(t);
-  memo.t[memo.next] = t;
-  memo.torque[memo.next] = T;
-  memo.next = (memo.next + 1) % kKept;
-  memo.filled = std::min(memo.filled + 1, kKept);
-  return T;
+  if (const Vector5* kept = memo.kept.find(t)) return *kept;
+  const Vector5 T = evaluate(t);  // before add(): a throw keeps no slot for t
+  return memo.kept.add(t) = T;
 }
 
 namespace {

@@ -24,10 +24,9 @@ class TorqueInput {
 };
 
 // The inverse dynamics of a planned motion, evaluated exactly at every t.
-// An explicit Runge-Kutta step asks for some times more than once (Fehlberg
-// 7(8)'s stages at c = 0, 1/6 and 1 twice each, and the next step starts at
-// this one's end): the last answers are kept per thread and returned for a
-// time with the same bits, the same value a new evaluation gives.
+// The last 16 answers are kept per thread (integrators/recent_by_time.hpp)
+// and returned for a time with the same bits: the value a new evaluation
+// gives.
 class PlanTorques final : public TorqueInput {
  public:
   PlanTorques(FiveLinkModel model, PlannedMotion plan);

@@ -30,6 +30,7 @@ add_executable(gaitlab_tests
   integrators/walker_ode_test.cpp
   integrators/torque_input_test.cpp
   integrators/cubic_b_splines_test.cpp
+  integrators/recent_by_time_test.cpp
   integrators/simulation_test.cpp
   integrators/replay_test.cpp
   integrators/sensitivity_test.cpp
