@@ -128,6 +128,7 @@ target_link_libraries(gaitlab_trajectory PUBLIC gaitlab_model)
 # trajectory schema, plans, number lists, the result record.
 gaitlab_library(gaitlab_io
   src/io/atomic_file.cpp
+  src/io/file_bytes.cpp
   src/io/numeric_csv.cpp
   src/io/text_csv.cpp
   src/io/number_lists.cpp
@@ -245,6 +246,7 @@ target_link_libraries(gaitlab_core INTERFACE gaitlab_results gaitlab_report)
 add_executable(gaitlab
   src/cli/main.cpp
   src/cli/model_options.cpp
+  src/cli/heap_for_tables.cpp
   src/cli/inverse_command.cpp
   src/cli/sample_command.cpp
   src/cli/optimize_command.cpp

@@ -51,6 +51,7 @@ add_executable(gaitlab_tests
   io/number_lists_test.cpp
   util/named_values_test.cpp
   options/option_values_test.cpp
+  io/file_bytes_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp
   io/parameter_file_test.cpp

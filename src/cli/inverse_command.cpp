@@ -1,9 +1,11 @@
 // gaitlab inverse: joint torques of a kinematics file by inverse dynamics.
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/heap_for_tables.hpp"
 #include "io/file_error.hpp"
 #include "io/opensim_files.hpp"
 #include "io/result_directory.hpp"
@@ -31,15 +33,18 @@ po::options_description options() {
       "output: the full trajectory schema with T1..T6, then X1, X2, Y1, Ytoe (th* are the "
       "smoothed angles when differentiating); OUT with .json gets the record")(
       "noise-deg", number_with_default(0),
-      "spline-criterion variance: the angles' noise standard deviation, deg");
+      "spline-criterion variance: the angles' noise standard deviation, deg")(
+      "threads", threads_with_default(0),
+      "threads that read, differentiate, compute and write (0: all cores); the output does not "
+      "depend on them");
   o.add(differentiation_options("none", true)).add(model_options());
   return o;
 }
 
 // Kinematics from angles alone: each joint differentiated on the file's
 // uniform clock.
-Kinematics differentiated(const AngleTable& angles, const DifferentiationChoice& choice,
-                          double noise, const std::string& file) {
+Trajectory differentiated(const AngleTable& angles, const DifferentiationChoice& choice,
+                          double noise, const std::string& file, unsigned threads) {
   const std::size_t n = angles.t.size();
   if (n < 4) throw FileError(file + ": differentiation needs at least 4 samples");
   const double h = (angles.t.back() - angles.t.front()) / (n - 1);
@@ -50,9 +55,11 @@ Kinematics differentiated(const AngleTable& angles, const DifferentiationChoice&
     }
   }
   const Differentiator differentiate(static_cast<int>(n), h, *choice.method, choice.settings);
-  const AngleDerivatives d = differentiate_angles(differentiate, angles.q, noise * noise);
-  Kinematics k(n);
-  for (std::size_t i = 0; i < n; ++i) k[i] = {angles.t[i], d.q[i], d.qd[i], d.qdd[i]};
+  const AngleDerivatives d = differentiate_angles(differentiate, angles.q, noise * noise, threads);
+  Trajectory k;  // the torques follow, in place
+  k.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    k.push_back({{angles.t[i], d.q[i], d.qd[i], d.qdd[i]}, Vector5::Zero()});
   return k;
 }
 
@@ -62,6 +69,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::filesystem::path out = vm["out"].as<std::string>();
   const DifferentiationChoice choice = differentiation_from(vm);
   const double noise = radians(vm["noise-deg"].as<double>());
+  const unsigned threads = threads_from(vm, "threads");
+  prepare_heap_for_tables();
   require(noise >= 0 && std::isfinite(noise), "noise-deg", "must be finite and not negative");
 
   const InputFormat format =
@@ -72,14 +81,22 @@ int run(const po::variables_map& vm, const Context& context) {
                       "--differentiate: an OpenSim motion holds angles only; choose a method "
                       "(e.g. --differentiate spline)");
   }
+  // The input's hash for the record, beside the work on its content.
+  std::future<InputFile> hashed =
+      std::async(std::launch::async, [&] { return input_file("kinematics", in); });
   const auto angles = [&] {
-    return format == InputFormat::opensim ? read_opensim_angles(in) : read_angles_csv(in);
+    return format == InputFormat::opensim ? read_opensim_angles(in) : read_angles_csv(in, threads);
   };
-  const Trajectory trajectory = with_inverse_dynamics_torques(
-      source.model,
-      choice.method ? differentiated(angles(), choice, noise, in) : read_kinematics_csv(in));
+  Trajectory trajectory;
+  if (choice.method) {
+    trajectory = differentiated(angles(), choice, noise, in, threads);
+    set_inverse_dynamics_torques(source.model, trajectory, threads);
+  } else {
+    trajectory =
+        with_inverse_dynamics_torques(source.model, read_kinematics_csv(in, threads), threads);
+  }
   std::vector<InputFile> inputs = source.inputs;
-  inputs.push_back(input_file("kinematics", in));
+  inputs.push_back(hashed.get());
   const Json settings = {
       {"differentiation", choice.method
                               ? differentiation_settings_json(*choice.method, choice.settings)
@@ -88,7 +105,7 @@ int run(const po::variables_map& vm, const Context& context) {
   ResultFiles files;  // written whole or not at all, the record last
   const auto trajectory_file = files.add(out), record_file = files.add(record_path_of(out));
   write_inverse_result(trajectory_file, record_file, context.record("inverse", {}, inputs),
-                       source.model, trajectory, settings);
+                       source.model, trajectory, settings, threads);
   files.commit();
 
   std::printf("inverse: %zu samples, t = %g .. %g s\n", trajectory.size(), trajectory.front().t,

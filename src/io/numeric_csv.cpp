@@ -1,28 +1,134 @@
 #include "io/numeric_csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 #include <unordered_set>
+#include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/file_bytes.hpp"
+#include "parallel/parallel_for.hpp"
 #include "util/trim.hpp"
 
 namespace gaitlab {
 namespace {
 
-std::vector<std::string_view> split_cells(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
+// Below this many bytes the file is parsed on one thread: starting a second
+// costs more than the half it would parse.
+constexpr std::size_t kBytesPerParseThread = std::size_t{1} << 20;
+// Rows formatted per task. The writer holds two blocks' text per thread, so
+// its memory does not grow with the file.
+constexpr std::size_t kRowsPerBlock = 1024;
+// The longest shortest form of a double, "-2.2250738585072014e-308", and
+// the comma or newline after it.
+constexpr std::size_t kCellChars = 25;
+
+unsigned thread_count(unsigned threads) {
+  return threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
+}
+
+// The data rows of one slice of the file, parsed on their own. Line numbers
+// are counted from the slice's first line (0) and offset once the earlier
+// slices' line counts are known.
+struct ParsedSlice {
+  std::vector<double> cells;
+  std::vector<std::size_t> lines;
+  std::size_t line_count = 0;
+  std::optional<std::pair<std::size_t, std::string>> error;  // line, message after "FILE:LINE: "
+};
+
+// Room for as many rows as text holds lines of its first one's length
+// (counting the newlines would read it all once more).
+std::size_t rows_estimate(std::string_view text) {
+  return text.size() / (std::min(text.find('\n'), text.size()) + 1) + 1;
+}
+
+void parse_slice(std::string_view text, const std::vector<std::string>& columns,
+                 std::size_t reserve_rows, ParsedSlice& out) {
+  const std::size_t width = columns.size();
+  out.cells.reserve(reserve_rows * width);
+  out.lines.reserve(reserve_rows);
+  std::size_t line = 0;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view content = text.substr(start, end - start);
+    start = end + 1;
+    if (trim(content).empty()) continue;
+    // A row of the wrong length is refused as such, before any of its cells.
+    const auto wrong_length = [&] {
+      const auto count =
+          1 + static_cast<std::size_t>(std::count(content.begin(), content.end(), ','));
+      if (count == width) return false;
+      out.error = {line, std::to_string(count) + " cells, but the header has " +
+                             std::to_string(width) + " columns"};
+      return true;
+    };
+    std::size_t from = 0;
+    for (std::size_t i = 0; i < width; ++i) {
+      // A cell as the lab writes it: a number right up to its comma (or the
+      // line's end, for the last), parsed in one pass. Anything else (spaces
+      // around it, a wrong count, not a number) takes the path below.
+      {
+        double v = 0;
+        const char* const cell = content.data() + from;
+        const char* const line_end = content.data() + content.size();
+        const auto [last, ec] = std::from_chars(cell, line_end, v);
+        if (ec == std::errc() && last != cell && std::isfinite(v) &&
+            (i + 1 < width ? last != line_end && *last == ',' : last == line_end)) {
+          out.cells.push_back(v);
+          from = static_cast<std::size_t>(last - content.data()) + 1;
+          continue;
+        }
+      }
+      const std::size_t comma = std::min(content.find(',', from), content.size());
+      if (comma == content.size() && i + 1 < width) {
+        wrong_length();
+        return;
+      }
+      const std::string_view c = trim(content.substr(from, comma - from));
+      from = comma + 1;
+      double v = 0;
+      const auto [last, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+      if (ec != std::errc() || last != c.data() + c.size() || !std::isfinite(v) || c.empty()) {
+        if (!wrong_length()) {
+          out.error = {
+              line, "column '" + columns[i] + "': '" + std::string(c) + "' is not a finite number"};
+        }
+        return;
+      }
+      out.cells.push_back(v);
+    }
+    if (from <= content.size()) {  // a comma after the last column's cell
+      wrong_length();
+      return;
+    }
+    out.lines.push_back(line);
   }
-  return cells;
+  out.line_count = line;
+}
+
+// Splits text into `count` slices of about equal size, each but the last
+// ending just after a newline, so that no line is cut.
+std::vector<std::string_view> line_slices(std::string_view text, std::size_t count) {
+  std::vector<std::string_view> slices;
+  std::size_t start = 0;
+  for (std::size_t k = 1; k < count && start < text.size(); ++k) {
+    const std::size_t target = std::max(start, text.size() * k / count);
+    const std::size_t newline = text.find('\n', target);
+    if (newline == std::string_view::npos) break;
+    slices.push_back(text.substr(start, newline + 1 - start));
+    start = newline + 1;
+  }
+  slices.push_back(text.substr(start));
+  return slices;
 }
 
 }  // namespace
@@ -34,91 +140,178 @@ std::optional<std::size_t> NumericTable::column_index(const std::string& name) c
   return std::nullopt;
 }
 
-NumericTable read_numeric_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
+void NumericTable::add_row(std::span<const double> values) {
+  if (values.size() != columns.size()) {
+    throw std::logic_error("NumericTable::add_row: " + std::to_string(values.size()) +
+                           " cells for " + std::to_string(columns.size()) + " columns");
+  }
+  cells.insert(cells.end(), values.begin(), values.end());
+}
+
+NumericTable read_numeric_csv(const std::filesystem::path& path, unsigned threads) {
+  const FileBytes bytes(path);
+  const std::string_view text = bytes.view();
   const auto where = [&](std::size_t line) { return path.string() + ":" + std::to_string(line); };
 
+  // The header: the first line that is not blank. A UTF-8 byte-order mark
+  // (some spreadsheets write one) is no part of the first column's name.
+  std::string_view rest = text;
+  if (rest.starts_with("\xEF\xBB\xBF")) rest.remove_prefix(3);
+  std::size_t header_line = 0;
+  std::string_view header;
+  while (!rest.empty() && trim(header).empty()) {
+    ++header_line;
+    const std::size_t end = std::min(rest.find('\n'), rest.size());
+    header = rest.substr(0, end);
+    rest.remove_prefix(std::min(end + 1, rest.size()));
+  }
+  if (trim(header).empty()) {
+    throw std::runtime_error(path.string() + ": empty file, expected a header line");
+  }
   NumericTable table;
   std::unordered_set<std::string> seen;  // the header's names, for duplicates
-  std::string line;
-  std::size_t line_number = 0;
-  bool have_header = false;
-  while (std::getline(in, line)) {
-    ++line_number;
-    // A UTF-8 byte-order mark (some spreadsheets write one) is no part of
-    // the first column's name.
-    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-    if (trim(line).empty()) continue;
-    const std::vector<std::string_view> cells = split_cells(line);
-    if (!have_header) {
-      for (std::string_view c : cells) {
-        if (c.empty())
-          throw std::runtime_error(where(line_number) + ": empty column name in header");
-        if (!seen.insert(std::string(c)).second) {
-          throw std::runtime_error(where(line_number) + ": column '" + std::string(c) +
-                                   "' appears twice in the header");
-        }
-        table.columns.emplace_back(c);
-      }
-      have_header = true;
-      continue;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = std::min(header.find(',', from), header.size());
+    const std::string_view c = trim(header.substr(from, comma - from));
+    if (c.empty()) throw std::runtime_error(where(header_line) + ": empty column name in header");
+    if (!seen.insert(std::string(c)).second) {
+      throw std::runtime_error(where(header_line) + ": column '" + std::string(c) +
+                               "' appears twice in the header");
     }
-    if (cells.size() != table.columns.size()) {
-      throw std::runtime_error(where(line_number) + ": " + std::to_string(cells.size()) +
-                               " cells, but the header has " +
-                               std::to_string(table.columns.size()) + " columns");
-    }
-    std::vector<double> row(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const std::string_view c = cells[i];
-      const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), row[i]);
-      if (ec != std::errc() || end != c.data() + c.size() || !std::isfinite(row[i]) || c.empty()) {
-        throw std::runtime_error(where(line_number) + ": column '" + table.columns[i] + "': '" +
-                                 std::string(c) + "' is not a finite number");
-      }
-    }
-    table.rows.push_back(std::move(row));
-    table.line_numbers.push_back(line_number);
+    table.columns.emplace_back(c);
+    if (comma == header.size()) break;
+    from = comma + 1;
   }
-  if (in.bad()) throw std::runtime_error(path.string() + ": read error");
-  if (!have_header)
-    throw std::runtime_error(path.string() + ": empty file, expected a header line");
+
+  const std::size_t wanted =
+      std::min<std::size_t>(thread_count(threads), 1 + rest.size() / kBytesPerParseThread);
+  const std::vector<std::string_view> slices = line_slices(rest, wanted);
+  std::vector<ParsedSlice> parsed(slices.size());
+  // The first slice's cells become the table's, with room for the rest.
+  parallel_for(slices.size(), static_cast<unsigned>(slices.size()), [&](std::size_t k) {
+    parse_slice(slices[k], table.columns, rows_estimate(k == 0 ? rest : slices[k]), parsed[k]);
+  });
+
+  // The first error in the file's order is the one a reader line by line
+  // would meet; every slice before it parsed whole.
+  std::size_t first_line = header_line + 1;
+  for (ParsedSlice& slice : parsed) {
+    if (slice.error)
+      throw std::runtime_error(where(first_line + slice.error->first) + ": " + slice.error->second);
+    if (table.cells.empty()) {
+      table.cells = std::move(slice.cells);
+    } else {
+      table.cells.insert(table.cells.end(), slice.cells.begin(), slice.cells.end());
+    }
+    for (const std::size_t line : slice.lines) table.line_numbers.push_back(first_line + line);
+    first_line += slice.line_count;
+  }
   return table;
 }
 
-void write_numeric_csv(const std::filesystem::path& path, const NumericTable& table) {
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    if (table.rows[r].size() != table.columns.size()) {
-      throw std::logic_error("write_numeric_csv: row " + std::to_string(r) + " has " +
-                             std::to_string(table.rows[r].size()) + " cells for " +
-                             std::to_string(table.columns.size()) + " columns");
-    }
-    // The reader refuses non-finite cells, so the writer must not make them.
-    for (std::size_t i = 0; i < table.columns.size(); ++i) {
-      if (!std::isfinite(table.rows[r][i])) {
-        throw std::runtime_error("cannot write " + path.string() + ": row " +
-                                 std::to_string(r + 1) + ", column '" + table.columns[i] + "' is " +
-                                 format_double(table.rows[r][i]));
-      }
-    }
+void write_numeric_csv(const std::filesystem::path& path, const NumericTable& table,
+                       unsigned threads) {
+  const std::size_t width = table.columns.size();
+  if (width == 0 ? !table.cells.empty() : table.cells.size() % width != 0) {
+    throw std::logic_error("write_numeric_csv: " + std::to_string(table.cells.size()) +
+                           " cells do not fill rows of " + std::to_string(width) + " columns");
   }
-  write_file_atomically(path, [&](std::ostream& out) {
-    for (std::size_t i = 0; i < table.columns.size(); ++i) {
-      out << (i ? "," : "") << table.columns[i];
+  write_numeric_csv(
+      path, table.columns, table.row_count(),
+      [&](std::size_t r, std::span<double> cells) {
+        std::copy_n(table.row(r).begin(), table.columns.size(), cells.begin());
+      },
+      threads);
+}
+
+void write_numeric_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                       std::size_t rows, const RowSource& row, unsigned threads) {
+  const std::size_t width = columns.size();
+  const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
+  const unsigned wave = thread_count(threads);
+  // One block's text, and where its first non-finite cell is (row, column).
+  // The text has room for the longest form of every cell, so it is written
+  // in place, never grown.
+  struct Block {
+    std::unique_ptr<char[]> text;
+    std::size_t size = 0;
+    std::optional<std::pair<std::size_t, std::size_t>> bad;
+    double bad_value = 0;
+  };
+  // Slots: per thread, a block being formatted and one waiting its turn.
+  std::vector<Block> text(2 * std::size_t{wave});
+  const auto format_block = [&](std::size_t b, Block& out) {
+    out.size = 0;
+    out.bad.reset();
+    if (!out.text) {  // (a row of no columns is its newline)
+      out.text = std::make_unique_for_overwrite<char[]>(
+          kRowsPerBlock * std::max<std::size_t>(width * kCellChars, 1));
     }
-    out << '\n';
-    std::string line;
-    for (const std::vector<double>& row : table.rows) {
-      line.clear();
-      char buf[32];
-      for (std::size_t i = 0; i < row.size(); ++i) {
-        if (i) line += ',';
-        line.append(buf, std::to_chars(buf, buf + sizeof buf, row[i]).ptr);
+    char* p = out.text.get();
+    std::vector<double> cells(width);
+    for (std::size_t r = b * kRowsPerBlock, end = std::min(rows, (b + 1) * kRowsPerBlock); r < end;
+         ++r) {
+      row(r, cells);
+      for (std::size_t i = 0; i < width; ++i) {
+        // The reader refuses non-finite cells, so the writer must not make them.
+        if (!std::isfinite(cells[i])) {
+          out.bad = {r, i};
+          out.bad_value = cells[i];
+          return;
+        }
+        if (i) *p++ = ',';
+        p = std::to_chars(p, p + kCellChars, cells[i]).ptr;
       }
-      line += '\n';
-      out << line;
+      *p++ = '\n';
     }
+    out.size = static_cast<std::size_t>(p - out.text.get());
+  };
+  write_file_atomically(path, [&](std::ostream& out) {
+    for (std::size_t i = 0; i < width; ++i) out << (i ? "," : "") << columns[i];
+    out << '\n';
+    // Blocks are formatted on every thread and written in order by the
+    // thread that formatted each, while the others format the next: block b
+    // waits for block b - 1 to be written, and for its slot's block b - R.
+    // parallel_for hands out the blocks in increasing order, so every wait
+    // ends.
+    std::mutex m;
+    std::condition_variable turn;
+    std::size_t written = 0;
+    bool failed = false;
+    const auto write_block = [&](std::size_t b) {
+      Block& slot = text[b % text.size()];
+      std::unique_lock lock(m);
+      turn.wait(lock, [&] { return failed || written + text.size() > b; });
+      if (failed) return;
+      lock.unlock();
+      format_block(b, slot);
+      lock.lock();
+      turn.wait(lock, [&] { return failed || written == b; });
+      if (failed) return;
+      // In order, so the error names the file's first non-finite cell.
+      if (const auto& bad = slot.bad) {
+        throw std::runtime_error("cannot write " + path.string() + ": row " +
+                                 std::to_string(bad->first + 1) + ", column '" +
+                                 columns[bad->second] + "' is " + format_double(slot.bad_value));
+      }
+      lock.unlock();  // the others may format, and wait, meanwhile
+      out.write(slot.text.get(), static_cast<std::streamsize>(slot.size));
+      lock.lock();
+      ++written;
+      turn.notify_all();
+    };
+    parallel_for(blocks, wave, [&](std::size_t b) {
+      try {
+        write_block(b);
+      } catch (...) {
+        // Whatever failed (a bad cell, the row source), no block after it
+        // may wait for it.
+        const std::lock_guard lock(m);
+        failed = true;
+        turn.notify_all();
+        throw;
+      }
+    });
   });
 }
 

@@ -42,8 +42,8 @@ std::vector<double> column(const OpenSimTable& table, const std::string& name,
   const auto index = table.data.column_index(name);
   if (!index) throw FileError(path.string() + ": no column '" + name + "'");
   std::vector<double> values;
-  values.reserve(table.data.rows.size());
-  for (const auto& row : table.data.rows) values.push_back(row[*index]);
+  values.reserve(table.data.row_count());
+  for (const std::span<const double> row : table.data.rows()) values.push_back(row[*index]);
   return values;
 }
 
@@ -184,9 +184,8 @@ void write_opensim_motion(const std::filesystem::path& path, const Kinematics& k
   for (const std::string& n : opensim_coordinate_names()) table.data.columns.push_back(n);
   for (const KinematicSample& s : kinematics) {
     const Vector5 phi = joint_angles(s.q);
-    std::vector<double> row{s.t};
-    for (Eigen::Index j = 0; j < 5; ++j) row.push_back(phi[j] * kDegPerRad);
-    table.data.rows.push_back(std::move(row));
+    table.data.add_row({s.t, phi[0] * kDegPerRad, phi[1] * kDegPerRad, phi[2] * kDegPerRad,
+                        phi[3] * kDegPerRad, phi[4] * kDegPerRad});
   }
   write_opensim_table(path, table);
 }
@@ -199,9 +198,7 @@ void write_opensim_moments(const std::filesystem::path& path, const Trajectory& 
   for (Eigen::Index j = 0; j < 5; ++j) table.data.columns.push_back(opensim_moment_name(j));
   for (const TrajectorySample& s : trajectory) {
     const Vector5 c = chain_torques(s.torque);
-    std::vector<double> row{s.t};
-    for (Eigen::Index j = 0; j < 5; ++j) row.push_back(c[j]);
-    table.data.rows.push_back(std::move(row));
+    table.data.add_row({s.t, c[0], c[1], c[2], c[3], c[4]});
   }
   write_opensim_table(path, table);
 }

@@ -10,8 +10,8 @@
 #include <unordered_set>
 
 #include "io/atomic_file.hpp"
-#include "util/trim.hpp"
 #include "io/file_error.hpp"
+#include "util/trim.hpp"
 
 namespace gaitlab {
 namespace {
@@ -125,42 +125,41 @@ OpenSimTable read_opensim_table(const std::filesystem::path& path) {
       throw FileError(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
                       std::to_string(names.size()) + " columns");
     }
-    if (table.data.rows.size() == kMaxOpenSimRows) {
+    if (table.data.row_count() == kMaxOpenSimRows) {
       throw FileError(where + ": more than " + std::to_string(kMaxOpenSimRows) + " rows");
     }
-    std::vector<double> row(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const std::string_view s = cells[c];
-      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), row[c]);
-      if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(row[c])) {
+      double v = 0;
+      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
         throw FileError(where + ": column " + table.data.columns[c] + ": '" + std::string(s) +
                         "' is not a finite number");
       }
+      table.data.cells.push_back(v);
     }
-    table.data.rows.push_back(std::move(row));
     table.data.line_numbers.push_back(number);
   }
-  if (table.data.rows.empty()) throw FileError(path.string() + ": no data rows");
-  if (rows_said && *rows_said != table.data.rows.size()) {
+  if (table.data.row_count() == 0) throw FileError(path.string() + ": no data rows");
+  if (rows_said && *rows_said != table.data.row_count()) {
     throw FileError(path.string() + ": the header says nRows=" + std::to_string(*rows_said) +
-                    ", the file has " + std::to_string(table.data.rows.size()) + " rows");
+                    ", the file has " + std::to_string(table.data.row_count()) + " rows");
   }
   return table;
 }
 
 void write_opensim_table(const std::filesystem::path& path, const OpenSimTable& table) {
-  for (const auto& row : table.data.rows) {
-    if (row.size() != table.data.columns.size()) {
-      throw std::invalid_argument(path.string() + ": a row's length differs from the columns'");
-    }
-    for (double v : row) {
-      if (!std::isfinite(v)) throw std::invalid_argument(path.string() + ": a cell is not finite");
-    }
+  const std::size_t width = table.data.columns.size();
+  if (width == 0 ? !table.data.cells.empty() : table.data.cells.size() % width != 0) {
+    throw std::invalid_argument(path.string() + ": a row's length differs from the columns'");
+  }
+  for (double v : table.data.cells) {
+    if (!std::isfinite(v)) throw std::invalid_argument(path.string() + ": a cell is not finite");
   }
   write_file_atomically(path, [&](std::ostream& out) {
     out << (table.name.empty() ? path.stem().string() : table.name) << '\n'
         << "version=1\n"
-        << "nRows=" << table.data.rows.size() << '\n'
+        << "nRows=" << table.data.row_count() << '\n'
         << "nColumns=" << table.data.columns.size() << '\n'
         << "inDegrees=" << (table.in_degrees ? "yes" : "no") << '\n';
     for (const auto& [key, value] : table.header) {
@@ -171,7 +170,7 @@ void write_opensim_table(const std::filesystem::path& path, const OpenSimTable& 
       out << (c ? "\t" : "") << table.data.columns[c];
     }
     out << '\n';
-    for (const auto& row : table.data.rows) {
+    for (const std::span<const double> row : table.data.rows()) {
       for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "\t" : "") << format_double(row[c]);
       out << '\n';
     }

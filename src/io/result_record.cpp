@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/file_bytes.hpp"
+
 namespace gaitlab {
 
 namespace {
@@ -47,16 +49,16 @@ std::string sha1_hex(const std::string& bytes) {
 }
 
 InputFile input_file(std::string role, const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read the input to hash it");
-  // In chunks: a large input is not copied whole into memory to be hashed.
-  std::string sha1 = sha1_of([&](const auto& update) {
-    std::vector<char> buffer(std::size_t{1} << 16);
-    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
-      update(buffer.data(), static_cast<std::size_t>(in.gcount()));
+  // Mapped, not copied: a large input is hashed where the page cache holds it.
+  const FileBytes bytes = [&] {
+    try {
+      return FileBytes(path);
+    } catch (const std::runtime_error&) {
+      throw std::runtime_error(path.string() + ": cannot read the input to hash it");
     }
-  });
-  if (in.bad()) throw std::runtime_error(path.string() + ": cannot read the input to hash it");
+  }();
+  std::string sha1 =
+      sha1_of([&](const auto& update) { update(bytes.view().data(), bytes.view().size()); });
   return {std::move(role), path.string(), std::move(sha1)};
 }
 

@@ -1,5 +1,6 @@
 #include "io/trajectory_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -35,7 +36,7 @@ std::array<std::size_t, 5> require_columns(const NumericTable& table,
   return index;
 }
 
-Vector5 gather(const std::vector<double>& row, const std::array<std::size_t, 5>& index) {
+Vector5 gather(std::span<const double> row, const std::array<std::size_t, 5>& index) {
   Vector5 v;
   for (std::size_t j = 0; j < 5; ++j) v(static_cast<Eigen::Index>(j)) = row[index[j]];
   return v;
@@ -45,19 +46,21 @@ enum class Columns { kinematics, trajectory, torques, angles };
 
 // Reads the table and checks what every file needs: the columns asked for,
 // at least one row, strictly increasing time.
-NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Columns columns) {
-  NumericTable table = read_numeric_csv(path);
+NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Columns columns,
+                          unsigned threads) {
+  NumericTable table = read_numeric_csv(path, threads);
   // A walking plan (a `step` column) holds each step in its own stance
   // frame, with the angles jumping at every support exchange: tools that
   // integrate or differentiate take its first step, which starts at rest.
   if (const auto step = table.column_index("step")) {
     std::size_t kept = 0;
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      if (table.rows[r][*step] != 0) continue;
-      if (kept != r) table.rows[kept] = std::move(table.rows[r]);  // (self-move empties a vector)
+    for (std::size_t r = 0; r < table.row_count(); ++r) {
+      if (table.row(r)[*step] != 0) continue;
+      if (kept != r)
+        std::copy_n(table.row(r).begin(), table.columns.size(), table.row(kept).begin());
       table.line_numbers[kept++] = table.line_numbers[r];
     }
-    table.rows.resize(kept);
+    table.cells.resize(kept * table.columns.size());
     table.line_numbers.resize(kept);
   }
   map.t = require_column(table, path, "t");
@@ -69,10 +72,10 @@ NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Col
   if (columns == Columns::trajectory || columns == Columns::torques) {
     map.torque = require_columns(table, path, "T");
   }
-  if (table.rows.empty()) throw std::runtime_error(path.string() + ": no data rows");
-  for (std::size_t r = 1; r < table.rows.size(); ++r) {
-    const double previous = table.rows[r - 1][map.t];
-    const double current = table.rows[r][map.t];
+  if (table.row_count() == 0) throw std::runtime_error(path.string() + ": no data rows");
+  for (std::size_t r = 1; r < table.row_count(); ++r) {
+    const double previous = table.row(r - 1)[map.t];
+    const double current = table.row(r)[map.t];
     if (!(current > previous)) {
       throw std::runtime_error(path.string() + ":" + std::to_string(table.line_numbers[r]) +
                                ": t = " + format_double(current) +
@@ -83,13 +86,13 @@ NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Col
   return table;
 }
 
-KinematicSample kinematic_sample(const std::vector<double>& row, const ColumnMap& map) {
+KinematicSample kinematic_sample(std::span<const double> row, const ColumnMap& map) {
   return {row[map.t], gather(row, map.q), gather(row, map.qd), gather(row, map.qdd)};
 }
 
-void append_kinematics(std::vector<double>& row, const KinematicSample& s) {
-  row.push_back(s.t);
-  for (const Vector5* v : {&s.q, &s.qd, &s.qdd}) row.insert(row.end(), v->begin(), v->end());
+void append_kinematics(std::vector<double>& cells, const KinematicSample& s) {
+  cells.push_back(s.t);
+  for (const Vector5* v : {&s.q, &s.qd, &s.qdd}) cells.insert(cells.end(), v->begin(), v->end());
 }
 
 }  // namespace
@@ -116,31 +119,33 @@ const std::vector<std::string>& trajectory_column_names() {
   return names;
 }
 
-Kinematics read_kinematics_csv(const std::filesystem::path& path) {
+Kinematics read_kinematics_csv(const std::filesystem::path& path, unsigned threads) {
   ColumnMap map{};
-  const NumericTable table = read_checked(path, map, Columns::kinematics);
+  const NumericTable table = read_checked(path, map, Columns::kinematics, threads);
   Kinematics out;
-  out.reserve(table.rows.size());
-  for (const std::vector<double>& row : table.rows) out.push_back(kinematic_sample(row, map));
+  out.reserve(table.row_count());
+  for (const std::span<const double> row : table.rows()) out.push_back(kinematic_sample(row, map));
   return out;
 }
 
-Trajectory read_trajectory_csv(const std::filesystem::path& path) {
+Trajectory read_trajectory_csv(const std::filesystem::path& path, unsigned threads) {
   ColumnMap map{};
-  const NumericTable table = read_checked(path, map, Columns::trajectory);
+  const NumericTable table = read_checked(path, map, Columns::trajectory, threads);
   Trajectory out;
-  out.reserve(table.rows.size());
-  for (const std::vector<double>& row : table.rows) {
+  out.reserve(table.row_count());
+  for (const std::span<const double> row : table.rows()) {
     out.push_back({kinematic_sample(row, map), gather(row, map.torque)});
   }
   return out;
 }
 
-AngleTable read_angles_csv(const std::filesystem::path& path) {
+AngleTable read_angles_csv(const std::filesystem::path& path, unsigned threads) {
   ColumnMap map{};
-  const NumericTable table = read_checked(path, map, Columns::angles);
+  const NumericTable table = read_checked(path, map, Columns::angles, threads);
   AngleTable out;
-  for (const std::vector<double>& row : table.rows) {
+  out.t.reserve(table.row_count());
+  out.q.reserve(table.row_count());
+  for (const std::span<const double> row : table.rows()) {
     out.t.push_back(row[map.t]);
     out.q.push_back(gather(row, map.q));
   }
@@ -149,30 +154,28 @@ AngleTable read_angles_csv(const std::filesystem::path& path) {
 
 TorqueTable read_torque_csv(const std::filesystem::path& path) {
   ColumnMap map{};
-  const NumericTable table = read_checked(path, map, Columns::torques);
+  const NumericTable table = read_checked(path, map, Columns::torques, 1);
   TorqueTable out;
-  for (const std::vector<double>& row : table.rows) {
+  for (const std::span<const double> row : table.rows()) {
     out.t.push_back(row[map.t]);
     out.torque.push_back(gather(row, map.torque));
   }
   return out;
 }
 
-void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics) {
+void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics,
+                          unsigned threads) {
   NumericTable table{kinematics_column_names(), {}, {}};
-  table.rows.reserve(kinematics.size());
-  for (const KinematicSample& s : kinematics) {
-    std::vector<double>& row = table.rows.emplace_back();
-    append_kinematics(row, s);
-  }
-  write_numeric_csv(path, table);
+  table.cells.reserve(kinematics.size() * table.columns.size());
+  for (const KinematicSample& s : kinematics) append_kinematics(table.cells, s);
+  write_numeric_csv(path, table, threads);
 }
 
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
-                          const std::vector<ExtraColumn>& extras) {
-  NumericTable table{trajectory_column_names(), {}, {}};
+                          const std::vector<ExtraColumn>& extras, unsigned threads) {
+  std::vector<std::string> columns = trajectory_column_names();
   for (const ExtraColumn& e : extras) {
-    if (table.column_index(e.name)) {
+    if (std::find(columns.begin(), columns.end(), e.name) != columns.end()) {
       throw std::logic_error("extra column '" + e.name + "' repeats a column name");
     }
     if (e.values.size() != trajectory.size()) {
@@ -180,23 +183,26 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
                              std::to_string(e.values.size()) + " values for " +
                              std::to_string(trajectory.size()) + " samples");
     }
-    table.columns.push_back(e.name);
+    columns.push_back(e.name);
   }
-  table.rows.reserve(trajectory.size());
-  for (std::size_t i = 0; i < trajectory.size(); ++i) {
-    const TrajectorySample& s = trajectory[i];
-    std::vector<double>& row = table.rows.emplace_back();
-    row.reserve(table.columns.size());
-    append_kinematics(row, s);
-    row.insert(row.end(), s.torque.begin(), s.torque.end());
-    for (const ExtraColumn& e : extras) row.push_back(e.values[i]);
-  }
-  write_numeric_csv(path, table);
+  // Each row gathered as it is written: a 48,000-row trajectory is not
+  // copied into a table first.
+  write_numeric_csv(
+      path, columns, trajectory.size(),
+      [&](std::size_t i, std::span<double> cells) {
+        const TrajectorySample& s = trajectory[i];
+        auto at = cells.begin();
+        *at++ = s.t;
+        for (const Vector5* v : {&s.q, &s.qd, &s.qdd, &s.torque})
+          at = std::copy(v->begin(), v->end(), at);
+        for (const ExtraColumn& e : extras) *at++ = e.values[i];
+      },
+      threads);
 }
 
 std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
-                                            const Trajectory& trajectory) {
-  GaitColumns gait = gait_columns(model, trajectory);
+                                            const Trajectory& trajectory, unsigned threads) {
+  GaitColumns gait = gait_columns(model, trajectory, threads);
   return {{"X1", std::move(gait.X1)},
           {"X2", std::move(gait.X2)},
           {"Y1", std::move(gait.Y1)},

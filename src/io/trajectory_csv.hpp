@@ -21,16 +21,17 @@ const std::vector<std::string>& trajectory_column_names();  // the above, then T
 // continuation's) every reader takes the rows of step 0, the first step.
 // Throws std::runtime_error "FILE:LINE: ..." for a missing column, a cell that
 // is not a finite number, times that do not increase, or no data rows.
-Kinematics read_kinematics_csv(const std::filesystem::path& path);
+// threads parse the file (0: every core); the result does not depend on them.
+Kinematics read_kinematics_csv(const std::filesystem::path& path, unsigned threads = 1);
 // The same, plus the torque columns T1, T2, T3, T4, T6.
-Trajectory read_trajectory_csv(const std::filesystem::path& path);
+Trajectory read_trajectory_csv(const std::filesystem::path& path, unsigned threads = 1);
 
 // Only the columns t and th1, th2, th3, th4, th6 (measured angles), by name.
 struct AngleTable {
   std::vector<double> t;
   std::vector<Vector5> q;
 };
-AngleTable read_angles_csv(const std::filesystem::path& path);
+AngleTable read_angles_csv(const std::filesystem::path& path, unsigned threads = 1);
 
 // Only the columns t and T1, T2, T3, T4, T6 (a torque history), by name.
 struct TorqueTable {
@@ -49,12 +50,14 @@ struct ExtraColumn {
 // schema's own: X1, X2, Y1 (spec, "The paper's displacements") and Ytoe, the
 // swing toe's height. The one place they are assembled.
 std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
-                                            const Trajectory& trajectory);
+                                            const Trajectory& trajectory, unsigned threads = 1);
 
 // Writes atomically, at full precision. Throws if an extra column's length
 // differs from the number of samples or its name clashes with the schema.
-void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics);
+// threads format the rows (0: every core); the bytes do not depend on them.
+void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics,
+                          unsigned threads = 1);
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
-                          const std::vector<ExtraColumn>& extras = {});
+                          const std::vector<ExtraColumn>& extras = {}, unsigned threads = 1);
 
 }  // namespace gaitlab

@@ -232,7 +232,7 @@ std::vector<Figure> replay_figures(const fs::path& dir, const fs::path& out) {
   std::ostringstream dd;
   const std::size_t t_col = *deviation.column_index("t"),
                     d_col = *deviation.column_index("max_dth");
-  for (const std::vector<double>& row : deviation.rows) {
+  for (const std::span<const double> row : deviation.rows()) {
     dd << num(row[t_col]) << ' ' << num(std::max(row[d_col], 1e-12)) << '\n';
   }
   write_text(out / (id + "_deviation.dat"),
@@ -711,7 +711,7 @@ std::vector<Figure> sensitivity_figures(const fs::path& dir, const fs::path& out
   const NumericTable sv = read_numeric_csv(dir / "singular_values.csv");
   std::ostringstream d;
   d << "# t sigma1 ftle_per_s\n";
-  for (const auto& row : sv.rows) {
+  for (const std::span<const double> row : sv.rows()) {
     if (row[0] <= 0) continue;
     d << num(row[0]) << ' ' << num(row[1]) << ' ' << num(row[11]) << '\n';
   }

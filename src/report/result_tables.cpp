@@ -83,11 +83,11 @@ Table speed_sweep_table(const fs::path& dir) {
             ""};
   const auto col = [&](const std::string& name) { return *t.column_index(name); };
   // Plausibility columns: absent from sweeps written before they were.
-  const auto optional = [&](const std::vector<double>& r, const char* name, int digits) {
+  const auto optional = [&](std::span<const double> r, const char* name, int digits) {
     const std::optional<std::size_t> c = t.column_index(name);
     return c ? significant(r[*c], digits) : std::string("-");
   };
-  for (const std::vector<double>& r : t.rows) {
+  for (const std::span<const double> r : t.rows()) {
     std::vector<std::string> row{format_double(r[col("speed")]), significant(r[col("tf")]),
                                  significant(r[col("step_length")]), significant(r[col("J")])};
     for (const char* c : {"T1_peak", "T2_peak", "T3_peak", "T4_peak", "T6_peak"}) {

@@ -21,8 +21,9 @@ Json differentiation_settings_json(Differentiation method, const Differentiation
 
 void write_inverse_result(const std::filesystem::path& out,
                           const std::filesystem::path& record_file, ResultRecord record,
-                          const FiveLinkModel& model, const Trajectory& trajectory, Json settings) {
-  write_trajectory_csv(out, trajectory, gait_extra_columns(model, trajectory));
+                          const FiveLinkModel& model, const Trajectory& trajectory, Json settings,
+                          unsigned threads) {
+  write_trajectory_csv(out, trajectory, gait_extra_columns(model, trajectory, threads), threads);
   record.settings = std::move(settings);
   write_json_file(record_file, {{"record", record_json(record)}, {"samples", trajectory.size()}});
 }

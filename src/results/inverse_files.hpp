@@ -19,9 +19,11 @@ namespace gaitlab {
 Json differentiation_settings_json(Differentiation method, const DifferentiationSettings& s);
 
 // The trajectory at `out` and its record at `record_file` (either may be a
-// temporary of a ResultFiles set).
+// temporary of a ResultFiles set). threads compute the gait columns and
+// format the rows (0: every core); the bytes do not depend on them.
 void write_inverse_result(const std::filesystem::path& out,
                           const std::filesystem::path& record_file, ResultRecord record,
-                          const FiveLinkModel& model, const Trajectory& trajectory, Json settings);
+                          const FiveLinkModel& model, const Trajectory& trajectory, Json settings,
+                          unsigned threads = 1);
 
 }  // namespace gaitlab

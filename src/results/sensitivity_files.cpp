@@ -51,7 +51,7 @@ void write_sensitivity_result(const std::filesystem::path& out, ResultRecord rec
     std::vector<double> row{r.run.t[i]};
     row.insert(row.end(), r.singular_values[i].begin(), r.singular_values[i].end());
     row.push_back(r.ftle[i]);
-    sv.rows.push_back(std::move(row));
+    sv.add_row(row);
   }
   write_numeric_csv(out / "singular_values.csv", sv);
 

@@ -46,7 +46,7 @@ void write_deviation_csv(const std::filesystem::path& path, const ReplayDeviatio
     for (double v : d.angle[i]) row.push_back(v * kDeg);
     row.insert(row.end(), {d.hip[i].x(), d.hip[i].y(), d.swing_ankle[i].x(), d.swing_ankle[i].y(),
                            d.angle[i].cwiseAbs().maxCoeff() * kDeg});
-    table.rows.push_back(std::move(row));
+    table.add_row(row);
   }
   write_numeric_csv(path, table);
 }

@@ -41,7 +41,7 @@ void write_sweep_result(const std::filesystem::path& out, ResultRecord record,
                            best.violation, static_cast<double>(evaluations), run_seconds});
     for (const PlausibilityItem& item : human[i].items) row.push_back(item.value);
     row.push_back(human[i].outside_count());
-    table.rows.push_back(std::move(row));
+    table.add_row(row);
     rows.push_back(first_step_result_json(problems[i], solution, run_seconds));
   }
   write_numeric_csv(out / "sweep.csv", table);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "parallel/parallel_for.hpp"
 #include "signal/butterworth.hpp"
 #include "util/named_values.hpp"
 
@@ -192,11 +193,14 @@ Derivatives Differentiator::operator()(std::span<const double> x, double noise_v
 }
 
 AngleDerivatives differentiate_angles(const Differentiator& differentiate,
-                                      std::span<const Vector5> angles, double noise_variance) {
+                                      std::span<const Vector5> angles, double noise_variance,
+                                      unsigned threads) {
   const std::size_t n = angles.size();
   AngleDerivatives out{std::vector<Vector5>(n), std::vector<Vector5>(n), std::vector<Vector5>(n)};
-  std::vector<double> x(n);
-  for (Eigen::Index j = 0; j < 5; ++j) {
+  // Each joint writes only its own component of every sample.
+  parallel_for(5, threads, [&](std::size_t joint) {
+    const auto j = static_cast<Eigen::Index>(joint);
+    std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = angles[i](j);
     const Derivatives d = differentiate(x, noise_variance);
     for (std::size_t i = 0; i < n; ++i) {
@@ -204,7 +208,7 @@ AngleDerivatives differentiate_angles(const Differentiator& differentiate,
       out.qd[i](j) = d.rate[i];
       out.qdd[i](j) = d.acceleration[i];
     }
-  }
+  });
   return out;
 }
 

@@ -78,8 +78,10 @@ class Differentiator {
 struct AngleDerivatives {
   std::vector<Vector5> q, qd, qdd;
 };
+// threads share the joints (0: every core); the result does not depend on them.
 AngleDerivatives differentiate_angles(const Differentiator& differentiator,
-                                      std::span<const Vector5> angles, double noise_variance = 0);
+                                      std::span<const Vector5> angles, double noise_variance = 0,
+                                      unsigned threads = 1);
 
 // Second-order central differences in the interior, second-order one-sided
 // differences at the ends (exact for quadratics everywhere).

@@ -1,28 +1,59 @@
 #include "trajectory/trajectory.hpp"
 
+#include <algorithm>
+
 #include "model/dynamics.hpp"
 #include "model/kinematics.hpp"
+#include "parallel/parallel_for.hpp"
 
 namespace gaitlab {
 
-Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinematics& kinematics) {
+namespace {
+
+// Samples per task: enough to make a task's start cost nothing beside it.
+constexpr std::size_t kSamplesPerTask = 4096;
+
+// Calls at(i) for every sample index, in blocks shared by the threads.
+template <typename At>
+void for_each_sample(std::size_t count, unsigned threads, At&& at) {
+  const std::size_t blocks = (count + kSamplesPerTask - 1) / kSamplesPerTask;
+  parallel_for(blocks, threads, [&](std::size_t b) {
+    const std::size_t end = std::min(count, (b + 1) * kSamplesPerTask);
+    for (std::size_t i = b * kSamplesPerTask; i < end; ++i) at(i);
+  });
+}
+
+}  // namespace
+
+Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinematics& kinematics,
+                                         unsigned threads) {
   Trajectory out;
   out.reserve(kinematics.size());
-  for (const KinematicSample& k : kinematics) {
-    out.push_back({k, inverse_dynamics(model, k.q, k.qd, k.qdd)});
-  }
+  for (const KinematicSample& k : kinematics) out.push_back({k, Vector5::Zero()});
+  set_inverse_dynamics_torques(model, out, threads);
   return out;
 }
 
-GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory) {
-  GaitColumns c;
-  for (const TrajectorySample& s : trajectory) {
-    const GaitMeasures m = gait_measures(model, s.q);
-    c.X1.push_back(m.X1);
-    c.X2.push_back(m.X2);
-    c.Y1.push_back(m.Y1);
-    c.toe_height.push_back(m.toe_height);
-  }
+void set_inverse_dynamics_torques(const FiveLinkModel& model, Trajectory& trajectory,
+                                  unsigned threads) {
+  for_each_sample(trajectory.size(), threads, [&](std::size_t i) {
+    TrajectorySample& s = trajectory[i];
+    s.torque = inverse_dynamics(model, s.q, s.qd, s.qdd);
+  });
+}
+
+GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory,
+                         unsigned threads) {
+  const std::size_t n = trajectory.size();
+  GaitColumns c{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+                std::vector<double>(n)};
+  for_each_sample(n, threads, [&](std::size_t i) {
+    const GaitMeasures m = gait_measures(model, trajectory[i].q);
+    c.X1[i] = m.X1;
+    c.X2[i] = m.X2;
+    c.Y1[i] = m.Y1;
+    c.toe_height[i] = m.toe_height;
+  });
   return c;
 }
 

@@ -29,7 +29,14 @@ using Trajectory = std::vector<TrajectorySample>;
 
 // The inverse-dynamics approach on a sampled motion: each sample's torques
 // from the model's equations of motion (spec: "Equations of motion").
-Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinematics& kinematics);
+// threads share the samples (0: every core); each sample's arithmetic is the
+// same on any thread, so the result does not depend on them.
+Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinematics& kinematics,
+                                         unsigned threads = 1);
+// The same in place, on samples whose kinematics are set: a large record
+// is not held twice.
+void set_inverse_dynamics_torques(const FiveLinkModel& model, Trajectory& trajectory,
+                                  unsigned threads = 1);
 
 // The paper's displacements at every sample (X1, X2, Y1, swing-toe height),
 // as the optional columns that follow the schema's own.
@@ -39,6 +46,7 @@ struct GaitColumns {
   std::vector<double> Y1;
   std::vector<double> toe_height;
 };
-GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory);
+GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory,
+                         unsigned threads = 1);
 
 }  // namespace gaitlab

@@ -99,6 +99,32 @@ TEST(Cli, SampleThenInverseGivesTheModelsTorquesAtFullPrecision) {
   }
 }
 
+TEST(Cli, InverseWritesTheSameBytesOnOneThreadAndOnAll) {
+  // 10,001 rows (3 MB): the reader splits it, and the writer's blocks are
+  // shared, so any dependence on the threads would show in the bytes.
+  TempDir dir;
+  const auto kin = dir / "kin.csv";
+  ASSERT_EQ(gaitlab(dir, "sample --duration 10 --rate 1000 --out " + kin.string()).status, 0);
+  for (const char* method : {"", " --differentiate butterworth"}) {
+    std::string first;
+    for (const char* threads : {"1", "3", "0"}) {
+      const auto out = dir / ("out" + std::string(threads) + ".csv");
+      const CommandResult r = gaitlab(dir, "inverse --in " + kin.string() + " --out " +
+                                               out.string() + method + " --threads " + threads);
+      ASSERT_EQ(r.status, 0) << r.err;
+      if (first.empty()) first = read_text(out);
+      EXPECT_EQ(read_text(out), first) << method << " threads " << threads;
+      EXPECT_EQ(read_json_file(dir / ("out" + std::string(threads) + ".json"))["record"]["inputs"],
+                read_json_file(dir / "out1.json")["record"]["inputs"]);
+    }
+  }
+  const CommandResult bad = gaitlab(
+      dir, "inverse --in " + kin.string() + " --out " + (dir / "o.csv").string() + " --threads -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("threads"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, MalformedInputIsRefusedWithItsLineAndNoOutput) {
   TempDir dir;
   const auto kin = dir / "kin.csv";
@@ -304,15 +330,15 @@ TEST(CliSweep, WritesOneRowPerSpeed) {
       dir, "sweep --speeds 1.5:2.3:0.4 --starts 8 --threads 2 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const NumericTable t = read_numeric_csv(dir / "out" / "sweep.csv");
-  ASSERT_EQ(t.rows.size(), 3u);
+  ASSERT_EQ(t.row_count(), 3u);
   EXPECT_EQ(t.columns[0], "speed");
-  EXPECT_DOUBLE_EQ(t.rows[2][0], 2.3);
-  EXPECT_EQ(t.rows[2][*t.column_index("feasible")], 1.0);
+  EXPECT_DOUBLE_EQ(t.row(2)[0], 2.3);
+  EXPECT_EQ(t.row(2)[*t.column_index("feasible")], 1.0);
   EXPECT_EQ(Json::parse(read_text(dir / "out" / "sweep.json"))["speeds"].size(), 3u);
   // Each speed's plausibility (optim/plausibility.hpp) beside its numbers.
   ASSERT_TRUE(t.column_index("highest_swing_toe").has_value());
-  EXPECT_GT(t.rows[2][*t.column_index("highest_swing_toe")], 0);
-  EXPECT_GE(t.rows[2][*t.column_index("outside_human")], 0);
+  EXPECT_GT(t.row(2)[*t.column_index("highest_swing_toe")], 0);
+  EXPECT_GE(t.row(2)[*t.column_index("outside_human")], 0);
 }
 
 TEST(CliSimulate, TorquesOfASampledMotionDriveTheModelAlongIt) {
@@ -391,11 +417,11 @@ TEST(CliOptimize, ContinuationWritesBothStepsAndExplicitOptionsOverrideThePreset
   // and its swap, to roundoff.
   EXPECT_LT(summary["periodicity_error"].get<double>(), 1e-9);
   const NumericTable table = read_numeric_csv(dir / "out" / "trajectory.csv");
-  ASSERT_EQ(table.rows.size(), 201u + 200u);  // the touchdown instant once
+  ASSERT_EQ(table.row_count(), 201u + 200u);  // the touchdown instant once
   const std::size_t step = *table.column_index("step"), x = *table.column_index("stance_x");
-  EXPECT_EQ(table.rows[200][step], 0.0);
-  EXPECT_EQ(table.rows[201][step], 1.0);
-  EXPECT_EQ(table.rows[201][x], table.rows[200][*table.column_index("X2")]);
+  EXPECT_EQ(table.row(200)[step], 0.0);
+  EXPECT_EQ(table.row(201)[step], 1.0);
+  EXPECT_EQ(table.row(201)[x], table.row(200)[*table.column_index("X2")]);
   // Readers take the first step of a walking plan.
   EXPECT_EQ(read_trajectory_csv(dir / "out" / "trajectory.csv").size(), 201u);
   EXPECT_EQ(gaitlab(dir, "optimize --problem nope").status, 2);

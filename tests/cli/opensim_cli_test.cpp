@@ -35,7 +35,7 @@ TEST(CliExportOpenSim, WritesTheModelMotionAndMomentsOfAPlan) {
   for (const char* f : {"model.osim", "motion.mot", "inverse_dynamics.sto", "export.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "osim" / f)) << f;
   }
-  EXPECT_EQ(read_opensim_table(dir / "osim" / "motion.mot").data.rows.size(), 101u);
+  EXPECT_EQ(read_opensim_table(dir / "osim" / "motion.mot").data.row_count(), 101u);
   const Json e = Json::parse(read_text(dir / "osim" / "export.json"));
   EXPECT_EQ(e["record"]["command"], "export-opensim");
   EXPECT_EQ(e["coordinates"][2]["torque"], "T6");

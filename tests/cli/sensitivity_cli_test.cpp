@@ -43,8 +43,8 @@ TEST(CliSensitivity, WritesTheAmplificationParametersAndPredictions) {
   ASSERT_EQ(r.status, 0) << r.err;
   const NumericTable sv = read_numeric_csv(dir / "sens" / "singular_values.csv");
   EXPECT_EQ(sv.columns.size(), 12u);
-  EXPECT_EQ(sv.rows.front()[1], 1.0);  // Phi(0, 0) = I
-  for (const auto& row : sv.rows) {
+  EXPECT_EQ(sv.row(0)[1], 1.0);  // Phi(0, 0) = I
+  for (const auto& row : sv.rows()) {
     for (int k = 1; k < 10; ++k) EXPECT_GE(row[k], row[k + 1]);  // sorted singular values
   }
   const TextTable p = read_text_csv(dir / "sens" / "parameters.csv");

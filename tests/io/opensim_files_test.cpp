@@ -54,17 +54,17 @@ TEST(OpenSimTable, RoundTripsEveryDoubleBitForBit) {
       std::memcpy(&v, &b, sizeof v);
       if (std::isfinite(v)) row.push_back(v);
     }
-    table.data.rows.push_back(row);
+    table.data.add_row(row);
   }
   write_opensim_table(dir / "r.sto", table);
   const OpenSimTable back = read_opensim_table(dir / "r.sto");
   EXPECT_EQ(back.name, "random");
   EXPECT_FALSE(back.in_degrees);
   ASSERT_EQ(back.data.columns, table.data.columns);
-  ASSERT_EQ(back.data.rows.size(), table.data.rows.size());
-  for (std::size_t i = 0; i < table.data.rows.size(); ++i) {
+  ASSERT_EQ(back.data.row_count(), table.data.row_count());
+  for (std::size_t i = 0; i < table.data.row_count(); ++i) {
     for (std::size_t c = 0; c < 3; ++c) {
-      EXPECT_EQ(std::memcmp(&back.data.rows[i][c], &table.data.rows[i][c], sizeof(double)), 0);
+      EXPECT_EQ(std::memcmp(&back.data.row(i)[c], &table.data.row(i)[c], sizeof(double)), 0);
     }
   }
 }
@@ -76,8 +76,8 @@ TEST(OpenSimTable, ReadsTheHeaderVariantsOpenSimWrites) {
   const OpenSimTable a = read_opensim_table(dir / "a.sto");
   EXPECT_EQ(a.name, "Inverse Dynamics Generalized Forces");
   EXPECT_FALSE(a.in_degrees);
-  ASSERT_EQ(a.data.rows.size(), 2u);
-  EXPECT_EQ(a.data.rows[1][2], -2.5);
+  ASSERT_EQ(a.data.row_count(), 2u);
+  EXPECT_EQ(a.data.row(1)[2], -2.5);
 
   // OpenSim 4's STOFileAdapter: no name, version=3, DataType, OpenSimVersion,
   // no nRows or nColumns; spaces between cells; CRLF; degrees.
@@ -88,7 +88,7 @@ TEST(OpenSimTable, ReadsTheHeaderVariantsOpenSimWrites) {
   EXPECT_EQ(b.name, "");
   EXPECT_TRUE(b.in_degrees);
   EXPECT_EQ(b.data.columns, (std::vector<std::string>{"time", "q1", "q2"}));
-  EXPECT_EQ(b.data.rows[1][2], 21);
+  EXPECT_EQ(b.data.row(1)[2], 21);
 
   // Without inDegrees OpenSim reads radians; "Yes" in any case is degrees;
   // a byte-order mark is skipped.
@@ -158,7 +158,7 @@ TEST(OpenSimMotion, RoundTripsAbsoluteAnglesThroughJointAnglesInDegrees) {
     EXPECT_LE((back.q[i] - k[i].q).cwiseAbs().maxCoeff(), 16 * kEps * 4 * std::numbers::pi);
   }
   // The file's numbers are the joint angles in degrees.
-  EXPECT_DOUBLE_EQ(table.data.rows[7][1 + kSwingKnee],
+  EXPECT_DOUBLE_EQ(table.data.row(7)[1 + kSwingKnee],
                    (k[7].q[kLink4] - k[7].q[kLink3]) * kDegPerRad);
 }
 
@@ -186,7 +186,7 @@ TEST(OpenSimMoments, RoundTripBitForBitInTorqueOrder) {
   write_opensim_moments(dir / "id.sto", trajectory);
   const OpenSimTable table = read_opensim_table(dir / "id.sto");
   EXPECT_EQ(table.data.columns[1 + kStanceHip], "hip_angle_stance_moment");
-  EXPECT_EQ(table.data.rows[3][1 + kStanceHip], trajectory[3].torque[kLink6]);  // T6
+  EXPECT_EQ(table.data.row(3)[1 + kStanceHip], trajectory[3].torque[kLink6]);  // T6
   const TorqueTable back = read_opensim_moments(dir / "id.sto");
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
     EXPECT_EQ(back.t[i], trajectory[i].t);

@@ -121,6 +121,25 @@ TEST(Differentiation, TheEndExtensionJoinsTheDataWithoutAStep) {
   EXPECT_NEAR(n[2], noisy.front() - 0.02, 5 * 0.01);
 }
 
+TEST(Differentiation, AnglesDifferentiateTheSameOnEveryThreadCount) {
+  const int n = 501;
+  const double h = 0.001;
+  std::vector<Vector5> q(n);
+  for (int i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < 5; ++j) q[i](j) = std::sin((j + 1) * 7.0 * i * h) + 0.1 * j;
+  }
+  for (Differentiation method : {Differentiation::butterworth, Differentiation::spline}) {
+    const Differentiator differentiate(n, h, method, {});
+    const AngleDerivatives one = differentiate_angles(differentiate, q, 1e-6, 1);
+    for (unsigned threads : {2u, 5u, 0u}) {
+      const AngleDerivatives many = differentiate_angles(differentiate, q, 1e-6, threads);
+      EXPECT_EQ(many.q, one.q) << threads;  // exact: each joint is the same arithmetic
+      EXPECT_EQ(many.qd, one.qd) << threads;
+      EXPECT_EQ(many.qdd, one.qdd) << threads;
+    }
+  }
+}
+
 TEST(Differentiation, RefusesSettingsTheGridCannotSupport) {
   DifferentiationSettings s;
   s.savgol_window = 10;

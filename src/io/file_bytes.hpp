@@ -1,0 +1,32 @@
+// The whole content of an input file, for the readers that parse large
+// files (trajectories of 10^5 rows): a regular file is mapped read-only and
+// its pages are mapped in one go, so the reader neither copies it nor takes
+// a page fault per 4 KiB; anything else (a pipe, /dev/stdin) is read into
+// memory.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace gaitlab {
+
+class FileBytes {
+ public:
+  // Throws std::runtime_error "PATH: cannot open for reading" or "PATH: read error".
+  explicit FileBytes(const std::filesystem::path& path);
+  ~FileBytes();
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+
+  std::string_view view() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  void* mapping_ = nullptr;  // munmap'ed by the destructor
+  std::string read_;         // the bytes of a file that cannot be mapped
+};
+
+}  // namespace gaitlab
