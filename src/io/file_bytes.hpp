@@ -2,7 +2,8 @@
 // files (trajectories of 10^5 rows): a regular file is mapped read-only and
 // its pages are mapped in one go, so the reader neither copies it nor takes
 // a page fault per 4 KiB; anything else (a pipe, /dev/stdin) is read into
-// memory.
+// memory. (A file truncated by another process while it is mapped would
+// end the reader with SIGBUS; the lab's inputs are not written while read.)
 #pragma once
 
 #include <cstddef>
