@@ -1,13 +1,10 @@
 #include "experiments/study_runner.hpp"
 
 #include <algorithm>
-#include <condition_variable>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <tuple>
 
-#include "parallel/parallel_for.hpp"
+#include "parallel/ordered_parallel_for.hpp"
 
 namespace gaitlab {
 
@@ -64,59 +61,20 @@ std::size_t stream_trials(const StudyContext& context, const RunSettings& settin
   const std::size_t count =
       total > shard_index ? (total - shard_index + shard_count - 1) / shard_count : 0;
 
-  std::mutex mutex;
-  std::condition_variable advanced;
-  std::map<std::size_t, TrialRecord> ahead;  // finished before the next one
-  std::size_t next = 0;                      // the next record sink takes
-  bool failed = false;
   std::size_t done = 0;
-  const auto run_one = [&](std::size_t i) {
-    {
-      std::unique_lock lock(mutex);
-      advanced.wait(lock, [&] { return failed || i < next + kReorderWindow; });
-      if (failed) return;
-    }
-    if (settings.cancel && settings.cancel->load()) throw StudyCancelled();
-    const std::size_t g = shard_index + i * shard_count;
-    const std::size_t arm = g / per_arm, level = (g % per_arm) / study.trials;
-    const int trial = static_cast<int>(g % study.trials);
-    TrialRecord record = context.run(arm, level, trial);
-    std::size_t finished = 0;
-    {
-      const std::lock_guard lock(mutex);
-      if (failed) return;
-      if (i != next) {
-        ahead.emplace(i, std::move(record));
-      } else {
-        try {
-          sink(std::move(record));
-          for (++next; !ahead.empty() && ahead.begin()->first == next; ++next) {
-            sink(std::move(ahead.begin()->second));
-            ahead.erase(ahead.begin());
-          }
-        } catch (...) {
-          failed = true;  // under the lock: no later record reaches the sink
-          throw;
-        }
-      }
-      finished = ++done;
-    }
-    advanced.notify_all();
-    if (settings.progress) settings.progress(finished, count);
-  };
-  parallel_for(count, settings.threads, [&](std::size_t i) {
-    try {
-      run_one(i);
-    } catch (...) {
-      // The next record may never come: wake the workers waiting for it.
-      {
-        const std::lock_guard lock(mutex);
-        failed = true;
-      }
-      advanced.notify_all();
-      throw;
-    }
-  });
+  ordered_parallel_for(
+      count, settings.threads, kReorderWindow,
+      [&](std::size_t i) {
+        if (settings.cancel && settings.cancel->load()) throw StudyCancelled();
+        const std::size_t g = shard_index + i * shard_count;
+        const std::size_t arm = g / per_arm, level = (g % per_arm) / study.trials;
+        const int trial = static_cast<int>(g % study.trials);
+        return context.run(arm, level, trial);
+      },
+      [&](TrialRecord&& record) {
+        sink(std::move(record));
+        if (settings.progress) settings.progress(++done, count);
+      });
   return count;
 }
 

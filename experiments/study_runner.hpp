@@ -25,7 +25,8 @@ Shard parse_shard(const std::string& text);  // "I/N"
 struct RunSettings {
   unsigned threads = 0;  // 0: all cores
   Shard shard;
-  // Called from worker threads as trials finish (done, total); may be empty.
+  // Called from worker threads, one call at a time, as the records reach
+  // the sink in order (done, total); may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
   // When set and it becomes true, run_trials starts no further trial and
   // throws StudyCancelled (an interrupt from the Python module, say).
@@ -39,10 +40,10 @@ class StudyCancelled : public std::runtime_error {
 
 // Runs every (arm, level, trial) of the study in this shard and hands each
 // record to `sink` in the study's order (arm, then level, then trial),
-// whatever the threads: a reorder buffer keeps the records finished ahead
-// of the next one, and a worker waits before starting a trial more than
+// whatever the threads (ordered_parallel_for: a reorder buffer keeps the
+// records finished ahead of the next one, and no trial starts more than
 // kReorderWindow ahead of it, so at most kReorderWindow + threads records
-// are held at once. `sink` is called under a lock (one call at a time); an
+// are held at once). `sink` is called under a lock (one call at a time); an
 // exception it throws stops the run and is rethrown. Returns the trials run.
 using TrialSink = std::function<void(TrialRecord&&)>;
 std::size_t stream_trials(const StudyContext& context, const RunSettings& settings,

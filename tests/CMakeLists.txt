@@ -50,6 +50,7 @@ add_executable(gaitlab_tests
   io/result_directory_test.cpp
   io/number_lists_test.cpp
   util/named_values_test.cpp
+  parallel/ordered_parallel_for_test.cpp
   options/option_values_test.cpp
   io/file_bytes_test.cpp
   io/numeric_csv_test.cpp

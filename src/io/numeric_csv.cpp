@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <string_view>
 #include <thread>
@@ -14,6 +12,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/file_bytes.hpp"
+#include "parallel/ordered_parallel_for.hpp"
 #include "parallel/parallel_for.hpp"
 #include "util/trim.hpp"
 
@@ -23,8 +22,8 @@ namespace {
 // Below this many bytes the file is parsed on one thread: starting a second
 // costs more than the half it would parse.
 constexpr std::size_t kBytesPerParseThread = std::size_t{1} << 20;
-// Rows formatted per task. The writer holds two blocks' text per thread, so
-// its memory does not grow with the file.
+// Rows formatted per task. The writer holds two blocks' text per thread
+// ahead of the one it writes, so its memory does not grow with the file.
 constexpr std::size_t kRowsPerBlock = 1024;
 // The longest shortest form of a double, "-2.2250738585072014e-308", and
 // the comma or newline after it.
@@ -228,25 +227,20 @@ void write_numeric_csv(const std::filesystem::path& path, const std::vector<std:
                        std::size_t rows, const RowSource& row, unsigned threads) {
   const std::size_t width = columns.size();
   const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
-  const unsigned wave = thread_count(threads);
+  const unsigned used = thread_count(threads);
   // One block's text, and where its first non-finite cell is (row, column).
-  // The text has room for the longest form of every cell, so it is written
-  // in place, never grown.
+  // The text has room for the longest form of every cell (a row of no
+  // columns is its newline), so it is written in place, never grown.
   struct Block {
     std::unique_ptr<char[]> text;
     std::size_t size = 0;
     std::optional<std::pair<std::size_t, std::size_t>> bad;
     double bad_value = 0;
   };
-  // Slots: per thread, a block being formatted and one waiting its turn.
-  std::vector<Block> text(2 * std::size_t{wave});
-  const auto format_block = [&](std::size_t b, Block& out) {
-    out.size = 0;
-    out.bad.reset();
-    if (!out.text) {  // (a row of no columns is its newline)
-      out.text = std::make_unique_for_overwrite<char[]>(
-          kRowsPerBlock * std::max<std::size_t>(width * kCellChars, 1));
-    }
+  const auto format_block = [&](std::size_t b) {
+    Block out;
+    out.text = std::make_unique_for_overwrite<char[]>(kRowsPerBlock *
+                                                      std::max<std::size_t>(width * kCellChars, 1));
     char* p = out.text.get();
     std::vector<double> cells(width);
     for (std::size_t r = b * kRowsPerBlock, end = std::min(rows, (b + 1) * kRowsPerBlock); r < end;
@@ -257,7 +251,7 @@ void write_numeric_csv(const std::filesystem::path& path, const std::vector<std:
         if (!std::isfinite(cells[i])) {
           out.bad = {r, i};
           out.bad_value = cells[i];
-          return;
+          return out;
         }
         if (i) *p++ = ',';
         p = std::to_chars(p, p + kCellChars, cells[i]).ptr;
@@ -265,52 +259,21 @@ void write_numeric_csv(const std::filesystem::path& path, const std::vector<std:
       *p++ = '\n';
     }
     out.size = static_cast<std::size_t>(p - out.text.get());
+    return out;
   };
   write_file_atomically(path, [&](std::ostream& out) {
     for (std::size_t i = 0; i < width; ++i) out << (i ? "," : "") << columns[i];
     out << '\n';
-    // Blocks are formatted on every thread and written in order by the
-    // thread that formatted each, while the others format the next: block b
-    // waits for block b - 1 to be written, and for its slot's block b - R.
-    // parallel_for hands out the blocks in increasing order, so every wait
-    // ends.
-    std::mutex m;
-    std::condition_variable turn;
-    std::size_t written = 0;
-    bool failed = false;
-    const auto write_block = [&](std::size_t b) {
-      Block& slot = text[b % text.size()];
-      std::unique_lock lock(m);
-      turn.wait(lock, [&] { return failed || written + text.size() > b; });
-      if (failed) return;
-      lock.unlock();
-      format_block(b, slot);
-      lock.lock();
-      turn.wait(lock, [&] { return failed || written == b; });
-      if (failed) return;
+    // Formatted on every thread, written in order: two blocks per thread
+    // ahead at most.
+    ordered_parallel_for(blocks, used, 2 * std::size_t{used}, format_block, [&](Block&& block) {
       // In order, so the error names the file's first non-finite cell.
-      if (const auto& bad = slot.bad) {
+      if (const auto& bad = block.bad) {
         throw std::runtime_error("cannot write " + path.string() + ": row " +
                                  std::to_string(bad->first + 1) + ", column '" +
-                                 columns[bad->second] + "' is " + format_double(slot.bad_value));
+                                 columns[bad->second] + "' is " + format_double(block.bad_value));
       }
-      lock.unlock();  // the others may format, and wait, meanwhile
-      out.write(slot.text.get(), static_cast<std::streamsize>(slot.size));
-      lock.lock();
-      ++written;
-      turn.notify_all();
-    };
-    parallel_for(blocks, wave, [&](std::size_t b) {
-      try {
-        write_block(b);
-      } catch (...) {
-        // Whatever failed (a bad cell, the row source), no block after it
-        // may wait for it.
-        const std::lock_guard lock(m);
-        failed = true;
-        turn.notify_all();
-        throw;
-      }
+      out.write(block.text.get(), static_cast<std::streamsize>(block.size));
     });
   });
 }
