@@ -41,8 +41,8 @@ po::options_description options() {
   return o;
 }
 
-// Kinematics from angles alone: each joint differentiated on the file's
-// uniform clock.
+// The kinematics from angles alone, each joint differentiated on the
+// file's uniform clock, as a trajectory whose torques are set next.
 Trajectory differentiated(const AngleTable& angles, const DifferentiationChoice& choice,
                           double noise, const std::string& file, unsigned threads) {
   const std::size_t n = angles.t.size();
@@ -56,11 +56,12 @@ Trajectory differentiated(const AngleTable& angles, const DifferentiationChoice&
   }
   const Differentiator differentiate(static_cast<int>(n), h, *choice.method, choice.settings);
   const AngleDerivatives d = differentiate_angles(differentiate, angles.q, noise * noise, threads);
-  Trajectory k;  // the torques follow, in place
-  k.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    k.push_back({{angles.t[i], d.q[i], d.qd[i], d.qdd[i]}, Vector5::Zero()});
-  return k;
+  Trajectory motion;
+  motion.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    motion.push_back({{angles.t[i], d.q[i], d.qd[i], d.qdd[i]}, Vector5::Zero()});
+  }
+  return motion;
 }
 
 int run(const po::variables_map& vm, const Context& context) {
@@ -70,8 +71,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const DifferentiationChoice choice = differentiation_from(vm);
   const double noise = radians(vm["noise-deg"].as<double>());
   const unsigned threads = threads_from(vm, "threads");
-  prepare_heap_for_tables();
   require(noise >= 0 && std::isfinite(noise), "noise-deg", "must be finite and not negative");
+  prepare_heap_for_tables();  // before the first table and the threads
 
   const InputFormat format =
       for_option("format", [&] { return input_format_of(in, vm["format"].as<std::string>()); });
