@@ -82,9 +82,11 @@ int run(const po::variables_map& vm, const Context& context) {
                       "--differentiate: an OpenSim motion holds angles only; choose a method "
                       "(e.g. --differentiate spline)");
   }
-  // The input's hash for the record, beside the work on its content.
+  // The input's hash for the record, beside the work on its content (after
+  // it, on one thread).
   std::future<InputFile> hashed =
-      std::async(std::launch::async, [&] { return input_file("kinematics", in); });
+      std::async(threads == 1 ? std::launch::deferred : std::launch::async,
+                 [&] { return input_file("kinematics", in); });
   const auto angles = [&] {
     return format == InputFormat::opensim ? read_opensim_angles(in) : read_angles_csv(in, threads);
   };
