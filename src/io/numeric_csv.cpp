@@ -6,7 +6,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string_view>
-#include <thread>
 #include <unordered_set>
 #include <utility>
 
@@ -28,10 +27,6 @@ constexpr std::size_t kRowsPerBlock = 1024;
 // The longest shortest form of a double, "-2.2250738585072014e-308", and
 // the comma or newline after it.
 constexpr std::size_t kCellChars = 25;
-
-unsigned thread_count(unsigned threads) {
-  return threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
-}
 
 // The data rows of one slice of the file, parsed on their own. Line numbers
 // are counted from the slice's first line (0) and offset once the earlier

@@ -12,13 +12,18 @@
 
 namespace gaitlab {
 
+// The threads a `threads` setting means: 0 is every core.
+inline unsigned thread_count(unsigned threads) {
+  return threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
+}
+
 // Calls task(i) for every i in [0, count) on up to `threads` threads (0: all
 // cores), the calling thread among them. The first exception a task throws
 // stops the remaining tasks and is rethrown here.
 template <typename Task>
 void parallel_for(std::size_t count, unsigned threads, Task&& task) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(count, 1)));
+  threads = static_cast<unsigned>(
+      std::min<std::size_t>(thread_count(threads), std::max<std::size_t>(count, 1)));
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> errors(threads);
   const auto work = [&](unsigned worker) {

@@ -52,19 +52,31 @@ TEST(OrderedParallelFor, StartsNoWorkMoreThanTheWindowAheadOfTheConsumer) {
   EXPECT_LT(furthest.load(), window);
 }
 
+// Runs 1,000 indices on `threads`, produce throwing at index produce_fails
+// and consume at consume_fails (none for -1); expects the run to throw and
+// returns what reached consume.
+std::vector<std::size_t> consumed_before_a_failure(unsigned threads, long produce_fails,
+                                                   long consume_fails) {
+  std::vector<std::size_t> seen;
+  EXPECT_THROW(ordered_parallel_for(
+                   1000, threads, 8,
+                   [&](std::size_t i) {
+                     if (static_cast<long>(i) == produce_fails) throw std::runtime_error("failed");
+                     uneven_work(i);
+                     return i;
+                   },
+                   [&](std::size_t i) {
+                     if (static_cast<long>(i) == consume_fails) throw std::runtime_error("full");
+                     seen.push_back(i);
+                   }),
+               std::runtime_error)
+      << threads;
+  return seen;
+}
+
 TEST(OrderedParallelFor, AFailedProduceStopsTheRestAndIsRethrown) {
   for (unsigned threads : {1u, 2u, 4u}) {
-    std::vector<std::size_t> seen;
-    EXPECT_THROW(ordered_parallel_for(
-                     1000, threads, 8,
-                     [](std::size_t i) {
-                       if (i == 37) throw std::runtime_error("37 failed");
-                       uneven_work(i);
-                       return i;
-                     },
-                     [&](std::size_t i) { seen.push_back(i); }),
-                 std::runtime_error)
-        << threads;
+    const std::vector<std::size_t> seen = consumed_before_a_failure(threads, 37, -1);
     // What was consumed is a prefix, and it stops at the failed index.
     ASSERT_LE(seen.size(), 37u) << threads;
     for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], i);
@@ -73,20 +85,7 @@ TEST(OrderedParallelFor, AFailedProduceStopsTheRestAndIsRethrown) {
 
 TEST(OrderedParallelFor, NoResultReachesConsumeAfterItThrew) {
   for (unsigned threads : {1u, 2u, 4u}) {
-    std::vector<std::size_t> seen;
-    EXPECT_THROW(ordered_parallel_for(
-                     1000, threads, 8,
-                     [](std::size_t i) {
-                       uneven_work(i);
-                       return i;
-                     },
-                     [&](std::size_t i) {
-                       if (i == 20) throw std::runtime_error("sink full");
-                       seen.push_back(i);
-                     }),
-                 std::runtime_error)
-        << threads;
-    ASSERT_EQ(seen.size(), 20u) << threads;
+    ASSERT_EQ(consumed_before_a_failure(threads, -1, 20).size(), 20u) << threads;
   }
 }
 
