@@ -48,6 +48,7 @@ add_executable(gaitlab_tests
   io/atomic_file_test.cpp
   io/result_record_test.cpp
   io/result_directory_test.cpp
+  io/output_path_test.cpp
   io/number_lists_test.cpp
   util/named_values_test.cpp
   parallel/ordered_parallel_for_test.cpp
@@ -59,6 +60,7 @@ add_executable(gaitlab_tests
   io/opensim_files_test.cpp
   cli/cli_test.cpp
   cli/reliability_test.cpp
+  cli/output_safety_test.cpp
   cli/opensim_cli_test.cpp
   cli/sensitivity_cli_test.cpp
   cli/feedback_cli_test.cpp)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/output_path.hpp"
 #include "io/result_record.hpp"
 #include "model/five_link_model.hpp"
 #include "options/option_values.hpp"
@@ -32,6 +33,10 @@ struct Context {
   // config file, seed, inputs); the result's writer adds its settings.
   ResultRecord record(const std::string& command, std::optional<std::uint64_t> seed = {},
                       std::vector<InputFile> inputs = {}) const;
+  // The paths this run reads, the --config file among them: what its
+  // output may not replace (io/output_path.hpp).
+  std::vector<InputPath> reads(std::vector<InputPath> inputs,
+                               const std::vector<InputFile>& files = {}) const;
 };
 
 struct Command {

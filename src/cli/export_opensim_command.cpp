@@ -35,6 +35,11 @@ int run(const po::variables_map& vm, const Context& context) {
                       "export-opensim: give exactly one of --plan DIR and --trajectory FILE");
   }
   const std::filesystem::path out = vm["out"].as<std::string>();
+  std::vector<InputPath> reads;
+  if (from_plan) reads.push_back({"plan", vm["plan"].as<std::string>()});
+  if (!from_plan) reads.push_back({"trajectory", vm["trajectory"].as<std::string>()});
+  if (vm.count("params")) reads.push_back({"params", vm["params"].as<std::string>()});
+  ResultDirectory set(out, context.reads(reads));
   std::optional<FiveLinkModel> model;
   Trajectory trajectory;
   std::vector<InputFile> inputs;
@@ -56,7 +61,6 @@ int run(const po::variables_map& vm, const Context& context) {
     trajectory = read_trajectory_csv(file);
     inputs.push_back(input_file("trajectory", file));
   }
-  ResultDirectory set(out);
   write_opensim_export(set.path(), context.record("export-opensim", {}, inputs), *model,
                        trajectory);
   set.commit();

@@ -28,7 +28,9 @@ int run(const po::variables_map& vm, const Context& context) {
   const StudyDefinition& study = definition.study.study;
   ResultRecord record =
       context.record("gain-scan", study.seed, {input_file("scan_file", inputs.file)});
-  ResultDirectory set(out);
+  std::vector<InputPath> reads{{"scan_file", inputs.file}};
+  if (definition.study.plan.directory) reads.push_back({"plan", *definition.study.plan.directory});
+  ResultDirectory set(out, context.reads(reads));
   const PlanFile plan = resolve_study_plan(definition.study.plan, set, record);
   const GainScanResult result =
       run_gain_scan(FiveLinkModel(plan.model), plan.plan, study, definition.scan, run);

@@ -72,6 +72,8 @@ int run(const po::variables_map& vm, const Context& context) {
   const double noise = radians(vm["noise-deg"].as<double>());
   const unsigned threads = threads_from(vm, "threads");
   require(noise >= 0 && std::isfinite(noise), "noise-deg", "must be finite and not negative");
+  ResultFiles files(context.reads({{"kinematics", in}}, source.inputs));  // whole, the record last
+  const auto trajectory_file = files.add(out), record_file = files.add(record_path_of(out));
   prepare_heap_for_tables();  // before the first table and the threads
 
   const InputFormat format =
@@ -105,8 +107,6 @@ int run(const po::variables_map& vm, const Context& context) {
                               ? differentiation_settings_json(*choice.method, choice.settings)
                               : Json("none (the file's rates and accelerations)")},
       {"noise_deg", noise * kDegPerRad}};
-  ResultFiles files;  // written whole or not at all, the record last
-  const auto trajectory_file = files.add(out), record_file = files.add(record_path_of(out));
   write_inverse_result(trajectory_file, record_file, context.record("inverse", {}, inputs),
                        source.model, trajectory, settings, threads);
   files.commit();

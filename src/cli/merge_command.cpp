@@ -23,11 +23,13 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::vector<std::string> names = vm["parts"].as<std::vector<std::string>>();
   const std::vector<std::filesystem::path> parts(names.begin(), names.end());
   const std::filesystem::path out = vm["out"].as<std::string>();
+  std::vector<InputPath> reads;
+  for (const std::filesystem::path& part : parts) reads.push_back({"part", part});
+  ResultDirectory set(out, context.reads(reads));
   std::vector<InputFile> inputs;
   for (const std::filesystem::path& part : parts) {
     inputs.push_back(input_file("part", part / "trials.csv"));
   }
-  ResultDirectory set(out);
   const MergeSummary merged = merge_study_parts(
       parts, set.path(), context.record("merge", {}, inputs), vm["allow-incomplete"].as<bool>());
   set.commit();

@@ -17,6 +17,13 @@ ResultRecord Context::record(const std::string& command, std::optional<std::uint
   return r;
 }
 
+std::vector<InputPath> Context::reads(std::vector<InputPath> inputs,
+                                      const std::vector<InputFile>& files) const {
+  if (config) inputs.push_back({"config", *config});
+  for (const InputFile& f : files) inputs.push_back({f.role, f.path});
+  return inputs;
+}
+
 po::options_description model_options() {
   po::options_description o("Model");
   o.add_options()("params", po::value<std::string>()->value_name("FILE"),

@@ -89,13 +89,13 @@ int run(const po::variables_map& vm, const Context& context) {
   const int samples = vm["samples"].as<int>();
   require(samples >= 2 && samples <= 1'000'000, "samples", "must be in 2..1000000");
   const std::filesystem::path out = vm["out"].as<std::string>();
+  ResultDirectory set(out, context.reads({}, model.inputs));
 
   const FirstStepSolution solution = solve_first_step(problem, solver, starts);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   const std::span<const double> x = solution.search.best.x;
-  ResultDirectory set(out);
   write_first_step_result(set.path(), context.record("optimize", starts.seed, model.inputs),
                           problem, solution, solver, starts, seconds, samples);
   set.commit();

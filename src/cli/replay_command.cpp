@@ -69,6 +69,7 @@ int run(const po::variables_map& vm, const Context& context) {
       vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>()) : plan_dir / "replay";
   ReplaySettings s = replay_settings_from(vm);
   s.feedback = feedback_settings_from(vm);
+  ResultDirectory set(out, context.reads({{"plan", plan_dir}}));
   const PlanFile plan = read_plan_file(plan_dir);
   const FiveLinkModel model(plan.model);
 
@@ -79,7 +80,6 @@ int run(const po::variables_map& vm, const Context& context) {
   tight.integrator = tightened(s.integrator, 100);
   const double integration_error = angle_difference(r, replay(model, plan.plan, tight));
   const NumericalFloor floor = numerical_floor(model, plan.plan, s, 100);
-  ResultDirectory set(out);
   write_replay_result(set.path(), context.record("replay", {}, {input_file("plan", plan.file)}),
                       model, r, s, plan.plan.duration(), floor, integration_error);
   set.commit();

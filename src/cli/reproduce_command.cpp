@@ -25,6 +25,7 @@ int run(const po::variables_map& vm, const Context& context) {
   const ReproductionSettings s = reproduction_settings_from(vm);
   const std::filesystem::path out = vm["out"].as<std::string>();
   const ModelSource model = model_from(vm, context);
+  ResultDirectory set(out, context.reads({}, model.inputs));
 
   std::printf(
       "reproduce: v = %.3g m/s, paper tf = %.2f s; %zu variants, %zu bounds runs, %zu "
@@ -48,7 +49,6 @@ int run(const po::variables_map& vm, const Context& context) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
-  ResultDirectory set(out);
   write_reproduction_result(set.path(), context.record("reproduce", s.seed, model.inputs),
                             model.model, s, rows, seconds);
   set.commit();

@@ -23,12 +23,13 @@ po::options_description options() {
   return o;
 }
 
-int run(const po::variables_map& vm, const Context&) {
+int run(const po::variables_map& vm, const Context& context) {
+  const std::string out = vm["out"].as<std::string>();
+  require_replaceable_file(out, context.reads({}));
   SampleMotion motion;
   motion.duration = vm["duration"].as<double>();
   motion.rate = vm["rate"].as<double>();
   motion.period = vm["period"].as<double>();
-  const std::string out = vm["out"].as<std::string>();
   const Kinematics kinematics = sample_motion(motion);
   write_kinematics_csv(out, kinematics);
   std::printf("sample: %zu samples over %g s; wrote %s\n", kinematics.size(), motion.duration,

@@ -34,6 +34,9 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::filesystem::path out = vm.count("out")
                                         ? std::filesystem::path(vm["out"].as<std::string>())
                                         : plan_dir / "sensitivity";
+  std::vector<InputPath> reads{{"plan", plan_dir}};
+  if (vm.count("study")) reads.push_back({"study_file", vm["study"].as<std::string>()});
+  ResultDirectory set(out, context.reads(reads));
   const PlanFile plan = read_plan_file(plan_dir);
   const FiveLinkModel model(plan.model);
   const LinearSettings linear = linear_settings_from(vm);
@@ -60,7 +63,6 @@ int run(const po::variables_map& vm, const Context& context) {
       predictions.push_back(std::move(p));
     }
   }
-  ResultDirectory set(out);
   write_sensitivity_result(set.path(), context.record("sensitivity", linear.seed, inputs), report,
                            replay, linear, predictions);
   set.commit();

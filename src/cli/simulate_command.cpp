@@ -57,6 +57,12 @@ int run(const po::variables_map& vm, const Context& context) {
   require(initial == "first-row" || initial == "rest", "initial",
           "must be first-row or rest, not '" + initial + "'");
   const Interpolation interpolation = parsed(vm, "interp", parse_interpolation);
+  std::vector<InputPath> reads{{"torques", in}};
+  if (vm.count("plan")) reads.push_back({"plan", vm["plan"].as<std::string>()});
+  ResultFiles files(context.reads(reads, source.inputs));  // whole, the record last
+  const std::filesystem::path events = events_path(vm, out);
+  const auto trajectory_file = files.add(out), events_file = files.add(events);
+  const auto record_file = files.add(record_path_of(out));
   SimulationSettings settings;
   settings.integrator = integrator_settings_from(vm);
   settings.events = event_settings_from(vm);
@@ -111,7 +117,6 @@ int run(const po::variables_map& vm, const Context& context) {
     settings.feedback = loop.get();
   }
   const SimulationResult result = simulate(model, input, q0, qd0, settings);
-  const std::filesystem::path events = events_path(vm, out);
   std::vector<InputFile> inputs = source.inputs;
   inputs.push_back(input_file("torques", in));
   Json record_settings = {{"initial", initial},
@@ -123,9 +128,6 @@ int run(const po::variables_map& vm, const Context& context) {
     inputs.push_back(input_file("plan", reference->file));
     record_settings["feedback"] = feedback_settings_json(feedback);
   }
-  ResultFiles files;  // written whole or not at all, the record last
-  const auto trajectory_file = files.add(out), events_file = files.add(events);
-  const auto record_file = files.add(record_path_of(out));
   write_simulation_result(trajectory_file, events_file, record_file, events.string(),
                           context.record("simulate", {}, inputs), model, result, record_settings);
   files.commit();

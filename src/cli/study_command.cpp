@@ -63,7 +63,9 @@ int run(const po::variables_map& vm, const Context& context) {
   const StudyFile definition = load_study_file(file, inputs.overrides);
   const StudyDefinition& study = definition.study;
   ResultRecord record = context.record("study", study.seed, {input_file("study_file", file)});
-  ResultDirectory set(out);
+  std::vector<InputPath> reads{{"study_file", file}};
+  if (definition.plan.directory) reads.push_back({"plan", *definition.plan.directory});
+  ResultDirectory set(out, context.reads(reads));
   const PlanFile plan = resolve_study_plan(definition.plan, set, record);
 
   const StudyContext context_of_trials(FiveLinkModel(plan.model), plan.plan, study,

@@ -41,6 +41,7 @@ int run(const po::variables_map& vm, const Context& context) {
   const std::vector<double> speeds = as_option_error(
       "speeds", [&] { return parse_steps(vm["speeds"].as<std::string>(), "--speeds"); });
   const std::filesystem::path out = vm["out"].as<std::string>();
+  ResultDirectory set(out, context.reads({}, model.inputs));
 
   // Problems are built (and validated) before any solving starts.
   std::vector<FirstStepProblem> problems;
@@ -52,7 +53,6 @@ int run(const po::variables_map& vm, const Context& context) {
   const SpeedSweepResult result = solve_speed_sweep(problems, sweep);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  ResultDirectory set(out);
   write_sweep_result(set.path(), context.record("sweep", sweep.starts.seed, model.inputs), problems,
                      result, sweep, seconds);
   set.commit();

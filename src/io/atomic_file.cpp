@@ -9,11 +9,14 @@
 #include <string>
 #include <system_error>
 
+#include "io/output_path.hpp"
+
 namespace gaitlab {
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
+  require_replaceable_file(path);  // never rename over a device or a pipe
   const fs::path parent = path.parent_path();
   std::error_code ec;
   if (!parent.empty()) {

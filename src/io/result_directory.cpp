@@ -28,7 +28,9 @@ fs::path beside(const fs::path& out, const std::string& suffix) {
 
 }  // namespace
 
-ResultDirectory::ResultDirectory(const fs::path& out) : out_(normal(out)) {
+ResultDirectory::ResultDirectory(const fs::path& out, std::span<const InputPath> inputs)
+    : out_(normal(out)) {
+  require_apart_from_inputs(out_, inputs);
   std::error_code ec;
   const fs::path parent = out_.parent_path().empty() ? fs::path(".") : out_.parent_path();
   fs::create_directories(parent, ec);
@@ -105,6 +107,7 @@ ResultFiles::~ResultFiles() {
 }
 
 fs::path ResultFiles::add(const fs::path& final) {
+  require_replaceable_file(final, inputs_);
   fs::path temporary = final;
   temporary += ".part-" + std::to_string(::getpid());
   files_.emplace_back(temporary, final);

@@ -12,8 +12,11 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
+
+#include "io/output_path.hpp"
 
 namespace gaitlab {
 
@@ -25,10 +28,13 @@ inline constexpr const char* kResultRecords[] = {
 
 class ResultDirectory {
  public:
-  // Throws FileError naming OUT if another run holds its lock, if OUT is a
-  // file or a directory that is neither empty nor an earlier gaitlab result
-  // (the set replaces OUT whole), or if the temporary cannot be made.
-  explicit ResultDirectory(const std::filesystem::path& out);
+  // Throws FileError naming OUT if OUT is or holds one of `inputs`, if
+  // another run holds its lock, if OUT is a file or a directory that is
+  // neither empty nor an earlier gaitlab result (the set replaces OUT
+  // whole), or if the temporary cannot be made. Made before the command's
+  // work, so that a refusal costs nothing.
+  explicit ResultDirectory(const std::filesystem::path& out,
+                           std::span<const InputPath> inputs = {});
   ~ResultDirectory();
   ResultDirectory(const ResultDirectory&) = delete;
   ResultDirectory& operator=(const ResultDirectory&) = delete;
@@ -51,17 +57,20 @@ class ResultDirectory {
 
 class ResultFiles {
  public:
-  ResultFiles() = default;
+  // The files will replace none of `inputs`.
+  explicit ResultFiles(std::vector<InputPath> inputs = {}) : inputs_(std::move(inputs)) {}
   ~ResultFiles();
   ResultFiles(const ResultFiles&) = delete;
   ResultFiles& operator=(const ResultFiles&) = delete;
 
   // A temporary to write `final` at; renamed there by commit(), in the
-  // order the files were added.
+  // order the files were added. Throws FileError (require_replaceable_file)
+  // when `final` is a special file or one of the inputs.
   std::filesystem::path add(const std::filesystem::path& final);
   void commit();
 
  private:
+  std::vector<InputPath> inputs_;
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // temporary, final
   bool committed_ = false;
 };

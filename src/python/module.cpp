@@ -454,7 +454,10 @@ py::dict run_study(const py::object& config, std::optional<int> trials, unsigned
     if (!from_dict) inputs.push_back(input_file("study_file", file));
     ResultRecord record = python_record("study", {}, study.seed, inputs);
     std::optional<ResultDirectory> set;
-    if (out) set.emplace(*out);
+    std::vector<InputPath> reads;
+    if (!from_dict) reads.push_back({"study_file", file});
+    if (definition.plan.directory) reads.push_back({"plan", *definition.plan.directory});
+    if (out) set.emplace(*out, reads);
     const std::filesystem::path work = set ? set->path() : scratch.path() / "study";
     std::optional<PlanFile> plan_read;
     if (given_plan) {
