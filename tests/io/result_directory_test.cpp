@@ -124,9 +124,20 @@ TEST(ResultFiles, RenamesAllOrNone) {
   TempDir dir;
   fs::create_directories(dir / "events.csv");  // a directory where a file must go
   {
+    // Refused when added, before the work (io/output_path.hpp); the files
+    // added before it are removed with the set.
+    ResultFiles files;
+    write_text(files.add(dir / "out.csv"), "trajectory");
+    EXPECT_THROW(files.add(dir / "events.csv"), FileError);
+  }
+  {
+    // A directory made there after the check is still refused at commit.
+    fs::remove(dir / "events.csv");
     ResultFiles files;
     write_text(files.add(dir / "out.csv"), "trajectory");
     write_text(files.add(dir / "events.csv"), "events");
+    fs::remove(dir / ("events.csv.part-" + std::to_string(::getpid())));
+    fs::create_directories(dir / "events.csv");
     EXPECT_THROW(files.commit(), FileError);
   }
   EXPECT_FALSE(fs::exists(dir / "out.csv"));  // nothing left behind
