@@ -111,7 +111,8 @@ gaitlab_library(gaitlab_model
   src/model/kinematics.cpp
   src/model/dynamics.cpp
   src/model/leg_swap.cpp
-  src/model/joint_angles.cpp)
+  src/model/joint_angles.cpp
+  src/model/ground_reaction.cpp)
 target_link_libraries(gaitlab_model PUBLIC Eigen3::Eigen)
 
 # Motions: sampled trajectories, quintic + Fourier plans, quadrature, records.

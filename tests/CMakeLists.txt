@@ -9,6 +9,7 @@ add_executable(gaitlab_tests
   model/link_trig_test.cpp
   model/leg_swap_test.cpp
   model/joint_angles_test.cpp
+  model/ground_reaction_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/sample_motion_test.cpp
   trajectory/quintic_fourier_test.cpp

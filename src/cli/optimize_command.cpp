@@ -83,7 +83,8 @@ void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, 
 int run(const po::variables_map& vm, const Context& context) {
   const auto began = std::chrono::steady_clock::now();
   const ModelSource model = model_from(vm, context);
-  const FirstStepProblem problem(model.model, first_step_definition_from(vm));
+  const FirstStepProblem problem(with_foot_options(vm, model.model),
+                                 first_step_definition_from(vm));
   const SolverOptions solver = solver_options_from(vm);
   const MultiStartSettings starts = multistart_settings_from(vm);
   const int samples = vm["samples"].as<int>();

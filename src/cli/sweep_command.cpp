@@ -48,7 +48,7 @@ int run(const po::variables_map& vm, const Context& context) {
   for (double v : speeds) {
     FirstStepDefinition d = base;
     d.speed = v;
-    problems.emplace_back(model.model, d);
+    problems.emplace_back(with_foot_options(vm, model.model), d);
   }
   const SpeedSweepResult result = solve_speed_sweep(problems, sweep);
   const double seconds =

@@ -31,7 +31,7 @@ ModelParameters read_parameter_file(const std::filesystem::path& path) {
 
   po::options_description description;
   description.add_options()("model.defaults", po::value<std::string>()->default_value("paper"));
-  for (const ParameterField& f : parameter_fields()) {
+  for (const ParameterField& f : all_parameter_fields()) {
     description.add_options()(("model." + std::string(f.key)).c_str(), po::value<double>(),
                               f.meaning);
   }
@@ -43,7 +43,7 @@ ModelParameters read_parameter_file(const std::filesystem::path& path) {
     for (const po::option& o : parsed.options) {
       if (o.unregistered && o.string_key.rfind("model.", 0) == 0) {
         throw std::runtime_error("unknown model parameter '" + o.string_key +
-                                 "' (known: L0-L5, D1-D4, D6, M1-M4, M6, I1-I4, I6, g, defaults)");
+                                 "' (known: L0-L5, D1-D4, D6, M1-M4, M6, I1-I4, I6, g, heel0, heel5, mu, defaults)");
       }
     }
     po::variables_map vm;
@@ -62,6 +62,12 @@ ModelParameters read_parameter_file(const std::filesystem::path& path) {
         throw std::runtime_error("missing key " + key + " (" + f.meaning + ", " + f.unit +
                                  "), required because model.defaults = none");
       }
+    }
+    // The feet's contact keys keep their defaults even under `none`: files
+    // written before the keys existed stay valid (docs/model.md).
+    for (const ParameterField& f : contact_parameter_fields()) {
+      const std::string key = "model." + std::string(f.key);
+      if (vm.count(key)) p.*f.member = vm[key].as<double>();
     }
     validate(p);
   } catch (const po::error& e) {

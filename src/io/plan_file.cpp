@@ -72,6 +72,11 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
     const Json& model = summary.at("model");
     for (const ParameterField& f : parameter_fields())
       out.model.*f.member = model.at(f.key).get<double>();
+    // A plan written before the feet had contact parameters has the
+    // defaults (docs/spec-extensions.md, "Ground contact").
+    for (const ParameterField& f : contact_parameter_fields()) {
+      if (model.contains(f.key)) out.model.*f.member = model.at(f.key).get<double>();
+    }
     validate(out.model);
     return out;
   });

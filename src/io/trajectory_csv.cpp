@@ -206,7 +206,10 @@ std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
   return {{"X1", std::move(gait.X1)},
           {"X2", std::move(gait.X2)},
           {"Y1", std::move(gait.Y1)},
-          {"Ytoe", std::move(gait.toe_height)}};
+          {"Ytoe", std::move(gait.toe_height)},
+          {"Fx0", std::move(gait.ground_force_x)},
+          {"Fy0", std::move(gait.ground_force_y)},
+          {"CoP0", std::move(gait.centre_of_pressure)}};
 }
 
 }  // namespace gaitlab

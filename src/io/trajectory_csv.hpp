@@ -47,8 +47,10 @@ struct ExtraColumn {
 };
 
 // The gait columns every trajectory file of the lab carries after the
-// schema's own: X1, X2, Y1 (spec, "The paper's displacements") and Ytoe, the
-// swing toe's height. The one place they are assembled.
+// schema's own: X1, X2, Y1 (spec, "The paper's displacements"), Ytoe, the
+// swing toe's height, and the stance foot's reaction Fx0, Fy0 (N) and CoP0
+// (m forward of the stance ankle; docs/spec-extensions.md). The one place
+// they are assembled.
 std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
                                             const Trajectory& trajectory, unsigned threads = 1);
 

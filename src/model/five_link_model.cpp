@@ -25,6 +25,7 @@ FiveLinkModel::FiveLinkModel(const ModelParameters& p) : parameters_(p) {
   inertia_coupling_.diagonal() += inertias_;
   // V = g sum_b m_b c_b.y = sum_j (g sum_b m_b a_bj) sin th_j.
   gravity_moments_ = p.g * (com_levers_.transpose() * masses_);
+  mass_levers_ = com_levers_.transpose() * masses_;
 }
 
 }  // namespace gaitlab

@@ -28,6 +28,10 @@ class FiveLinkModel {
   const Matrix5& com_levers() const { return com_levers_; }              // m
   const Matrix5& inertia_coupling() const { return inertia_coupling_; }  // kg m^2
   const Vector5& gravity_moments() const { return gravity_moments_; }    // N m
+  // sum_b m_b com_levers()(b, j), kg m: the body's COM times its mass is
+  // total_mass() c = sum_j mass_levers()(j) u(th_j), so its rate of
+  // momentum is the second derivative of that sum (the ground's reaction).
+  const Vector5& mass_levers() const { return mass_levers_; }
 
  private:
   ModelParameters parameters_;
@@ -37,6 +41,7 @@ class FiveLinkModel {
   Matrix5 com_levers_;
   Matrix5 inertia_coupling_;
   Vector5 gravity_moments_;
+  Vector5 mass_levers_;
 };
 
 }  // namespace gaitlab

@@ -24,6 +24,7 @@ std::string leg_asymmetry(const ModelParameters& p) {
   const Pair pairs[] = {{"model.L1", p.L1, "model.L4", p.L4},
                         {"model.L2", p.L2, "model.L3", p.L3},
                         {"model.L0", p.L0, "model.L5", p.L5},
+                        {"model.heel0", p.heel0, "model.heel5", p.heel5},
                         {"model.M1", p.M1, "model.M4", p.M4},
                         {"model.M2", p.M2, "model.M3", p.M3},
                         {"model.I1", p.I1, "model.I4", p.I4},

@@ -21,7 +21,7 @@ Vector5 swap_legs(const Vector5& q);
 constexpr Eigen::Index swapped_coordinate(Eigen::Index j) { return j == 4 ? 4 : 3 - j; }
 
 // Empty when the stance and swing legs are mirror images (L1 = L4, L2 = L3,
-// masses and inertias equal, D1 = L4 - D4, D2 = L3 - D3, L0 = L5); otherwise
+// masses and inertias equal, D1 = L4 - D4, D2 = L3 - D3, L0 = L5, heel0 = heel5); otherwise
 // the first mismatch, e.g. "model.M1 = 4.9 differs from model.M4 = 4.876".
 std::string leg_asymmetry(const ModelParameters& p);
 

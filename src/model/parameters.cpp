@@ -11,8 +11,10 @@ namespace gaitlab {
 namespace {
 
 using P = ModelParameters;
-constexpr std::array<ParameterField, 22> kFields{{
-    {"L0", &P::L0, "m", "stance foot length"},
+// The rigid-body fields, then the contact fields: one table, two views.
+constexpr std::size_t kRigidBodyFields = 22;
+constexpr std::array<ParameterField, kRigidBodyFields + 3> kFields{{
+    {"L0", &P::L0, "m", "stance foot length (ankle to toe)"},
     {"L1", &P::L1, "m", "stance shank length (ankle to knee)"},
     {"L2", &P::L2, "m", "stance thigh length (knee to hip)"},
     {"L3", &P::L3, "m", "swing thigh length (hip to knee)"},
@@ -34,6 +36,9 @@ constexpr std::array<ParameterField, 22> kFields{{
     {"I4", &P::I4, "kg m^2", "swing shank inertia about its COM"},
     {"I6", &P::I6, "kg m^2", "HAT inertia about its COM"},
     {"g", &P::g, "m/s^2", "gravitational acceleration"},
+    {"heel0", &P::heel0, "m", "stance foot, ankle back to the heel"},
+    {"heel5", &P::heel5, "m", "swing foot, ankle back to the heel"},
+    {"mu", &P::mu, "-", "friction coefficient of foot and ground"},
 }};
 
 [[noreturn]] void reject(const char* key, double value, const std::string& why) {
@@ -43,10 +48,16 @@ constexpr std::array<ParameterField, 22> kFields{{
 
 }  // namespace
 
-std::span<const ParameterField> parameter_fields() { return kFields; }
+std::span<const ParameterField> parameter_fields() {
+  return std::span(kFields).first(kRigidBodyFields);
+}
+std::span<const ParameterField> contact_parameter_fields() {
+  return std::span(kFields).subspan(kRigidBodyFields);
+}
+std::span<const ParameterField> all_parameter_fields() { return kFields; }
 
 void validate(const ModelParameters& p) {
-  for (const ParameterField& f : kFields) {
+  for (const ParameterField& f : parameter_fields()) {
     const double v = p.*f.member;
     if (!std::isfinite(v)) {
       throw std::invalid_argument("model." + std::string(f.key) + " is not a finite number");
@@ -74,6 +85,16 @@ void validate(const ModelParameters& p) {
                  format_double(c.length) + ")");
     }
   }
+  // A heel of 0 is a foot that pivots at the ankle; beyond 1 m no foot.
+  for (const ParameterField& f : contact_parameter_fields()) {
+    const double v = p.*f.member;
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument("model." + std::string(f.key) + " is not a finite number");
+    }
+  }
+  if (p.heel0 < 0 || p.heel0 > 1) reject("heel0", p.heel0, "must be in 0 .. 1 m");
+  if (p.heel5 < 0 || p.heel5 > 1) reject("heel5", p.heel5, "must be in 0 .. 1 m");
+  if (!(p.mu > 0 && p.mu <= 10)) reject("mu", p.mu, "must be in (0, 10]");
 }
 
 }  // namespace gaitlab

@@ -10,9 +10,11 @@ namespace gaitlab {
 // length of link i, D_i the distance from the joint link i shares with link
 // i-1 to its centre of mass (for the HAT, from the hip), M_i the mass, I_i the
 // moment of inertia about the centre of mass. The feet (links 0 and 5) are
-// massless; only their lengths appear.
+// massless; only their lengths appear: L0 and L5 from the ankle forward to
+// the toe (the paper's foot length), heel0 and heel5 from the ankle back to
+// the heel (docs/spec-extensions.md, "Ground contact").
 struct ModelParameters {
-  double L0 = 0.20;  // m, stance foot length (the stance foot is pinned; kept for completeness)
+  double L0 = 0.20;  // m, stance foot: ankle to toe
   double L1 = 0.55;  // m, stance shank (ankle to knee)
   double L2 = 0.40;  // m, stance thigh (knee to hip)
   double L3 = 0.40;  // m, swing thigh (hip to knee)
@@ -38,6 +40,13 @@ struct ModelParameters {
   double I6 = 3.591;  // kg m^2
 
   double g = 9.81;  // m/s^2, along -y
+
+  // The feet on the ground (docs/spec-extensions.md, "Ground contact"): a
+  // fifth of a 0.25 m foot behind the ankle, and the friction coefficient
+  // of a shoe on a dry floor.
+  double heel0 = 0.05;  // m, stance foot: ankle back to the heel
+  double heel5 = 0.05;  // m, swing foot: ankle back to the heel
+  double mu = 0.6;      // friction coefficient, |Fx| <= mu Fy
 };
 
 // One row per field: how files, the CLI and perturbation studies address a
@@ -48,11 +57,21 @@ struct ParameterField {
   const char* unit;
   const char* meaning;
 };
+// The rigid-body parameters (lengths, COM distances, masses, inertias, g):
+// what the dynamics depend on, what model-error studies perturb and
+// sensitivities rank.
 std::span<const ParameterField> parameter_fields();
+// The feet's contact with the ground (heel0, heel5, mu): what a plan's
+// contact constraints and a replay's contact events read; the dynamics of
+// the pinned model do not depend on them.
+std::span<const ParameterField> contact_parameter_fields();
+// Both, rigid-body first: every key of a parameter file or a plan's model.
+std::span<const ParameterField> all_parameter_fields();
 
 // Throws std::invalid_argument naming the offending key (e.g. "model.D2")
 // when a value is not finite, a length, mass or inertia is not positive, a
-// COM distance lies outside its link, or gravity is negative.
+// COM distance lies outside its link, gravity is negative, a heel length
+// is negative or beyond 1 m, or mu is not in (0, 10].
 void validate(const ModelParameters& parameters);
 
 }  // namespace gaitlab

@@ -100,6 +100,10 @@ void validate(const FirstStepDefinition& d, const FiveLinkModel& model) {
     require(d.torque_limits->limit.allFinite() && d.torque_limits->limit.minCoeff() > 0,
             "torque limits must be positive and finite (N m or N m/kg)");
   }
+  if (d.contact) {
+    require(d.contact->min_normal_force >= 0 && d.contact->min_normal_force < 1,
+            "min-normal-force must be a fraction of body weight in [0, 1)");
+  }
   if (d.max_foot_height) {
     require(std::isfinite(*d.max_foot_height) && *d.max_foot_height > 0,
             "max-foot-height must be a positive height (m)");
@@ -235,6 +239,8 @@ FirstStepProblem::FirstStepProblem(FiveLinkModel model, FirstStepDefinition defi
   SegmentSettings settings = segment_settings(d, model_.parameters());
   if (d.torque_limits)
     settings.torque_limit = torque_limits_in_newton_metres(*d.torque_limits, model_);
+  // The steady step stands on the other foot, the same by leg symmetry.
+  if (d.contact) settings.contact = stance_contact_limits(model_, d.contact->min_normal_force);
   if (d.steady_steps > 0) {
     std::array<CoordinateWeights, 5> steady = steady_step_coordinates(d, first, add);
     const int duration = add("s:T", d.bounds.duration);

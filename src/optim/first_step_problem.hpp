@@ -88,6 +88,12 @@ struct TorqueLimits {
   bool per_kg = false;  // N m per kg of the model's total mass; else N m
 };
 
+// The stance foot on the ground (docs/optimizer.md, "Ground contact"): the
+// foot's geometry and mu come from the model's parameters (heel0, L0, mu).
+struct ContactBounds {
+  double min_normal_force = 0.05;  // body weights: Fy at least this, the foot stays down
+};
+
 struct FirstStepDefinition {
   double speed = 2.3;     // v, m/s: the hip's speed at touchdown
   int fourier_terms = 2;  // K
@@ -116,6 +122,9 @@ struct FirstStepDefinition {
   std::optional<TorqueLimits> torque_limits;
   std::optional<double> max_foot_height;   // m: the swing ankle's and toe's height on the path
   std::optional<Range> swing_thigh_range;  // rad: th3 on the path; an infinite end is open
+  // The stance foot's reaction within what a foot on the ground supplies,
+  // at both ends and every path point of every step; off when empty.
+  std::optional<ContactBounds> contact;
   SearchBounds bounds;
 };
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "model/leg_swap.hpp"
 #include "optim/starts.hpp"
@@ -33,6 +34,11 @@ StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, dou
   r.lowest_hip = r.stance_knee = r.swing_knee = r.ankle_clearance = r.toe_clearance = {inf, 0};
   r.highest_ankle = r.highest_toe = r.thigh_highest = {-inf, 0};
   r.thigh_lowest = {inf, 0};
+  ContactReport& c = r.contact;
+  c.least_normal_force = c.rearmost_pressure = {inf, 0};
+  c.peak_normal_force = c.foremost_pressure = c.peak_friction = {-inf, 0};
+  const FootGeometry foot = stance_foot(model.parameters());
+  int outside = 0;
   const double t0 = plan.front().t;
   r.duration = plan.back().t - t0;
   const GaitMeasures start = gait_measures(model, plan.front().q);
@@ -59,6 +65,17 @@ StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, dou
     track_minimum(r.thigh_lowest, s.q(kLink3), t);
     const double speed_error = (jacobian(hip, s.q) * s.qd).x() - speed;
     squared_speed_error += speed_error * speed_error;
+    const FootLoad load =
+        stance_foot_load(model, link_trig(s.q), s.qd, s.qdd, s.torque(kLink1));
+    const double Fy = load.force.y(), cop = load.centre_of_pressure();
+    track_minimum(c.least_normal_force, Fy, t);
+    track_maximum(c.peak_normal_force, Fy, t);
+    if (Fy > 0) {
+      track_minimum(c.rearmost_pressure, cop, t);
+      track_maximum(c.foremost_pressure, cop, t);
+      track_maximum(c.peak_friction, load.friction_needed(), t);
+    }
+    if (!(Fy > 0 && cop >= -foot.heel && cop <= foot.toe)) ++outside;
     // The path constraints hold on 0 < t < T, so by continuity at T too; at
     // t = 0 they hold by construction (the start state is a touchdown state
     // or upright rest).
@@ -69,6 +86,7 @@ StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, dou
     track_minimum(r.toe_clearance, p.swing_toe.y(), t);
   }
   r.hip_speed_rms_error = std::sqrt(squared_speed_error / n);
+  c.outside_foot_fraction = static_cast<double>(outside) / n;
   return r;
 }
 
@@ -104,6 +122,7 @@ FirstStepReport describe(const FirstStepProblem& problem, std::span<const double
   r.highest_toe = first.highest_toe;
   r.thigh_lowest = first.thigh_lowest;
   r.thigh_highest = first.thigh_highest;
+  r.contact = first.contact;
   r.steps.push_back(first);
 
   double knee_curvature = 0, clearance_curvature = 0;

@@ -41,6 +41,21 @@ struct ActiveBound {
   bool at_lower;
 };
 
+// The stance foot's reaction on the fine grid (model/ground_reaction.hpp),
+// whether or not the problem constrains it: what the ground must supply for
+// the step, and where. Forces in N, the centre of pressure in m forward of
+// the stance ankle; times from the step's start.
+struct ContactReport {
+  PathMargin least_normal_force;  // the least Fy
+  PathMargin peak_normal_force;   // the largest Fy (in `minimum`, the extreme)
+  PathMargin rearmost_pressure;   // the least x_p
+  PathMargin foremost_pressure;   // the largest x_p (in `minimum`)
+  PathMargin peak_friction;       // the largest |Fx| / Fy (in `minimum`)
+  // Share of the fine grid's points whose centre of pressure lies outside
+  // the sole (behind the heel or beyond the toe), or whose Fy is not positive.
+  double outside_foot_fraction = 0;
+};
+
 // One single-stance step of the plan on the fine grid, in its own frame.
 struct StepReport {
   double duration = 0;     // s
@@ -55,6 +70,7 @@ struct StepReport {
   PathMargin thigh_lowest, thigh_highest;  // the swing thigh's angle th3, rad
   double mean_hip_speed = 0;               // hip travel / duration, m/s
   double hip_speed_rms_error = 0;          // RMS of dX1/dt - v over the fine grid, m/s
+  ContactReport contact;                   // the step's stance foot
 };
 
 struct FirstStepReport {
@@ -71,6 +87,7 @@ struct FirstStepReport {
   PathMargin toe_clearance;                // swing toe height, m
   PathMargin highest_ankle, highest_toe;   // the first step's swing foot, m (extremes)
   PathMargin thigh_lowest, thigh_highest;  // its swing thigh's th3, rad (extremes)
+  ContactReport contact;                   // the first step's stance foot
   // The largest violation of a path constraint between the nodes that the
   // quadrature grid allows (docs/optimizer.md): h^2/8 times the largest
   // second derivative of each path quantity on the fine grid.

@@ -31,6 +31,14 @@ constexpr double kHipDrop = 0.10;                  // m below standing (running 
 constexpr const char* kFootSource = "Winter 1992; Novacheck 1998";
 constexpr const char* kThighSource = "Novacheck 1998; Perry 1992";
 constexpr const char* kHipSource = "Lee & Farley 1998";
+// The ground's reaction (docs/optimizer.md, "Ground contact"): the active
+// peak of the vertical force in running at 3-5 m/s, 2.5-2.8 body weights;
+// the friction a shoe has on a dry floor, 0.5-0.8 (the model's mu is the
+// bound); the centre of pressure on the sole.
+constexpr double kPeakNormalForce = 2.8;  // body weights
+constexpr const char* kForceSource = "Munro et al. 1987";
+constexpr const char* kFrictionSource = "model mu; Redfern et al. 2001: 0.5-0.8";
+constexpr const char* kSoleSource = "the foot's sole (model heel0, L0)";
 
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
   char text[160];
@@ -51,10 +59,13 @@ Plausibility plausibility(const FirstStepProblem& problem, const FirstStepReport
   const ModelParameters& p = model.parameters();
   const double mass = model.total_mass();
   Plausibility out;
+  // A bound the problem itself enforces holds to its tolerance (`slack`,
+  // in the item's unit), and between the nodes to their dip.
   const auto add = [&](std::string key, std::string name, double value, double time,
-                       const char* unit, double human, bool at_least, const char* source) {
-    // A bound the problem itself enforces holds to its tolerance.
-    const bool outside = at_least ? value < human - problem.constraint_tolerance() : value > human;
+                       const char* unit, double human, bool at_least, const char* source,
+                       double slack = -1) {
+    if (slack < 0) slack = at_least ? problem.constraint_tolerance() : 0.0;
+    const bool outside = at_least ? value < human - slack : value > human + slack;
     out.items.push_back(
         {std::move(key), std::move(name), value, time, unit, human, at_least, outside, source});
   };
@@ -78,6 +89,21 @@ Plausibility plausibility(const FirstStepProblem& problem, const FirstStepReport
       false, kThighSource);
   add("hip_drop", "hip's drop below standing", p.L1 + p.L2 - r.lowest_hip.minimum,
       r.lowest_hip.time, "m", kHipDrop, false, kHipSource);
+  // The contact items' slack: 0.1 mm and 1e-4 of mu or of body weight, far
+  // below what a force plate resolves, far above the rows' 1e-6 and the dip
+  // between their points.
+  const ContactReport& c = r.contact;
+  const double weight = mass * p.g, fine = 1e-4;
+  add("least_normal_force", "least ground force Fy", c.least_normal_force.minimum / weight,
+      c.least_normal_force.time, "BW", 0.0, true, "the foot stays on the ground", fine);
+  add("peak_normal_force", "peak ground force Fy", c.peak_normal_force.minimum / weight,
+      c.peak_normal_force.time, "BW", kPeakNormalForce, false, kForceSource);
+  add("rearmost_pressure", "centre of pressure, rearmost", c.rearmost_pressure.minimum,
+      c.rearmost_pressure.time, "m", -p.heel0, true, kSoleSource, fine);
+  add("foremost_pressure", "centre of pressure, foremost", c.foremost_pressure.minimum,
+      c.foremost_pressure.time, "m", p.L0, false, kSoleSource, fine);
+  add("peak_friction", "friction needed |Fx|/Fy", c.peak_friction.minimum, c.peak_friction.time,
+      "-", p.mu, false, kFrictionSource, fine);
 
   const FirstStepDefinition& d = problem.definition();
   if (d.torque_limits) {
@@ -108,6 +134,22 @@ Plausibility plausibility(const FirstStepProblem& problem, const FirstStepReport
       out.active_limits.push_back(format("th3 >= %.4g deg at %.3g s",
                                          d.swing_thigh_range->lower / kRadPerDeg,
                                          r.thigh_lowest.time));
+  }
+  if (d.contact) {
+    // Within the rows' tolerance scale: 1e-3 of body weight, 1 mm, 1e-3 of mu.
+    const double least = d.contact->min_normal_force * weight;
+    if (c.least_normal_force.minimum <= least + 1e-3 * weight)
+      out.active_limits.push_back(format("Fy >= %.3g BW at %.3g s", d.contact->min_normal_force,
+                                         c.least_normal_force.time));
+    if (c.rearmost_pressure.minimum <= -p.heel0 + 1e-3)
+      out.active_limits.push_back(
+          format("CoP >= %.3g m (heel) at %.3g s", -p.heel0, c.rearmost_pressure.time));
+    if (c.foremost_pressure.minimum >= p.L0 - 1e-3)
+      out.active_limits.push_back(
+          format("CoP <= %.3g m (toe) at %.3g s", p.L0, c.foremost_pressure.time));
+    if (c.peak_friction.minimum >= p.mu - 1e-3)
+      out.active_limits.push_back(
+          format("|Fx| <= %.3g Fy at %.3g s", p.mu, c.peak_friction.time));
   }
   if (d.hip_height_bound == HipHeightBound::path) {
     const double h = d.min_hip_height * (p.L1 + p.L2);

@@ -22,16 +22,23 @@ void periodic(FirstStepDefinition& d, int steps) {
 // The default reading with a step a human could take (docs/optimizer.md,
 // "Physiological bounds"): the toe above the ground, the swing foot no
 // higher than 0.40 m, the swing thigh from 35 deg behind to 50 deg in front
-// of vertical, and each joint's |T| within running's peaks plus a margin,
-// per kg (T order: stance ankle, stance knee, swing hip, swing knee, stance
-// hip).
+// of vertical, each joint's |T| within running's peaks plus a margin, per
+// kg (T order: stance ankle, stance knee, swing hip, swing knee, stance
+// hip), and the stance foot on the ground ("Ground contact"). Its speed is
+// the fastest of the paper's 0.1 m/s grid with a feasible first step from
+// rest under these bounds, 1.8 m/s (the paper's 2.3 m/s needs the centre
+// of pressure behind the heel).
+inline constexpr double kPhysiologicalSpeed = 1.8;
+
 void physiological(FirstStepDefinition& d) {
+  d.speed = kPhysiologicalSpeed;
   d.hip = HipCondition::velocity_vector;
   d.hip_height_bound = HipHeightBound::path;
   d.clearance = Clearance::ankle_and_toe;
   d.max_foot_height = 0.40;
   d.swing_thigh_range = Range{55 * kRadPerDeg, 140 * kRadPerDeg};
   d.torque_limits = TorqueLimits{Vector5(3.5, 3.0, 2.0, 1.2, 3.0), true};
+  d.contact = ContactBounds{};
 }
 
 constexpr ProblemPreset kPresets[] = {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "model/link_trig.hpp"
 #include "trajectory/quadrature.hpp"
@@ -100,6 +101,15 @@ std::string StepSegment::inequality_name(std::size_t i, double duration) const {
   char when[32];
   const std::size_t per_point = static_cast<std::size_t>(constraints_per_point());
   const std::size_t point_rows = per_point * static_cast<std::size_t>(constraint_points());
+  const std::size_t torque_row_count = static_cast<std::size_t>(torque_rows());
+  if (i >= point_rows + torque_row_count) {
+    static constexpr const char* kContactNames[kContactRows] = {
+        "Fy >= minimum", "CoP <= toe", "CoP >= -heel", "Fx <= mu Fy", "-Fx <= mu Fy"};
+    const std::size_t k = i - point_rows - torque_row_count;
+    std::snprintf(when, sizeof when, " at t = %.4g s",
+                  duration * static_cast<double>(k / kContactRows) / points);
+    return kContactNames[k % kContactRows] + std::string(when);
+  }
   if (i >= point_rows) {
     const std::size_t k = i - point_rows;
     std::snprintf(when, sizeof when, " at t = %.4g s",
@@ -162,8 +172,9 @@ struct StepSegment::Workspace {
   // integrals' tf-derivatives through qd and qdd at fixed weights.
   NodeMatrix GQ, GQD, GQDD, SQ, SQD;
   double d_energy_d_tf = 0, d_speed_d_tf = 0;
-  // With torque limits: T at the nodes (and with gradients its derivatives),
-  // from the cost's own inverse dynamics, for the torque rows at the nodes.
+  // With torque limits or contact: T at the nodes (and with gradients its
+  // derivatives), from the cost's own inverse dynamics, for the load rows
+  // at the nodes.
   std::vector<Vector5> node_torque;
   std::vector<InverseDynamicsDerivatives> node_derivatives;
 };
@@ -177,6 +188,7 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
   out_integrals.speed_error = tracking ? speed_error_integral(ws, gradients) : 0.0;
   append_path_constraints(ws, out.inequality);
   append_torque_constraints(ws, out.inequality);
+  append_contact_constraints(ws, out.inequality);
   if (!gradients) return;
 
   integral_gradient(ws, x, dim, ws.GQ, ws.GQD, &ws.GQDD, ws.d_energy_d_tf, out_integrals.energy,
@@ -187,9 +199,11 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
   }
   out.inequality_jacobian.resize(out.inequality.size() * dim, 0.0);
   append_path_constraint_jacobian(ws, x, dim, first_row, out);
-  append_torque_constraint_jacobian(
-      ws, x, dim,
-      first_row + static_cast<std::size_t>(constraints_per_point() * constraint_points()), out);
+  const std::size_t torque_row = first_row + static_cast<std::size_t>(constraints_per_point() *
+                                                                      constraint_points());
+  append_torque_constraint_jacobian(ws, x, dim, torque_row, out);
+  append_contact_constraint_jacobian(ws, x, dim,
+                                     torque_row + static_cast<std::size_t>(torque_rows()), out);
 }
 
 // The joint angles of paper eqs. 2-4 at the nodes, in QuinticFourierBasis
@@ -224,7 +238,7 @@ double StepSegment::index_integral(Workspace& ws, bool gradients) const {
     ws.GQD.resize(n, 5);
     ws.GQDD.resize(n, 5);
   }
-  const bool keep = s.torque_limit.has_value();
+  const bool keep = s.torque_limit.has_value() || s.contact.has_value();
   if (keep) {
     ws.node_torque.resize(static_cast<std::size_t>(n));
     if (gradients) ws.node_derivatives.resize(static_cast<std::size_t>(n));
@@ -327,7 +341,7 @@ void StepSegment::append_path_constraints(Workspace& ws, std::vector<double>& g)
   }
 }
 
-StepSegment::PointKinematics StepSegment::torque_point(const Workspace& ws, int p) const {
+StepSegment::PointKinematics StepSegment::load_point(const Workspace& ws, int p) const {
   const int r = settings_.constraint_refinement;
   PointKinematics k;
   if (p % r == 0) {  // a quadrature node
@@ -360,11 +374,25 @@ StepSegment::PointKinematics StepSegment::torque_point(const Workspace& ws, int 
 void StepSegment::append_torque_constraints(const Workspace& ws, std::vector<double>& g) const {
   if (!settings_.torque_limit) return;
   const Vector5& limit = *settings_.torque_limit;
-  for (int p = 0; p < torque_points(); ++p) {
-    const PointKinematics k = torque_point(ws, p);
+  for (int p = 0; p < load_points(); ++p) {
+    const PointKinematics k = load_point(ws, p);
     const Vector5 T = k.node >= 0 ? ws.node_torque[static_cast<std::size_t>(k.node)]
                                   : inverse_dynamics(model_, *k.trig, k.qd, k.qdd);
     for (Eigen::Index j = 0; j < 5; ++j) g.push_back(std::pow(T(j) / limit(j), 2) - 1);
+  }
+}
+
+// The contact rows of the stance foot (model/ground_reaction.hpp): its
+// load (Fx, Fy, T1) at each load point, T1 from the same inverse dynamics
+// as the torque rows.
+void StepSegment::append_contact_constraints(const Workspace& ws, std::vector<double>& g) const {
+  if (!settings_.contact) return;
+  for (int p = 0; p < load_points(); ++p) {
+    const PointKinematics k = load_point(ws, p);
+    const Vector5 T = k.node >= 0 ? ws.node_torque[static_cast<std::size_t>(k.node)]
+                                  : inverse_dynamics(model_, *k.trig, k.qd, k.qdd);
+    const FootLoad load = stance_foot_load(model_, *k.trig, k.qd, k.qdd, T(kLink1));
+    for (double row : contact_constraints(*settings_.contact, load)) g.push_back(row);
   }
 }
 
@@ -431,17 +459,14 @@ void StepSegment::append_path_constraint_jacobian(const Workspace& ws, std::span
 }
 
 // The torque rows: T = P Q(q, qd, qdd) (P = torque_map()) at point p, with
-// q = B W, qd = B' W / tf, qdd = B'' W / tf^2, so dT_j/dw_k = dT_j/dq_k B +
-// dT_j/dqd_k B' / tf + dT_j/dqdd_k B'' / tf^2; tf enters explicitly through
-// qd and qdd as in the integrals.
+// the partials of T_j through add_load_row_gradient.
 void StepSegment::append_torque_constraint_jacobian(const Workspace& ws, std::span<const double> x,
                                                     int dim, std::size_t row,
                                                     NlpEvaluation& out) const {
   if (!settings_.torque_limit) return;
   const Vector5& limit = *settings_.torque_limit;
-  const double tf = ws.tf;
-  for (int p = 0; p < torque_points(); ++p) {
-    const PointKinematics k = torque_point(ws, p);
+  for (int p = 0; p < load_points(); ++p) {
+    const PointKinematics k = load_point(ws, p);
     const InverseDynamicsDerivatives D =
         k.node >= 0 ? ws.node_derivatives[static_cast<std::size_t>(k.node)]
                     : inverse_dynamics_derivatives(model_, *k.trig, k.qd, k.qdd);
@@ -451,18 +476,57 @@ void StepSegment::append_torque_constraint_jacobian(const Workspace& ws, std::sp
     for (Eigen::Index j = 0; j < 5; ++j) {
       double* g = &out.inequality_jacobian[row++ * dim];
       const double dg_dT = 2 * T(j) / (limit(j) * limit(j));
-      for (Eigen::Index c = 0; c < kFreeCoordinates; ++c) {
-        coordinates_[c].add_gradient(dq(j, c) * k.value->row(k.row) +
-                                         dqd(j, c) / tf * k.d1->row(k.row) +
-                                         dqdd(j, c) / (tf * tf) * k.d2->row(k.row),
-                                     dg_dT, x, ws.tf_powers, duration_variable_, g);
-      }
-      if (duration_variable_ >= 0) {
-        g[duration_variable_] +=
-            dg_dT * (-dqd.row(j).dot(k.qd.transpose()) - 2 * dqdd.row(j).dot(k.qdd.transpose())) /
-            tf;
-      }
+      add_load_row_gradient(ws, x, k, dq.row(j), dqd.row(j), dqdd.row(j), dg_dT, g);
     }
+  }
+}
+
+// The contact rows: g = C (Fx, Fy, T1) with C constant (contact_constraint_
+// jacobian), so dg/d(q, qd, qdd) = C d(Fx, Fy, T1)/d(q, qd, qdd), the force's
+// partials from ground_force_derivatives and T1's from the inverse dynamics.
+void StepSegment::append_contact_constraint_jacobian(const Workspace& ws,
+                                                     std::span<const double> x, int dim,
+                                                     std::size_t row, NlpEvaluation& out) const {
+  if (!settings_.contact) return;
+  const Eigen::Matrix<double, kContactRows, 3> C = contact_constraint_jacobian(*settings_.contact);
+  for (int p = 0; p < load_points(); ++p) {
+    const PointKinematics k = load_point(ws, p);
+    const InverseDynamicsDerivatives D =
+        k.node >= 0 ? ws.node_derivatives[static_cast<std::size_t>(k.node)]
+                    : inverse_dynamics_derivatives(model_, *k.trig, k.qd, k.qdd);
+    const GroundForceDerivatives F = ground_force_derivatives(model_, *k.trig, k.qd, k.qdd);
+    // The load's partials, rows Fx, Fy, T1.
+    Eigen::Matrix<double, 3, 5> dq, dqd, dqdd;
+    dq << F.d_angles, torque_map().row(kLink1) * D.d_angles;
+    dqd << F.d_rates, torque_map().row(kLink1) * D.d_rates;
+    dqdd << F.d_accelerations, torque_map().row(kLink1) * D.d_accelerations;
+    const Eigen::Matrix<double, kContactRows, 5> gq = C * dq, gqd = C * dqd, gqdd = C * dqdd;
+    for (int r = 0; r < kContactRows; ++r) {
+      add_load_row_gradient(ws, x, k, gq.row(r), gqd.row(r), gqdd.row(r), 1.0,
+                            &out.inequality_jacobian[row++ * dim]);
+    }
+  }
+}
+
+// A load row's partials at point k, through q = B W, qd = B' W / tf and
+// qdd = B'' W / tf^2: dg/dw_c = dg/dq_c B + dg/dqd_c B' / tf + dg/dqdd_c
+// B'' / tf^2, and tf enters explicitly through qd and qdd as in the
+// integrals.
+void StepSegment::add_load_row_gradient(const Workspace& ws, std::span<const double> x,
+                                        const PointKinematics& k,
+                                        const Eigen::Matrix<double, 1, 5>& d_q,
+                                        const Eigen::Matrix<double, 1, 5>& d_qd,
+                                        const Eigen::Matrix<double, 1, 5>& d_qdd, double scale,
+                                        double* g) const {
+  const double tf = ws.tf;
+  for (Eigen::Index c = 0; c < kFreeCoordinates; ++c) {
+    coordinates_[c].add_gradient(d_q(c) * k.value->row(k.row) + d_qd(c) / tf * k.d1->row(k.row) +
+                                     d_qdd(c) / (tf * tf) * k.d2->row(k.row),
+                                 scale, x, ws.tf_powers, duration_variable_, g);
+  }
+  if (duration_variable_ >= 0) {
+    g[duration_variable_] +=
+        scale * (-d_qd.dot(k.qd.transpose()) - 2 * d_qdd.dot(k.qdd.transpose())) / tf;
   }
 }
 

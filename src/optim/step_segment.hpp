@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/five_link_model.hpp"
+#include "model/ground_reaction.hpp"
 #include "model/link_trig.hpp"
 #include "optim/coordinate_weights.hpp"
 #include "optim/nlp_problem.hpp"
@@ -39,6 +40,10 @@ struct SegmentSettings {
   // (T_j / limit_j)^2 - 1 <= 0 at both ends and every interior constraint
   // point (the peak |T| of a step is often at touchdown).
   std::optional<Vector5> torque_limit;
+  // The stance foot on the ground (docs/optimizer.md, "Ground contact"):
+  // the five rows of contact_constraints() (it stays down, its centre of
+  // pressure within the sole, friction within mu) at the same points.
+  std::optional<ContactLimits> contact;
   // A speed-tracking integral int (dX1/dt - v)^2 dt, for a steady step whose
   // hip should move at v throughout (the least-squares reading of constraint 1).
   std::optional<double> tracked_speed;  // v, m/s
@@ -65,11 +70,16 @@ class StepSegment {
   int constraint_points() const {
     return settings_.intervals * settings_.constraint_refinement - 1;
   }
-  // The torque rows follow the points' rows: five per torque point, the
-  // constraint points and both ends (t = 0 first, t = duration last).
-  int torque_points() const { return settings_.torque_limit ? constraint_points() + 2 : 0; }
+  // The load rows follow the points' rows, at the load points (the
+  // constraint points and both ends, t = 0 first, t = duration last): five
+  // torque rows per point, then five contact rows per point.
+  int load_points() const {
+    return settings_.torque_limit || settings_.contact ? constraint_points() + 2 : 0;
+  }
+  int torque_rows() const { return settings_.torque_limit ? 5 * load_points() : 0; }
+  int contact_rows() const { return settings_.contact ? kContactRows * load_points() : 0; }
   int inequality_count() const {
-    return constraints_per_point() * constraint_points() + 5 * torque_points();
+    return constraints_per_point() * constraint_points() + torque_rows() + contact_rows();
   }
   // "Y1 >= 0 at t = 0.41 s" for the segment's inequality i (t from the segment's start).
   std::string inequality_name(std::size_t i, double duration) const;
@@ -105,6 +115,7 @@ class StepSegment {
   double speed_error_integral(Workspace& ws, bool gradients) const;
   void append_path_constraints(Workspace& ws, std::vector<double>& g) const;
   void append_torque_constraints(const Workspace& ws, std::vector<double>& g) const;
+  void append_contact_constraints(const Workspace& ws, std::vector<double>& g) const;
   void integral_gradient(const Workspace& ws, std::span<const double> x, int dim,
                          const NodeMatrix& gq, const NodeMatrix& gqd, const NodeMatrix* gqdd,
                          double explicit_tf, double value, std::vector<double>& grad) const;
@@ -113,7 +124,9 @@ class StepSegment {
                                        std::size_t row, NlpEvaluation& out) const;
   void append_torque_constraint_jacobian(const Workspace& ws, std::span<const double> x, int dim,
                                          std::size_t row, NlpEvaluation& out) const;
-  // Torque point p's angles, rates, accelerations and trig (p = 0: t = 0).
+  void append_contact_constraint_jacobian(const Workspace& ws, std::span<const double> x, int dim,
+                                          std::size_t row, NlpEvaluation& out) const;
+  // Load point p's angles, rates, accelerations and trig (p = 0: t = 0).
   struct PointKinematics {
     Vector5 q, qd, qdd;
     const LinkTrig* trig;
@@ -122,7 +135,15 @@ class StepSegment {
     Eigen::Index row;
     int node = -1;  // the quadrature node it is, or -1 between nodes
   };
-  PointKinematics torque_point(const Workspace& ws, int p) const;
+  PointKinematics load_point(const Workspace& ws, int p) const;
+  // A row's gradient in x from its partials in (q, qd, qdd) at load point
+  // k: through the basis rows there to each free coordinate's weights, and
+  // through tf where qd and qdd carry it. Adds `scale` times it to g.
+  void add_load_row_gradient(const Workspace& ws, std::span<const double> x,
+                             const PointKinematics& k, const Eigen::Matrix<double, 1, 5>& d_q,
+                             const Eigen::Matrix<double, 1, 5>& d_qd,
+                             const Eigen::Matrix<double, 1, 5>& d_qdd, double scale,
+                             double* g) const;
 
   FiveLinkModel model_;  // a copy: problems holding segments may be moved
   SegmentSettings settings_;

@@ -50,8 +50,9 @@ po::options_description first_step_problem_options() {
                   ("named reading of the paper's problem (docs/reproduction.md); options given "
                    "explicitly override it: " +
                    presets)
-                      .c_str())("speed", number_with_default(d.speed),
-                                "desired hip speed at touchdown, m/s")(
+                      .c_str())("speed", number_with_default(problem_preset(kDefaultProblem).speed),
+                                "desired hip speed at touchdown, m/s (default: the --problem's: "
+                                "1.8 for physiological*, the paper's 2.3 for the others)")(
       "fourier-terms", po::value<int>()->default_value(d.fourier_terms),
       "K, Fourier terms per joint")("intervals", po::value<int>()->default_value(d.intervals),
                                     "N, Simpson intervals (even); path constraints at every node")(
@@ -107,7 +108,19 @@ po::options_description first_step_problem_options() {
       "m, highest point of the swing ankle and toe on the path, or none")(
       "swing-thigh-range-deg", po::value<std::string>()->default_value("none"),
       "deg, LOWER:UPPER of the swing thigh's angle th3 on the path (90 vertical, 180 horizontal "
-      "forward), or none");
+      "forward), or none")(
+      "contact", po::value<std::string>()->default_value("preset"),
+      "the stance foot on the ground: on (Fy >= its minimum, the centre of pressure within the "
+      "foot, |Fx| <= mu Fy on the path and at both ends), off, or preset (the --problem's: on "
+      "for physiological*)")(
+      "min-normal-force", number_with_default(ContactBounds{}.min_normal_force),
+      "body weights, least Fy with --contact")(
+      "mu", po::value<double>()->value_name("MU"),
+      "friction coefficient of foot and ground (default: the model's mu, 0.6)")(
+      "heel-length", po::value<double>()->value_name("M"),
+      "m, each foot from the ankle back to the heel (default: the model's heel0, 0.05)")(
+      "toe-length", po::value<double>()->value_name("M"),
+      "m, each foot from the ankle forward to the toe (default: the model's L0, 0.20)");
   return o;
 }
 
@@ -208,6 +221,18 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
       d.swing_thigh_range = Range{r.lower * kRadPerDeg, r.upper * kRadPerDeg};
     }
   }
+  if (given("contact")) {
+    const std::string contact = text("contact");
+    require(contact == "on" || contact == "off" || contact == "preset", "contact",
+            "must be on, off or preset, not '" + contact + "'");
+    if (contact == "on" && !d.contact) d.contact = ContactBounds{};
+    if (contact == "off") d.contact.reset();
+  }
+  if (given("min-normal-force")) {
+    const double f = vm["min-normal-force"].as<double>();
+    require(f >= 0 && f < 1, "min-normal-force", "must be a fraction of body weight in [0, 1)");
+    if (d.contact) d.contact->min_normal_force = f;
+  }
   require(d.intervals <= 10000, "intervals", "must be at most 10000");
   require(d.fourier_terms <= 50, "fourier-terms", "must be at most 50");
   if (d.fixed_duration) {
@@ -218,6 +243,21 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
                 format_double(*d.fixed_duration));
   }
   return d;
+}
+
+FiveLinkModel with_foot_options(const po::variables_map& vm, const FiveLinkModel& model) {
+  ModelParameters p = model.parameters();
+  const auto option = [&](const char* name, double lower, double upper) {
+    const double v = vm[name].as<double>();
+    require(std::isfinite(v) && v >= lower && v <= upper, name,
+            "must be in " + format_double(lower) + " .. " + format_double(upper) + ", not " +
+                format_double(v));
+    return v;
+  };
+  if (vm.count("mu")) p.mu = option("mu", 1e-3, 10);
+  if (vm.count("heel-length")) p.heel0 = p.heel5 = option("heel-length", 0, 1);
+  if (vm.count("toe-length")) p.L0 = p.L5 = option("toe-length", 1e-3, 1);
+  return FiveLinkModel(p);
 }
 
 SolverOptions solver_options_from(const po::variables_map& vm) {

@@ -14,6 +14,9 @@ po::options_description solver_options();
 
 // A named preset (--problem), then every option given explicitly.
 FirstStepDefinition first_step_definition_from(const po::variables_map& vm);
+// The model's feet with --mu, --heel-length and --toe-length applied (both
+// feet alike, so that the legs stay mirror images), validated.
+FiveLinkModel with_foot_options(const po::variables_map& vm, const FiveLinkModel& model);
 SolverOptions solver_options_from(const po::variables_map& vm);
 MultiStartSettings multistart_settings_from(const po::variables_map& vm);
 

@@ -121,12 +121,12 @@ ModelParameters parameters_from(const py::dict& values) {
   for (const auto& [key, value] : values) {
     const std::string name = py::str(key);
     const ParameterField* field = nullptr;
-    for (const ParameterField& f : parameter_fields()) {
+    for (const ParameterField& f : all_parameter_fields()) {
       if (name == f.key) field = &f;
     }
     if (!field) {
       std::string known;
-      for (const ParameterField& f : parameter_fields())
+      for (const ParameterField& f : all_parameter_fields())
         known += (known.empty() ? "" : ", ") + std::string(f.key);
       throw py::value_error("gaitlab model: unknown parameter '" + name + "' (" + known + ")");
     }
@@ -141,7 +141,7 @@ ModelParameters parameters_from(const py::dict& values) {
 
 py::dict parameters_dict(const ModelParameters& p) {
   py::dict d;
-  for (const ParameterField& f : parameter_fields()) d[f.key] = p.*(f.member);
+  for (const ParameterField& f : all_parameter_fields()) d[f.key] = p.*(f.member);
   return d;
 }
 
@@ -509,12 +509,12 @@ PYBIND11_MODULE(_gaitlab, m) {
   m.def(
       "default_parameters", [] { return parameters_dict(ModelParameters{}); },
       "The paper's parameters (spec, 'Links') as a dict: L* and D* in m, M* in kg, I* in "
-      "kg m^2 (about the COM), g in m/s^2.");
+      "kg m^2 (about the COM), g in m/s^2, heel0 and heel5 in m, mu (friction) unitless.");
   m.def(
       "parameter_units",
       [] {
         py::dict d;
-        for (const ParameterField& f : parameter_fields())
+        for (const ParameterField& f : all_parameter_fields())
           d[f.key] = py::make_tuple(f.unit, f.meaning);
         return d;
       },

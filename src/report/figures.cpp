@@ -79,8 +79,9 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
   const Json summary = read_json_file(dir / "summary.json");
   ModelParameters p;
-  for (const ParameterField& f : parameter_fields())
-    p.*f.member = summary.at("model").at(f.key).get<double>();
+  for (const ParameterField& f : all_parameter_fields()) {
+    if (summary.at("model").contains(f.key)) p.*f.member = summary.at("model").at(f.key).get<double>();
+  }
   const FiveLinkModel model(p);
   const double tf = plan.back().t;
   const std::string tag = dir.filename().string();

@@ -77,7 +77,7 @@ Json plausibility_json(const Plausibility& p) {
 
 Json model_json(const ModelParameters& p) {
   Json j = Json::object();
-  for (const ParameterField& f : parameter_fields()) j[f.key] = p.*f.member;
+  for (const ParameterField& f : all_parameter_fields()) j[f.key] = p.*f.member;
   return j;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/dynamics.hpp"
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "parallel/parallel_for.hpp"
 
@@ -45,14 +46,19 @@ void set_inverse_dynamics_torques(const FiveLinkModel& model, Trajectory& trajec
 GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory,
                          unsigned threads) {
   const std::size_t n = trajectory.size();
-  GaitColumns c{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
-                std::vector<double>(n)};
+  const std::vector<double> column(n);
+  GaitColumns c{column, column, column, column, column, column, column};
   for_each_sample(n, threads, [&](std::size_t i) {
-    const GaitMeasures m = gait_measures(model, trajectory[i].q);
+    const TrajectorySample& s = trajectory[i];
+    const GaitMeasures m = gait_measures(model, s.q);
     c.X1[i] = m.X1;
     c.X2[i] = m.X2;
     c.Y1[i] = m.Y1;
     c.toe_height[i] = m.toe_height;
+    const FootLoad load = stance_foot_load(model, link_trig(s.q), s.qd, s.qdd, s.torque(kLink1));
+    c.ground_force_x[i] = load.force.x();
+    c.ground_force_y[i] = load.force.y();
+    c.centre_of_pressure[i] = load.force.y() != 0 ? load.centre_of_pressure() : 0.0;
   });
   return c;
 }

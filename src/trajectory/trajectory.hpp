@@ -38,13 +38,21 @@ Trajectory with_inverse_dynamics_torques(const FiveLinkModel& model, const Kinem
 void set_inverse_dynamics_torques(const FiveLinkModel& model, Trajectory& trajectory,
                                   unsigned threads = 1);
 
-// The paper's displacements at every sample (X1, X2, Y1, swing-toe height),
-// as the optional columns that follow the schema's own.
+// The paper's displacements at every sample (X1, X2, Y1, swing-toe height)
+// and the stance foot's reaction (model/ground_reaction.hpp: the ground's
+// force, N, and the centre of pressure, m forward of the stance ankle, from
+// the sample's T1, q, qd, qdd), as the optional columns that follow the
+// schema's own.
 struct GaitColumns {
   std::vector<double> X1;
   std::vector<double> X2;
   std::vector<double> Y1;
   std::vector<double> toe_height;
+  std::vector<double> ground_force_x;
+  std::vector<double> ground_force_y;
+  // T1 / Fy; 0 where Fy is exactly 0 (no load, no centre); meaningless
+  // where Fy < 0 (the ground would have to pull the foot down).
+  std::vector<double> centre_of_pressure;
 };
 GaitColumns gait_columns(const FiveLinkModel& model, const Trajectory& trajectory,
                          unsigned threads = 1);

@@ -88,7 +88,7 @@ TEST(Cli, SampleThenInverseGivesTheModelsTorquesAtFullPrecision) {
   const std::string text = read_text(out);
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
-            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe");
+            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe,Fx0,Fy0,CoP0");
   // Bit-identical to the library on the same motion: nothing lost in the files.
   const Trajectory written = read_trajectory_csv(out);
   const Kinematics motion = sample_motion({});
@@ -203,14 +203,14 @@ TEST(CliOptimize, WritesTheTrajectoryAndSummary) {
   const std::string text = read_text(dir / "out" / "trajectory.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "t,th1,th2,th3,th4,th6,thd1,thd2,thd3,thd4,thd6,thdd1,thdd2,thdd3,thdd4,thdd6,"
-            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe,step,stance_leg,stance_x");
+            "T1,T2,T3,T4,T6,X1,X2,Y1,Ytoe,Fx0,Fy0,CoP0,step,stance_leg,stance_x");
   const Json summary = Json::parse(read_text(dir / "out" / "summary.json"));
   // The record: who made it, how, with what settings.
   const ResultRecord record = read_record(summary, "summary.json");
   EXPECT_EQ(record.command, "optimize");
   EXPECT_EQ(record.command_line.back(), (dir / "out").string());
   EXPECT_EQ(record.seed, 1u);
-  EXPECT_EQ(record.settings["problem"]["speed"], 2.3);
+  EXPECT_EQ(record.settings["problem"]["speed"], 1.8);  // the physiological reading's
   EXPECT_EQ(record.settings["solver"]["name"], "slsqp");
   EXPECT_EQ(record.settings["solver"]["starts"], 2);
   EXPECT_TRUE(record.settings["problem"]["bounds"].contains("acceleration"));
@@ -303,7 +303,7 @@ TEST(CliOptimize, PhysiologicalBoundsAreOptionsAndThePlausibilityIsReported) {
   // Solved from the optimum without the torque limits.
   EXPECT_TRUE(summary["result"]["stages"].contains("without_torque_limits"));
   const Json& human = summary["plausibility"];
-  ASSERT_EQ(human["items"].size(), 11u);
+  ASSERT_EQ(human["items"].size(), 16u);
   EXPECT_EQ(human["items"][0]["key"], "peak_T1_per_kg");
   EXPECT_EQ(human["items"][0]["unit"], "N m/kg");
   double highest_toe = 0;
@@ -327,12 +327,12 @@ TEST(CliSweep, WritesOneRowPerSpeed) {
   const CommandResult r = gaitlab(
       // The default reading's nominal start alone is infeasible at some
       // speeds; 8 starts (the default) solve every speed of the sweep.
-      dir, "sweep --speeds 1.5:2.3:0.4 --starts 8 --threads 2 --out " + (dir / "out").string());
+      dir, "sweep --speeds 1.0:1.8:0.4 --starts 8 --threads 2 --out " + (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const NumericTable t = read_numeric_csv(dir / "out" / "sweep.csv");
   ASSERT_EQ(t.row_count(), 3u);
   EXPECT_EQ(t.columns[0], "speed");
-  EXPECT_DOUBLE_EQ(t.row(2)[0], 2.3);
+  EXPECT_DOUBLE_EQ(t.row(2)[0], 1.8);
   EXPECT_EQ(t.row(2)[*t.column_index("feasible")], 1.0);
   EXPECT_EQ(Json::parse(read_text(dir / "out" / "sweep.json"))["speeds"].size(), 3u);
   // Each speed's plausibility (optim/plausibility.hpp) beside its numbers.
@@ -499,11 +499,11 @@ TEST(CliReplay, ReplaysAPlanAndWritesItsFiles) {
   const Trajectory planned = read_trajectory_csv(dir / "plan" / "trajectory.csv");
   EXPECT_EQ(replayed.front().q, planned.front().q);
   EXPECT_EQ(gaitlab(dir, "replay --plan " + (dir / "nowhere").string()).status, 1);
-  // Too few samples for the cubic's end-derivative estimates (4 Hz over a
-  // 0.5 s step): a bad value, one line naming it, and no result directory.
+  // Too few samples for the cubic's end-derivative estimates (2 Hz over a
+  // 0.96 s step): a bad value, one line naming it, and no result directory.
   const CommandResult few =
       gaitlab(dir, "replay --plan " + (dir / "plan").string() +
-                       " --input sampled --fs 4 --interp cubic --out " + (dir / "few").string());
+                       " --input sampled --fs 2 --interp cubic --out " + (dir / "few").string());
   EXPECT_EQ(few.status, 2) << few.err;
   EXPECT_NE(few.err.find("cubic interpolation needs at least 5 samples"), std::string::npos)
       << few.err;

@@ -45,12 +45,11 @@ TEST(FirstStepSolution, DefaultOptimumHoldsEveryConstraintOnAFineGrid) {
   EXPECT_LT(r.interpolation_bound_knee, 0.1 * kRadPerDeg * 10);
 }
 
-// The default reading of `gaitlab optimize` (docs/reproduction.md) at
-// 2.3 m/s: feasible with its 8 starts, its hip above 85 % of the leg and its
-// foot landing ahead, on the fine grid as well as at the nodes.
+// The default reading of `gaitlab optimize` (docs/reproduction.md) at its
+// own speed: feasible with its 8 starts, its hip above 85 % of the leg and
+// its foot landing ahead, on the fine grid as well as at the nodes.
 TEST(FirstStepSolution, DefaultReadingsOptimumIsAPhysicalStep) {
-  FirstStepDefinition d = problem_preset(kDefaultProblem);
-  d.speed = 2.3;
+  const FirstStepDefinition d = problem_preset(kDefaultProblem);
   const FirstStepProblem problem(FiveLinkModel(), d);
   const FirstStepSolution s = solve_first_step(problem, SolverOptions{}, MultiStartSettings{});
   ASSERT_TRUE(is_feasible(s.search.best.status)) << status_name(s.search.best.status);
