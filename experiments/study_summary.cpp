@@ -77,6 +77,8 @@ void SummaryBuilder::open_group(const TrialRecord& first) {
             [k](const TrialRecord& r) { return r.violation_times[k]; });
     }
     event("any_violation", [](const TrialRecord& r) { return r.first_violation(); });
+    event(event_name(EventKind::early_touchdown),
+          [](const TrialRecord& r) { return r.early_touchdown; });
     for (const char* status : {"integrator_failure", "diverged"}) {
       event(status, [status](const TrialRecord& r) {
         return r.status == status ? r.end_time : std::nullopt;

@@ -230,6 +230,7 @@ TrialRecord StudyContext::run_direct(const StudyArm& arm, std::size_t level_inde
     for (std::size_t k = 0; k < kViolationKinds.size(); ++k) {
       if (e.kind == kViolationKinds[k] && !t.violation_times[k]) t.violation_times[k] = e.t;
     }
+    if (e.kind == EventKind::early_touchdown && !t.early_touchdown) t.early_touchdown = e.t;
   }
   t.steps = static_cast<double>(r.simulation.stats.steps);
   if (r.feedback) {

@@ -16,13 +16,13 @@
 
 namespace gaitlab {
 
-// The violation events a direct trial times, in this order in records and files.
-inline constexpr std::array<EventKind, 6> kViolationKinds{EventKind::ankle_scuff,
-                                                          EventKind::toe_scuff,
-                                                          EventKind::stance_knee_hyperextension,
-                                                          EventKind::swing_knee_hyperextension,
-                                                          EventKind::trunk_tilt,
-                                                          EventKind::fall};
+// The violation events a direct trial times, in this order in records and
+// files: the posture's, then the stance foot's contact (docs/direct.md).
+inline constexpr std::array<EventKind, 10> kViolationKinds{
+    EventKind::ankle_scuff,      EventKind::toe_scuff, EventKind::stance_knee_hyperextension,
+    EventKind::swing_knee_hyperextension, EventKind::trunk_tilt, EventKind::fall,
+    EventKind::heel_rise,        EventKind::toe_lift,  EventKind::lift_off,
+    EventKind::slip};
 
 struct TrialRecord {
   std::string arm;
@@ -37,7 +37,11 @@ struct TrialRecord {
   std::optional<double> max_deviation;  // deg, largest joint-angle deviation from the plan
   std::optional<double> final_deviation;
   std::array<std::optional<double>, 3> exceeds;          // s, first above 1, 5, 10 deg
-  std::array<std::optional<double>, 6> violation_times;  // s, first of each kViolationKinds
+  std::array<std::optional<double>, kViolationKinds.size()>
+      violation_times;  // s, first of each kViolationKinds
+  // s, where the swing foot landed within the early-touchdown window before
+  // the planned touchdown (it ends the run; not a violation).
+  std::optional<double> early_touchdown;
   std::optional<double> steps;
   // With feedback: the loop's share of the plan's torque (RMS) and the
   // largest share of samples any joint spent at the torque limit.

@@ -244,11 +244,15 @@ class Run {
     bool stop = false;
     for (std::size_t r = 0; r < step.roots.size(); ++r) {
       if (step.roots[r] == 0) continue;
-      const EventKind kind = ode_.root_kind(static_cast<int>(r));
+      EventKind kind = ode_.root_kind(static_cast<int>(r));
+      // The swing foot reaching the ground just before a planned touchdown
+      // ends the step early: its own outcome, and the end of the run.
+      const bool early = early_touchdown(kind, step.t);
+      if (early) kind = EventKind::early_touchdown;
       if (result_.events.size() < kMaxEvents) {
         result_.events.push_back({kind, step.t, y_.head<5>(), y_.tail<5>()});
       }
-      if (!stop && std::find(stop_on.begin(), stop_on.end(), kind) != stop_on.end()) {
+      if (!stop && (early || std::find(stop_on.begin(), stop_on.end(), kind) != stop_on.end())) {
         stop = true;
         result_.message = event_name(kind) + " at t = " + std::to_string(step.t) + " s";
       }
@@ -258,6 +262,13 @@ class Run {
       if (result_.trajectory.back().t < step.t && !record(step.t)) return true;
     }
     return stop;
+  }
+
+  bool early_touchdown(EventKind kind, double t) const {
+    if (!settings_.planned_touchdown) return false;
+    if (kind != EventKind::ankle_scuff && kind != EventKind::toe_scuff) return false;
+    const double start = times_.front(), end = times_.back();
+    return t >= end - settings_.events.early_touchdown_window * (end - start);
   }
 
   const FiveLinkModel& model_;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "model/dynamics.hpp"
+#include "model/ground_reaction.hpp"
 #include "model/link_trig.hpp"
 #include "util/named_values.hpp"
 
@@ -18,7 +19,12 @@ constexpr Named<EventKind> kEvents[] = {
     {EventKind::swing_knee_hyperextension, "swing_knee_hyperextension"},
     {EventKind::trunk_tilt, "trunk_tilt"},
     {EventKind::fall, "fall"},
-    {EventKind::touchdown, "touchdown"}};
+    {EventKind::touchdown, "touchdown"},
+    {EventKind::heel_rise, "heel_rise"},
+    {EventKind::toe_lift, "toe_lift"},
+    {EventKind::lift_off, "lift_off"},
+    {EventKind::slip, "slip"},
+    {EventKind::early_touchdown, "early_touchdown"}};
 
 Vector5 angles(const double* y) { return Eigen::Map<const Vector5>(y); }
 Vector5 rates(const double* y) { return Eigen::Map<const Vector5>(y + 5); }
@@ -37,6 +43,10 @@ WalkerOde::WalkerOde(const FiveLinkModel& model, const TorqueInput& input,
   root_kinds_.insert(root_kinds_.end(),
                      {EventKind::stance_knee_hyperextension, EventKind::swing_knee_hyperextension,
                       EventKind::trunk_tilt, EventKind::trunk_tilt, EventKind::fall});
+  if (events_.contact) {
+    root_kinds_.insert(root_kinds_.end(), {EventKind::heel_rise, EventKind::toe_lift,
+                                           EventKind::lift_off, EventKind::slip, EventKind::slip});
+  }
   directions_.assign(root_kinds_.size(), -1);
 }
 
@@ -62,7 +72,7 @@ void WalkerOde::jacobian(double t, const double* y, double* column_major) {
   J.block<5, 5>(5, 5) = -M.solve(d.d_rates);
 }
 
-void WalkerOde::roots(double, const double* y, double* g) {
+void WalkerOde::roots(double time, const double* y, double* g) {
   const Vector5 q = angles(y);
   // Heights straight from the chain (spec: H = K1 + L2 u(th2), A2 = K2 - L4 u(th4)).
   const ModelParameters& p = model_.parameters();
@@ -78,6 +88,21 @@ void WalkerOde::roots(double, const double* y, double* g) {
   g[i++] = upright + events_.trunk_tilt - q(kLink6);    // tilting back
   g[i++] = q(kLink6) - (upright - events_.trunk_tilt);  // tilting forward
   g[i++] = hip - events_.fall_height;
+  if (!events_.contact) return;
+  // The stance foot's load at this state: the applied T1 and the ground's
+  // force from the accelerations it produces (ground_reaction.hpp), each
+  // row without a division by Fy.
+  const Vector5 qd = rates(y), T = torque(time, y);
+  const FootLoad load =
+      stance_foot_load(model_, t, qd, forward_dynamics(model_, q, qd, T), T(kLink1));
+  const FootGeometry foot = stance_foot(p);
+  const double Fx = load.force.x(), Fy = load.force.y(), T1 = load.ankle_torque;
+  const double friction = p.mu + events_.friction_margin;
+  g[i++] = (foot.toe + events_.pressure_margin) * Fy - T1;
+  g[i++] = T1 + (foot.heel + events_.pressure_margin) * Fy;
+  g[i++] = Fy - events_.lift_off_force * model_.total_mass() * p.g;
+  g[i++] = friction * Fy - Fx;
+  g[i++] = friction * Fy + Fx;
 }
 
 }  // namespace gaitlab

@@ -1,7 +1,8 @@
 // The five-link model's forward dynamics as an ODE for CVODE, y = (q, qd),
 // driven by a torque input, with root functions for every constraint
 // violation a replay should report (foot scuff, knee hyperextension, trunk
-// tilt, fall).
+// tilt, fall, and the stance foot's contact: heel rise, toe lift, lift-off,
+// slip).
 #pragma once
 
 #include <string>
@@ -23,6 +24,14 @@ enum class EventKind {
   trunk_tilt,                  // |th6 - 90 deg| > trunk_tilt
   fall,                        // hip height < fall_height
   touchdown,                   // the planned touchdown time reached (end of the run)
+  // The stance foot (model/ground_reaction.hpp), each beyond a margin:
+  heel_rise,  // centre of pressure beyond the toe: the foot would roll onto its toes
+  toe_lift,   // centre of pressure behind the heel: the foot would roll back on its heel
+  lift_off,   // Fy below lift_off_force: the ground would have to pull
+  slip,       // |Fx| > (mu + friction_margin) Fy: friction cannot hold the foot
+  // A swing-foot scuff within early_touchdown_window of a planned touchdown:
+  // the step ends a little early, its own outcome (not a violation).
+  early_touchdown,
 };
 std::string event_name(EventKind kind);
 EventKind parse_event_kind(const std::string& name);
@@ -35,6 +44,14 @@ struct EventSettings {
   double hyperextension = radians(1.0);  // rad
   double trunk_tilt = radians(10.0);     // rad
   double fall_height = 0.5;              // m, hip height
+  // The stance foot's contact events (docs/direct.md, "Contact events"):
+  // the foot's geometry and mu are the model's (heel0, L0, mu).
+  bool contact = true;
+  double pressure_margin = 0.01;  // m beyond the heel or the toe
+  double friction_margin = 0.05;  // above the model's mu
+  double lift_off_force = 0.0;  // body weights: lift-off where Fy falls below
+  // A scuff in the last fraction of a planned step is an early touchdown.
+  double early_touchdown_window = 0.05;
   // Events that end the run; the others are recorded and the run continues.
   std::vector<EventKind> stop_on{EventKind::fall};
 };
@@ -68,7 +85,7 @@ class WalkerOde final : public OdeSystem {
   const TorqueInput& input_;
   EventSettings events_;
   const FeedbackLoop* feedback_;
-  std::vector<EventKind> root_kinds_;  // trunk tilt has two roots (forward and back)
+  std::vector<EventKind> root_kinds_;  // trunk tilt and slip have two roots each
   std::vector<int> directions_;
 };
 

@@ -38,9 +38,21 @@ po::options_description event_options() {
       "tilt-deg", number_with_default(e.trunk_tilt / kRadPerDeg),
       "deg of trunk tilt from vertical")("fall-height", number_with_default(e.fall_height),
                                          "m, hip height below which the model has fallen")(
+      "contact-events", po::value<bool>()->default_value(e.contact),
+      "report the stance foot's contact events: heel_rise, toe_lift, lift_off, slip")(
+      "pressure-margin", number_with_default(e.pressure_margin),
+      "m the centre of pressure may pass the heel or the toe before a roll counts")(
+      "friction-margin", number_with_default(e.friction_margin),
+      "friction needed above the model's mu before a slip counts")(
+      "lift-off-force", number_with_default(e.lift_off_force),
+      "body weights: Fy below this is a lift-off")(
+      "early-touchdown-window", number_with_default(e.early_touchdown_window),
+      "fraction of a planned step before its touchdown in which a scuff is an early touchdown "
+      "(the step's end, not a violation)")(
       "stop-on", po::value<std::string>()->default_value("fall"),
       "events that end the run, comma-separated (ankle_scuff, toe_scuff, "
-      "stance_knee_hyperextension, swing_knee_hyperextension, trunk_tilt, fall), or none");
+      "stance_knee_hyperextension, swing_knee_hyperextension, trunk_tilt, fall, heel_rise, "
+      "toe_lift, lift_off, slip), or none; an early touchdown always ends it");
   return o;
 }
 
@@ -72,6 +84,20 @@ EventSettings event_settings_from(const po::variables_map& vm) {
   require(std::isfinite(e.hyperextension), "hyperextension-deg", "must be a finite number");
   require(std::isfinite(e.trunk_tilt), "tilt-deg", "must be a finite number");
   require(std::isfinite(e.fall_height), "fall-height", "must be a finite number");
+  e.contact = vm["contact-events"].as<bool>();
+  e.pressure_margin = vm["pressure-margin"].as<double>();
+  e.friction_margin = vm["friction-margin"].as<double>();
+  e.lift_off_force = vm["lift-off-force"].as<double>();
+  e.early_touchdown_window = vm["early-touchdown-window"].as<double>();
+  require(std::isfinite(e.pressure_margin) && e.pressure_margin >= 0 && e.pressure_margin <= 1,
+          "pressure-margin", "must be in 0 .. 1 m");
+  require(std::isfinite(e.friction_margin) && e.friction_margin >= 0 && e.friction_margin <= 10,
+          "friction-margin", "must be in 0 .. 10");
+  require(std::isfinite(e.lift_off_force) && e.lift_off_force >= 0 && e.lift_off_force < 1,
+          "lift-off-force", "must be a fraction of body weight in [0, 1)");
+  require(std::isfinite(e.early_touchdown_window) && e.early_touchdown_window >= 0 &&
+              e.early_touchdown_window < 1,
+          "early-touchdown-window", "must be a fraction of the step in [0, 1)");
   e.stop_on.clear();
   const std::string list = vm["stop-on"].as<std::string>();
   require(!list.empty(), "stop-on", "must list events, or say none");
@@ -79,8 +105,9 @@ EventSettings event_settings_from(const po::variables_map& vm) {
     std::stringstream items(list);
     for (std::string item; std::getline(items, item, ',');) {
       const EventKind kind = for_option("stop-on", [&] { return parse_event_kind(item); });
-      if (kind == EventKind::touchdown) {
-        throw OptionError("stop-on", "--stop-on: touchdown always ends a replay; list the others");
+      if (kind == EventKind::touchdown || kind == EventKind::early_touchdown) {
+        throw OptionError("stop-on", "--stop-on: " + item +
+                                         " always ends a replay; list the others");
       }
       e.stop_on.push_back(kind);
     }

@@ -72,6 +72,11 @@ Json event_settings_json(const EventSettings& s) {
           {"hyperextension_deg", s.hyperextension * kDeg},
           {"trunk_tilt_deg", s.trunk_tilt * kDeg},
           {"fall_height_m", s.fall_height},
+          {"contact", s.contact},
+          {"pressure_margin_m", s.pressure_margin},
+          {"friction_margin", s.friction_margin},
+          {"lift_off_force_bw", s.lift_off_force},
+          {"early_touchdown_window", s.early_touchdown_window},
           {"stop_on", stop}};
 }
 

@@ -46,6 +46,7 @@ std::vector<std::string> trial_columns(bool feedback = false) {
                              "t_exceeds_10deg"};
   c.insert(c.end(), {"first_violation", "t_first_violation"});
   for (EventKind k : kViolationKinds) c.push_back("t_" + event_name(k));
+  c.push_back("t_" + event_name(EventKind::early_touchdown));
   c.push_back("steps");
   for (const char* what : {"rms_error_", "peak_error_", "interior_rms_error_"}) {
     for (int n : kLinkNumber) c.push_back(what + std::string("T") + std::to_string(n) + "_Nm");
@@ -84,6 +85,7 @@ std::vector<std::string> trial_row(const TrialRecord& r, bool feedback) {
   row.push_back(first ? event_name(kViolationKinds[*first]) : "");
   row.push_back(cell(r.first_violation()));
   for (const auto& v : r.violation_times) row.push_back(cell(v));
+  row.push_back(cell(r.early_touchdown));
   row.push_back(cell(r.steps));
   for (const auto& e : r.rms_error) row.push_back(cell(e));
   for (const auto& e : r.peak_error) row.push_back(cell(e));
@@ -203,6 +205,7 @@ TrialRecord trial_from_row(const std::vector<std::string>& row,
   for (auto& e : x.exceeds) e = number_cell();
   c += 2;  // first_violation and its time follow from the per-event times
   for (auto& v : x.violation_times) v = number_cell();
+  x.early_touchdown = number_cell();
   x.steps = number_cell();
   for (auto& e : x.rms_error) e = number_cell();
   for (auto& e : x.peak_error) e = number_cell();

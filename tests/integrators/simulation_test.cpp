@@ -6,6 +6,7 @@
 #include <functional>
 #include <numbers>
 
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "support/compare.hpp"
 #include "support/motion_torques.hpp"
@@ -205,6 +206,54 @@ TEST(Simulation, EachEventFiresWhenTheMotionCrossesItsThreshold) {
     };
     cases.push_back(c);
   }
+  {
+    // The stance foot's contact (model/ground_reaction.hpp): the whole body
+    // leans forward (the centre of pressure runs past the toe: heel rise) or
+    // back (behind the heel: toe lift); fast swings need more friction than
+    // mu and, thrown upward, less than no load (slip, lift-off). Each margin
+    // is its root function along the analytic motion, with T1 its inverse
+    // dynamics; the posture's events are put out of the way.
+    const ModelParameters& p = model.parameters();
+    const auto load = [](const FiveLinkModel& m, const KinematicSample& s) {
+      return stance_foot_load(m, s.q, s.qd, s.qdd);
+    };
+    EventCase c{EventKind::heel_rise, {}, {}, nullptr};
+    c.events.hyperextension = 90 * kDeg;
+    c.events.trunk_tilt = 90 * kDeg;
+    c.events.fall_height = 0;
+    c.events.scuff_depth = 1;
+    const EventSettings out_of_the_way = c.events;
+    c.motion.amplitude << -25 * kDeg, -25 * kDeg, -25 * kDeg, -25 * kDeg, 0;
+    c.motion.phase.setZero();
+    c.margin = [&](const FiveLinkModel& m, const KinematicSample& s) {
+      const FootLoad f = load(m, s);
+      return (p.L0 + 0.01) * f.force.y() - f.ankle_torque;
+    };
+    cases.push_back(c);
+    c.kind = EventKind::toe_lift;
+    c.motion.amplitude *= -1;
+    c.margin = [&](const FiveLinkModel& m, const KinematicSample& s) {
+      const FootLoad f = load(m, s);
+      return f.ankle_torque + (p.heel0 + 0.01) * f.force.y();
+    };
+    cases.push_back(c);
+    c.kind = EventKind::slip;
+    c.motion.amplitude << 10 * kDeg, 10 * kDeg, 10 * kDeg, 10 * kDeg, 0;
+    c.motion.period = 0.5;
+    c.margin = [&](const FiveLinkModel& m, const KinematicSample& s) {
+      const FootLoad f = load(m, s);
+      return (p.mu + 0.05) * f.force.y() - std::abs(f.force.x());
+    };
+    cases.push_back(c);
+    c.kind = EventKind::lift_off;
+    c.events = out_of_the_way;
+    c.motion.amplitude << 40 * kDeg, -40 * kDeg, 40 * kDeg, -40 * kDeg, 0;
+    c.motion.phase.setZero();
+    c.margin = [&](const FiveLinkModel& m, const KinematicSample& s) {
+      return load(m, s).force.y();
+    };
+    cases.push_back(c);
+  }
   for (EventCase& c : cases) {
     c.events.stop_on = {c.kind};
     const test::MotionTorques input(model, c.motion, 0.25);
@@ -232,12 +281,52 @@ TEST(Simulation, PlannedTouchdownIsRecordedAtTheEnd) {
   s.events.trunk_tilt = 90 * kDeg;
   s.events.fall_height = 0;
   s.events.scuff_depth = 1;
+  s.events.contact = false;  // the sample motion's centre of pressure leaves the foot
   const KinematicSample start = sample_motion_at(SampleMotion{}, 0.0);
   const SimulationResult r = simulate(model, input, start.q, start.qd, s);
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].kind, EventKind::touchdown);
   EXPECT_EQ(r.events[0].t, 0.2);
   EXPECT_EQ(r.trajectory.size(), 51u);
+}
+
+// A swing foot that reaches the ground within the window before a planned
+// touchdown ends the step early (its own outcome, the end of the run); the
+// same scuff earlier in the step is a scuff, and the run goes on.
+TEST(Simulation, AScuffJustBeforeAPlannedTouchdownIsAnEarlyTouchdown) {
+  const FiveLinkModel model;
+  SampleMotion motion;  // the stance leg folds, the swing leg stays vertical
+  motion.amplitude << 20 * kDeg, -20 * kDeg, 0, 0, 0;
+  motion.phase.setZero();
+  const double depth = 0.01;
+  const double scuff = first_fall_through_zero(
+      [&](double t) {
+        return landmark_positions(model, sample_motion_at(motion, t).q).swing_ankle.y() + depth;
+      },
+      0.5);
+  ASSERT_GT(scuff, 0);
+  const test::MotionTorques input(model, motion, 0.5);
+  const KinematicSample start = sample_motion_at(motion, 0.0);
+  const auto run = [&](double end) {
+    SimulationSettings s = settings(end, 1e-10);
+    s.planned_touchdown = true;
+    s.events.hyperextension = 90 * kDeg;
+    s.events.contact = false;
+    s.events.scuff_depth = depth;
+    return simulate(model, input, start.q, start.qd, s);
+  };
+  const double window = EventSettings{}.early_touchdown_window;
+  const SimulationResult early = run(scuff / (1 - window / 2));  // inside the window
+  ASSERT_EQ(early.events.size(), 1u);
+  EXPECT_EQ(early.events[0].kind, EventKind::early_touchdown);
+  EXPECT_NEAR(early.events[0].t, scuff, 1e-5);  // as the other events (above)
+  EXPECT_EQ(early.status, SimulationStatus::stopped_by_event);
+  EXPECT_EQ(early.trajectory.back().t, early.events[0].t);
+  const SimulationResult scuffed = run(scuff / (1 - 2 * window));  // before it
+  ASSERT_GE(scuffed.events.size(), 2u);
+  EXPECT_EQ(scuffed.events[0].kind, EventKind::ankle_scuff);
+  EXPECT_EQ(scuffed.events.back().kind, EventKind::touchdown);
+  EXPECT_EQ(scuffed.status, SimulationStatus::completed);
 }
 
 TEST(Simulation, ACvodeFailureEndsTheRunWithItsReason) {
