@@ -18,11 +18,16 @@ namespace gaitlab {
 
 // The violation events a direct trial times, in this order in records and
 // files: the posture's, then the stance foot's contact (docs/direct.md).
-inline constexpr std::array<EventKind, 10> kViolationKinds{
-    EventKind::ankle_scuff,      EventKind::toe_scuff, EventKind::stance_knee_hyperextension,
-    EventKind::swing_knee_hyperextension, EventKind::trunk_tilt, EventKind::fall,
-    EventKind::heel_rise,        EventKind::toe_lift,  EventKind::lift_off,
-    EventKind::slip};
+inline constexpr std::array<EventKind, 10> kViolationKinds{EventKind::ankle_scuff,
+                                                           EventKind::toe_scuff,
+                                                           EventKind::stance_knee_hyperextension,
+                                                           EventKind::swing_knee_hyperextension,
+                                                           EventKind::trunk_tilt,
+                                                           EventKind::fall,
+                                                           EventKind::heel_rise,
+                                                           EventKind::toe_lift,
+                                                           EventKind::lift_off,
+                                                           EventKind::slip};
 
 struct TrialRecord {
   std::string arm;
@@ -36,7 +41,7 @@ struct TrialRecord {
   std::optional<double> end_time;       // s, where the run ended
   std::optional<double> max_deviation;  // deg, largest joint-angle deviation from the plan
   std::optional<double> final_deviation;
-  std::array<std::optional<double>, 3> exceeds;          // s, first above 1, 5, 10 deg
+  std::array<std::optional<double>, 3> exceeds;  // s, first above 1, 5, 10 deg
   std::array<std::optional<double>, kViolationKinds.size()>
       violation_times;  // s, first of each kViolationKinds
   // s, where the swing foot landed within the early-touchdown window before

@@ -49,7 +49,7 @@ struct EventSettings {
   bool contact = true;
   double pressure_margin = 0.01;  // m beyond the heel or the toe
   double friction_margin = 0.05;  // above the model's mu
-  double lift_off_force = 0.0;  // body weights: lift-off where Fy falls below
+  double lift_off_force = 0.0;    // body weights: lift-off where Fy falls below
   // A scuff in the last fraction of a planned step is an early touchdown.
   double early_touchdown_window = 0.05;
   // Events that end the run; the others are recorded and the run continues.

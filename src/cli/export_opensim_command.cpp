@@ -14,16 +14,19 @@ namespace {
 
 po::options_description options() {
   po::options_description o(
-      "gaitlab export-opensim: model.osim, motion.mot and inverse_dynamics.sto of a plan or a "
+      "gaitlab export-opensim: model.osim, motion.mot, inverse_dynamics.sto and the ground "
+      "reaction as external loads (external_loads.xml and .mot) of a plan or a "
       "trajectory file");
   o.add_options()(
       "plan", po::value<std::string>()->value_name("DIR"),
       "output directory of gaitlab optimize (its summary.json: the plan and its model)")(
       "trajectory", po::value<std::string>()->value_name("FILE.csv"),
       "instead of --plan: a trajectory file of the spec's schema (with T1..T6), on the model of "
-      "--params")("out", po::value<std::string>()->required()->value_name("DIR"),
-                  "output directory: model.osim, motion.mot, inverse_dynamics.sto, export.json")(
-      "samples", po::value<int>()->default_value(201), "rows of the motion (with --plan)");
+      "--params")(
+      "out", po::value<std::string>()->required()->value_name("DIR"),
+      "output directory: model.osim, motion.mot, inverse_dynamics.sto, external_loads.xml, "
+      "external_loads.mot, export.json")("samples", po::value<int>()->default_value(201),
+                                         "rows of the motion (with --plan)");
   o.add(model_options());
   return o;
 }
@@ -66,8 +69,10 @@ int run(const po::variables_map& vm, const Context& context) {
   set.commit();
   std::printf("export-opensim: %zu samples, t = %g .. %g s\n", trajectory.size(),
               trajectory.front().t, trajectory.back().t);
-  std::printf("  wrote %s/{model.osim, motion.mot, inverse_dynamics.sto, export.json}\n",
-              out.c_str());
+  std::printf(
+      "  wrote %s/{model.osim, motion.mot, inverse_dynamics.sto, external_loads.xml, "
+      "external_loads.mot, export.json}\n",
+      out.c_str());
   return kExitOk;
 }
 

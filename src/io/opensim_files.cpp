@@ -203,6 +203,45 @@ void write_opensim_moments(const std::filesystem::path& path, const Trajectory& 
   write_opensim_table(path, table);
 }
 
+void write_opensim_external_loads(const std::filesystem::path& xml,
+                                  const std::filesystem::path& mot, const FiveLinkModel& model,
+                                  const Trajectory& trajectory) {
+  const GaitColumns gait = gait_columns(model, trajectory);
+  OpenSimTable table;
+  table.name = "gaitlab ground reaction (stance foot, docs/opensim.md)";
+  table.in_degrees = false;
+  table.data.columns = {"time"};
+  for (const char* kind : {"ground_force_v", "ground_force_p", "ground_torque_"}) {
+    for (const char* axis : {"x", "y", "z"}) table.data.columns.push_back(kind + std::string(axis));
+  }
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    table.data.add_row({trajectory[i].t, gait.ground_force_x[i], gait.ground_force_y[i], 0.0,
+                        gait.centre_of_pressure[i], 0.0, 0.0, 0.0, 0.0, 0.0});
+  }
+  write_opensim_table(mot, table);
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
+    << "<OpenSimDocument Version=\"40000\">\n"
+    << "\t<ExternalLoads name=\"gaitlab_ground_reaction\">\n"
+    << "\t\t<objects>\n"
+    << "\t\t\t<ExternalForce name=\"stance_foot\">\n"
+    << "\t\t\t\t<applied_to_body>shank_stance</applied_to_body>\n"
+    << "\t\t\t\t<force_expressed_in_body>ground</force_expressed_in_body>\n"
+    << "\t\t\t\t<point_expressed_in_body>ground</point_expressed_in_body>\n"
+    << "\t\t\t\t<force_identifier>ground_force_v</force_identifier>\n"
+    << "\t\t\t\t<point_identifier>ground_force_p</point_identifier>\n"
+    << "\t\t\t\t<torque_identifier>ground_torque_</torque_identifier>\n"
+    << "\t\t\t\t<data_source_name>Unassigned</data_source_name>\n"
+    << "\t\t\t</ExternalForce>\n"
+    << "\t\t</objects>\n"
+    << "\t\t<groups />\n"
+    << "\t\t<datafile>" << mot.filename().string() << "</datafile>\n"
+    << "\t</ExternalLoads>\n"
+    << "</OpenSimDocument>\n";
+  const std::string text = x.str();
+  write_file_atomically(xml, [&](std::ostream& out) { out << text; });
+}
+
 AngleTable read_opensim_angles(const std::filesystem::path& path) {
   const OpenSimTable table = read_opensim_table(path);
   AngleTable angles;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "io/trajectory_csv.hpp"
+#include "model/five_link_model.hpp"
 #include "model/parameters.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -32,6 +33,18 @@ void write_opensim_model(const std::filesystem::path& path, const ModelParameter
 void write_opensim_motion(const std::filesystem::path& path, const Kinematics& kinematics);
 // time and the five `<coordinate>_moment` columns, N m (inDegrees=no).
 void write_opensim_moments(const std::filesystem::path& path, const Trajectory& trajectory);
+
+// The stance foot's ground reaction (model/ground_reaction.hpp) as an
+// OpenSim external load: `mot` holds time, ground_force_v{x,y,z} (N),
+// ground_force_p{x,y,z} (the centre of pressure, m, in ground) and
+// ground_torque_{x,y,z} (zero: in the plane the centre of pressure carries
+// the whole moment); `xml` an ExternalLoads with one ExternalForce on the
+// stance shank (the exported model's stance foot is the ground side of its
+// ankle joint), force and point expressed in ground, its datafile the .mot
+// by file name (docs/opensim.md, "External loads").
+void write_opensim_external_loads(const std::filesystem::path& xml,
+                                  const std::filesystem::path& mot, const FiveLinkModel& model,
+                                  const Trajectory& trajectory);
 
 // The five coordinate columns by name (others ignored; degrees or radians
 // as the header says), as absolute angles q in rad. Throws FileError naming

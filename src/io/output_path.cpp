@@ -36,8 +36,7 @@ bool same_file(const fs::path& a, const fs::path& b) {
 
 [[noreturn]] void refuse_input(const fs::path& out, const InputPath& input, const char* how) {
   throw FileError(out.string() + ": " + how + " the " + input.role + " input " +
-                  input.path.string() +
-                  "; the result would replace it, so choose another --out");
+                  input.path.string() + "; the result would replace it, so choose another --out");
 }
 
 }  // namespace
@@ -46,7 +45,7 @@ void require_replaceable_file(const fs::path& out, std::span<const InputPath> in
   std::error_code ec;
   const fs::file_status status = fs::status(out, ec);
   if (fs::exists(status) && !fs::is_regular_file(status)) {
-    const char* kind = fs::is_directory(status)       ? "a directory"
+    const char* kind = fs::is_directory(status)        ? "a directory"
                        : fs::is_character_file(status) ? "a character device"
                        : fs::is_block_file(status)     ? "a block device"
                        : fs::is_fifo(status)           ? "a pipe"

@@ -24,7 +24,6 @@ void require_replaceable_file(const std::filesystem::path& out,
 
 // A result directory at `out` (swapped in whole): throws when `out` is one
 // of `inputs` or holds one, a file or a directory at any depth below it.
-void require_apart_from_inputs(const std::filesystem::path& out,
-                               std::span<const InputPath> inputs);
+void require_apart_from_inputs(const std::filesystem::path& out, std::span<const InputPath> inputs);
 
 }  // namespace gaitlab

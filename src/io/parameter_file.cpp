@@ -42,8 +42,9 @@ ModelParameters read_parameter_file(const std::filesystem::path& path) {
         po::parse_config_file(in, description, /*allow_unregistered=*/true);
     for (const po::option& o : parsed.options) {
       if (o.unregistered && o.string_key.rfind("model.", 0) == 0) {
-        throw std::runtime_error("unknown model parameter '" + o.string_key +
-                                 "' (known: L0-L5, D1-D4, D6, M1-M4, M6, I1-I4, I6, g, heel0, heel5, mu, defaults)");
+        throw std::runtime_error(
+            "unknown model parameter '" + o.string_key +
+            "' (known: L0-L5, D1-D4, D6, M1-M4, M6, I1-I4, I6, g, heel0, heel5, mu, defaults)");
       }
     }
     po::variables_map vm;

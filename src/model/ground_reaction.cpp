@@ -45,8 +45,7 @@ double FootLoad::friction_needed() const { return std::abs(force.x()) / force.y(
 FootLoad stance_foot_load(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
                           const Vector5& qdd) {
   const LinkTrig trig = link_trig(q);
-  return stance_foot_load(model, trig, qd, qdd,
-                          inverse_dynamics(model, trig, qd, qdd)(kLink1));
+  return stance_foot_load(model, trig, qd, qdd, inverse_dynamics(model, trig, qd, qdd)(kLink1));
 }
 
 FootLoad stance_foot_load(const FiveLinkModel& model, const LinkTrig& trig, const Vector5& qd,

@@ -74,8 +74,8 @@ FootLoad stance_foot_load(const FiveLinkModel& model, const LinkTrig& trig, cons
 //   normal_force   (F_min - Fy) / W                    the foot stays down
 //   toe_edge       (T1 - toe Fy) / (W l)               x_p <= toe: the heel stays down
 //   heel_edge      (-T1 - heel Fy) / (W l)             x_p >= -heel: the toe stays down
-//   slip_forward   (Fx - mu Fy) / W                    friction holds when the ground pushes forward
-//   slip_backward  (-Fx - mu Fy) / W                   ... and backward
+//   slip_forward   (Fx - mu Fy) / W                    friction holds when the ground pushes
+//   forward slip_backward  (-Fx - mu Fy) / W                   ... and backward
 // W = M g scales forces and W l (l the foot's length) moments, so that one
 // tolerance (1e-6) means the same for each row: 1e-6 of body weight.
 enum ContactRow { kNormalForce, kToeEdge, kHeelEdge, kSlipForward, kSlipBackward };

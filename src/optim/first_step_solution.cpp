@@ -65,8 +65,7 @@ StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, dou
     track_minimum(r.thigh_lowest, s.q(kLink3), t);
     const double speed_error = (jacobian(hip, s.q) * s.qd).x() - speed;
     squared_speed_error += speed_error * speed_error;
-    const FootLoad load =
-        stance_foot_load(model, link_trig(s.q), s.qd, s.qdd, s.torque(kLink1));
+    const FootLoad load = stance_foot_load(model, link_trig(s.q), s.qd, s.qdd, s.torque(kLink1));
     const double Fy = load.force.y(), cop = load.centre_of_pressure();
     track_minimum(c.least_normal_force, Fy, t);
     track_maximum(c.peak_normal_force, Fy, t);
@@ -75,7 +74,9 @@ StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, dou
       track_maximum(c.foremost_pressure, cop, t);
       track_maximum(c.peak_friction, load.friction_needed(), t);
     }
-    if (!(Fy > 0 && cop >= -foot.heel && cop <= foot.toe)) ++outside;
+    // 0.1 mm of slack: the dip between the constraint points of a plan
+    // whose centre of pressure rests on an edge is tens of micrometres.
+    if (!(Fy > 0 && cop >= -foot.heel - 1e-4 && cop <= foot.toe + 1e-4)) ++outside;
     // The path constraints hold on 0 < t < T, so by continuity at T too; at
     // t = 0 they hold by construction (the start state is a touchdown state
     // or upright rest).

@@ -52,7 +52,8 @@ struct ContactReport {
   PathMargin foremost_pressure;   // the largest x_p (in `minimum`)
   PathMargin peak_friction;       // the largest |Fx| / Fy (in `minimum`)
   // Share of the fine grid's points whose centre of pressure lies outside
-  // the sole (behind the heel or beyond the toe), or whose Fy is not positive.
+  // the sole by more than 0.1 mm (behind the heel or beyond the toe), or
+  // whose Fy is not positive.
   double outside_foot_fraction = 0;
 };
 

@@ -148,8 +148,7 @@ Plausibility plausibility(const FirstStepProblem& problem, const FirstStepReport
       out.active_limits.push_back(
           format("CoP <= %.3g m (toe) at %.3g s", p.L0, c.foremost_pressure.time));
     if (c.peak_friction.minimum >= p.mu - 1e-3)
-      out.active_limits.push_back(
-          format("|Fx| <= %.3g Fy at %.3g s", p.mu, c.peak_friction.time));
+      out.active_limits.push_back(format("|Fx| <= %.3g Fy at %.3g s", p.mu, c.peak_friction.time));
   }
   if (d.hip_height_bound == HipHeightBound::path) {
     const double h = d.min_hip_height * (p.L1 + p.L2);

@@ -199,8 +199,8 @@ void StepSegment::evaluate(std::span<const double> x, bool gradients, int dim,
   }
   out.inequality_jacobian.resize(out.inequality.size() * dim, 0.0);
   append_path_constraint_jacobian(ws, x, dim, first_row, out);
-  const std::size_t torque_row = first_row + static_cast<std::size_t>(constraints_per_point() *
-                                                                      constraint_points());
+  const std::size_t torque_row =
+      first_row + static_cast<std::size_t>(constraints_per_point() * constraint_points());
   append_torque_constraint_jacobian(ws, x, dim, torque_row, out);
   append_contact_constraint_jacobian(ws, x, dim,
                                      torque_row + static_cast<std::size_t>(torque_rows()), out);
@@ -484,9 +484,9 @@ void StepSegment::append_torque_constraint_jacobian(const Workspace& ws, std::sp
 // The contact rows: g = C (Fx, Fy, T1) with C constant (contact_constraint_
 // jacobian), so dg/d(q, qd, qdd) = C d(Fx, Fy, T1)/d(q, qd, qdd), the force's
 // partials from ground_force_derivatives and T1's from the inverse dynamics.
-void StepSegment::append_contact_constraint_jacobian(const Workspace& ws,
-                                                     std::span<const double> x, int dim,
-                                                     std::size_t row, NlpEvaluation& out) const {
+void StepSegment::append_contact_constraint_jacobian(const Workspace& ws, std::span<const double> x,
+                                                     int dim, std::size_t row,
+                                                     NlpEvaluation& out) const {
   if (!settings_.contact) return;
   const Eigen::Matrix<double, kContactRows, 3> C = contact_constraint_jacobian(*settings_.contact);
   for (int p = 0; p < load_points(); ++p) {

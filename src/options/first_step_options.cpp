@@ -112,9 +112,9 @@ po::options_description first_step_problem_options() {
       "contact", po::value<std::string>()->default_value("preset"),
       "the stance foot on the ground: on (Fy >= its minimum, the centre of pressure within the "
       "foot, |Fx| <= mu Fy on the path and at both ends), off, or preset (the --problem's: on "
-      "for physiological*)")(
-      "min-normal-force", number_with_default(ContactBounds{}.min_normal_force),
-      "body weights, least Fy with --contact")(
+      "for physiological*)")("min-normal-force",
+                             number_with_default(ContactBounds{}.min_normal_force),
+                             "body weights, least Fy with --contact")(
       "mu", po::value<double>()->value_name("MU"),
       "friction coefficient of foot and ground (default: the model's mu, 0.6)")(
       "heel-length", po::value<double>()->value_name("M"),

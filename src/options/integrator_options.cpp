@@ -106,8 +106,8 @@ EventSettings event_settings_from(const po::variables_map& vm) {
     for (std::string item; std::getline(items, item, ',');) {
       const EventKind kind = for_option("stop-on", [&] { return parse_event_kind(item); });
       if (kind == EventKind::touchdown || kind == EventKind::early_touchdown) {
-        throw OptionError("stop-on", "--stop-on: " + item +
-                                         " always ends a replay; list the others");
+        throw OptionError("stop-on",
+                          "--stop-on: " + item + " always ends a replay; list the others");
       }
       e.stop_on.push_back(kind);
     }

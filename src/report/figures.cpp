@@ -80,7 +80,8 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const Json summary = read_json_file(dir / "summary.json");
   ModelParameters p;
   for (const ParameterField& f : all_parameter_fields()) {
-    if (summary.at("model").contains(f.key)) p.*f.member = summary.at("model").at(f.key).get<double>();
+    if (summary.at("model").contains(f.key))
+      p.*f.member = summary.at("model").at(f.key).get<double>();
   }
   const FiveLinkModel model(p);
   const double tf = plan.back().t;

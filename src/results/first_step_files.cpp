@@ -33,7 +33,26 @@ Json peaks_json(const std::array<PeakTorque, 5>& peak) {
   return peaks;
 }
 
-Json step_json(const StepReport& s, std::size_t index) {
+// The stance foot's reaction on the fine grid (ContactReport), forces in
+// body weights.
+Json contact_json(const ContactReport& c, const FiveLinkModel& model) {
+  const double weight = model.total_mass() * model.parameters().g;
+  const auto in_weights = [&](const PathMargin& m) {
+    return Json{{"minimum", m.minimum / weight}, {"time", m.time}};
+  };
+  return {{"least_normal_force_bw", in_weights(c.least_normal_force)},
+          {"peak_normal_force_bw", in_weights(c.peak_normal_force)},
+          {"rearmost_pressure_m", margin_json(c.rearmost_pressure)},
+          {"foremost_pressure_m", margin_json(c.foremost_pressure)},
+          {"peak_friction", margin_json(c.peak_friction)},
+          {"outside_foot_fraction", c.outside_foot_fraction},
+          {"of",
+           "the stance foot's reaction on the fine grid: Fy, the centre of pressure forward of "
+           "the ankle, |Fx|/Fy (docs/optimizer.md, \"Ground contact\"); \"minimum\" holds the "
+           "extreme of each"}};
+}
+
+Json step_json(const StepReport& s, std::size_t index, const FiveLinkModel& model) {
   return {{"step", index},
           {"stance_leg", index % 2 + 1},
           {"duration", s.duration},
@@ -49,7 +68,8 @@ Json step_json(const StepReport& s, std::size_t index) {
            {{"stance_knee_th2_minus_th1", margin_json(s.stance_knee)},
             {"swing_knee_th3_minus_th4", margin_json(s.swing_knee)},
             {"ankle_clearance_Y1", margin_json(s.ankle_clearance)},
-            {"toe_clearance", margin_json(s.toe_clearance)}}}};
+            {"toe_clearance", margin_json(s.toe_clearance)}}},
+          {"contact", contact_json(s.contact, model)}};
 }
 
 }  // namespace
@@ -109,6 +129,8 @@ Json problem_json(const FirstStepDefinition& d) {
           {"max_foot_height", d.max_foot_height ? Json(*d.max_foot_height) : Json(nullptr)},
           {"swing_thigh_range_rad",
            d.swing_thigh_range ? range_json(*d.swing_thigh_range) : Json(nullptr)},
+          {"contact",
+           d.contact ? Json{{"min_normal_force_bw", d.contact->min_normal_force}} : Json(nullptr)},
           {"bounds",
            {{"tf", range_json(d.bounds.duration)},
             {"terminal_angle", range_json(d.bounds.terminal_angle)},
@@ -164,7 +186,8 @@ Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolu
   }
   const Json peaks = peaks_json(r.peak_torque);
   Json steps = Json::array();
-  for (std::size_t i = 0; i < r.steps.size(); ++i) steps.push_back(step_json(r.steps[i], i));
+  for (std::size_t i = 0; i < r.steps.size(); ++i)
+    steps.push_back(step_json(r.steps[i], i, problem.model()));
   Json residuals = Json::object();
   for (const auto& [name, value] : r.terminal_residuals) residuals[name] = value;
   Json active = Json::array();
@@ -192,7 +215,8 @@ Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolu
         {"J", r.cost},
         {"lowest_hip_height", margin_json(r.lowest_hip)},
         {"peak_torque", peaks},
-        {"straight_stance_knee_fraction", r.straight_stance_knee_fraction}}},
+        {"straight_stance_knee_fraction", r.straight_stance_knee_fraction},
+        {"contact", contact_json(r.contact, problem.model())}}},
       {"constraints",
        {{"fine_points", r.fine_points},
         {"margins",

@@ -40,6 +40,29 @@ TEST(CliExportOpenSim, WritesTheModelMotionAndMomentsOfAPlan) {
   EXPECT_EQ(e["record"]["command"], "export-opensim");
   EXPECT_EQ(e["coordinates"][2]["torque"], "T6");
 
+  // The ground reaction as OpenSim external loads: what OpenSim's inverse
+  // dynamics applies to the stance shank at the centre of pressure. Its
+  // moment about the ankle, px Fy - py Fx, is the ankle moment of the
+  // exported inverse dynamics (x_p Fy = T1): with the loads applied, the
+  // ankle joint carries nothing (T1 up to ~300 N m: 1e-12 relative is 3e-10).
+  const std::string xml = read_text(dir / "osim" / "external_loads.xml");
+  EXPECT_NE(xml.find("<applied_to_body>shank_stance</applied_to_body>"), std::string::npos);
+  EXPECT_NE(xml.find("<datafile>external_loads.mot</datafile>"), std::string::npos);
+  const OpenSimTable loads = read_opensim_table(dir / "osim" / "external_loads.mot");
+  const OpenSimTable moments = read_opensim_table(dir / "osim" / "inverse_dynamics.sto");
+  ASSERT_EQ(loads.data.row_count(), 101u);
+  const auto at = [](const OpenSimTable& t, const std::string& name) {
+    return *t.data.column_index(name);
+  };
+  for (std::size_t i = 0; i < loads.data.row_count(); ++i) {
+    const auto row = loads.data.row(i);
+    const double moment = row[at(loads, "ground_force_px")] * row[at(loads, "ground_force_vy")] -
+                          row[at(loads, "ground_force_py")] * row[at(loads, "ground_force_vx")];
+    const double ankle = moments.data.row(i)[at(moments, "ankle_angle_stance_moment")];
+    EXPECT_NEAR(moment, ankle, 1e-9) << "row " << i;
+    EXPECT_GT(row[at(loads, "ground_force_vy")], 0) << "row " << i;
+  }
+
   // Exactly one source.
   CommandResult both = gaitlab(
       dir, "export-opensim --plan " + plan + " --trajectory x.csv --out " + (dir / "o2").string());

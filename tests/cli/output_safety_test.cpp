@@ -64,9 +64,9 @@ TEST(OutputSafety, D2AnOutThatIsOrHoldsAnInputIsRefusedAndTheInputKept) {
                                 "\nlevels = 0\ntrials = 2\n[arm.a]\nside = direct\n");
   const std::string p = plan.string(), s = (dir / "s.ini").string();
   for (const std::string& args :
-       {"replay --plan " + p + " --out " + p, "replay --plan " + p + " --out " + dir.path().string(),
-        "study " + s + " --out " + p, "export-opensim --plan " + p + " --out " + p,
-        "sensitivity --plan " + p + " --out " + p}) {
+       {"replay --plan " + p + " --out " + p,
+        "replay --plan " + p + " --out " + dir.path().string(), "study " + s + " --out " + p,
+        "export-opensim --plan " + p + " --out " + p, "sensitivity --plan " + p + " --out " + p}) {
     expect_refused(gaitlab(dir, args), "the plan input", args);
     EXPECT_EQ(read_text(plan / "summary.json"), summary) << args;
   }
@@ -85,8 +85,7 @@ TEST(OutputSafety, D2AnOutThatIsOrHoldsAnInputIsRefusedAndTheInputKept) {
   ASSERT_EQ(gaitlab(dir, "study " + s + " --shard 0/2 --out " + a0).status, 0);
   ASSERT_EQ(gaitlab(dir, "study " + s + " --shard 1/2 --out " + a1).status, 0);
   const std::string part = read_text(dir / "a0" / "trials.csv");
-  expect_refused(gaitlab(dir, "merge " + a0 + " " + a1 + " --out " + a0), "is the part input",
-                 a0);
+  expect_refused(gaitlab(dir, "merge " + a0 + " " + a1 + " --out " + a0), "is the part input", a0);
   EXPECT_EQ(read_text(dir / "a0" / "trials.csv"), part);
   EXPECT_EQ(gaitlab(dir, "merge " + a0 + " " + a1 + " --out " + (dir / "m").string()).status, 0);
 }

@@ -50,11 +50,11 @@ TEST(WalkerOde, AnalyticJacobianMatchesCentralDifferences) {
 }
 
 TEST(WalkerOde, EventNamesRoundTrip) {
-  for (EventKind k : {EventKind::ankle_scuff, EventKind::toe_scuff,
-                      EventKind::stance_knee_hyperextension, EventKind::swing_knee_hyperextension,
-                      EventKind::trunk_tilt, EventKind::fall, EventKind::touchdown,
-                      EventKind::heel_rise, EventKind::toe_lift, EventKind::lift_off,
-                      EventKind::slip, EventKind::early_touchdown}) {
+  for (EventKind k :
+       {EventKind::ankle_scuff, EventKind::toe_scuff, EventKind::stance_knee_hyperextension,
+        EventKind::swing_knee_hyperextension, EventKind::trunk_tilt, EventKind::fall,
+        EventKind::touchdown, EventKind::heel_rise, EventKind::toe_lift, EventKind::lift_off,
+        EventKind::slip, EventKind::early_touchdown}) {
     EXPECT_EQ(parse_event_kind(event_name(k)), k);
   }
   EXPECT_THROW(parse_event_kind("trip"), std::invalid_argument);

@@ -54,8 +54,8 @@ TEST(OutputPath, AnInputByAnyNameIsRefusedWithItsRole) {
   fs::create_hard_link(dir / "k.csv", dir / "hard.csv");
   fs::create_symlink(dir / "k.csv", dir / "soft.csv");
   const std::vector<InputPath> inputs{{"kinematics", dir / "k.csv"}};
-  for (const fs::path& out : {dir / "k.csv", dir / "." / "k.csv", dir / "hard.csv",
-                              dir / "soft.csv"}) {
+  for (const fs::path& out :
+       {dir / "k.csv", dir / "." / "k.csv", dir / "hard.csv", dir / "soft.csv"}) {
     const std::string why = refusal([&] { require_replaceable_file(out, inputs); });
     EXPECT_NE(why.find("is the kinematics input"), std::string::npos) << out << ": " << why;
   }

@@ -105,12 +105,12 @@ TEST(GroundReaction, DerivativesMatchCentralDifferences) {
     Eigen::Matrix<double, 2, 5> dq, dqd, dqdd;
     for (Eigen::Index k = 0; k < 5; ++k) {
       const Vector5 e = h * Vector5::Unit(k);
-      dq.col(k) = (ground_force(model, q + e, qd, qdd) - ground_force(model, q - e, qd, qdd)) /
-                  (2 * h);
-      dqd.col(k) = (ground_force(model, q, qd + e, qdd) - ground_force(model, q, qd - e, qdd)) /
-                   (2 * h);
-      dqdd.col(k) = (ground_force(model, q, qd, qdd + e) - ground_force(model, q, qd, qdd - e)) /
-                    (2 * h);
+      dq.col(k) =
+          (ground_force(model, q + e, qd, qdd) - ground_force(model, q - e, qd, qdd)) / (2 * h);
+      dqd.col(k) =
+          (ground_force(model, q, qd + e, qdd) - ground_force(model, q, qd - e, qdd)) / (2 * h);
+      dqdd.col(k) =
+          (ground_force(model, q, qd, qdd + e) - ground_force(model, q, qd, qdd - e)) / (2 * h);
     }
     EXPECT_TRUE(matrices_near(d.d_angles, dq, 1e-5));
     EXPECT_TRUE(matrices_near(d.d_rates, dqd, 1e-5));

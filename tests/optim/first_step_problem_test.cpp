@@ -134,6 +134,33 @@ TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForThePhysiologicalBounds)
   expect_gradients_match(periodic, near_nominal(periodic, 48));
 }
 
+// The stance foot's contact rows (docs/optimizer.md, "Ground contact"): the
+// reaction's partials through the dynamics and T1's, at the constraint
+// points between nodes and both ends, with and without torque limits, free
+// and fixed tf, and in the steady step.
+TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForTheContactRows) {
+  FirstStepDefinition d;
+  d.intervals = 20;
+  d.constraint_refinement = 3;
+  d.contact = ContactBounds{};
+  const FirstStepProblem contact(FiveLinkModel(), d);
+  // 3 path rows at 59 points, 5 contact rows at 61, 3 at tf (knees, hip travel).
+  EXPECT_EQ(contact.inequality_count(), 3u * 59 + 5 * 61 + 3);
+  expect_gradients_match(contact, near_nominal(contact, 49));
+  d.torque_limits = TorqueLimits{Vector5(3.5, 3.0, 2.0, 1.2, 3.0), true};
+  const FirstStepProblem both(FiveLinkModel(), d);
+  EXPECT_EQ(both.inequality_count(), 3u * 59 + 10 * 61 + 3);
+  expect_gradients_match(both, near_nominal(both, 50));
+  d.fixed_duration = 0.7;
+  const FirstStepProblem fixed(FiveLinkModel(), d);
+  expect_gradients_match(fixed, near_nominal(fixed, 51));
+  d.fixed_duration.reset();
+  d.constraint_refinement = 1;
+  d.steady_steps = 1;
+  const FirstStepProblem periodic(FiveLinkModel(), d);
+  expect_gradients_match(periodic, near_nominal(periodic, 52));
+}
+
 // An optimizer asks for values with gradients (SLSQP) or without (the
 // simplex); the two are separate arithmetic (inverse_dynamics() against the
 // generalized forces of inverse_dynamics_derivatives() mapped to joints, and

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "optim/problem_presets.hpp"
 #include "support/fine_grid.hpp"
@@ -133,6 +134,26 @@ TEST(FirstStepSolution, PhysiologicalOptimumIsAStepWithinEveryLimitItSets) {
   for (const auto& [name, residual] : s.report.terminal_residuals) {
     EXPECT_LE(std::abs(residual), tol) << name;
   }
+  // The stance foot's contact rows (model/ground_reaction.hpp) on the fine
+  // grid, from the plan's own reaction, within the same between-node bound.
+  ASSERT_TRUE(d.contact.has_value());
+  const ContactLimits limits = stance_contact_limits(problem.model(), d.contact->min_normal_force);
+  std::array<std::vector<double>, kContactRows> contact;
+  for (const TrajectorySample& k : plan) {
+    const ContactConstraints g = contact_constraints(
+        limits, stance_foot_load(problem.model(), link_trig(k.q), k.qd, k.qdd, k.torque(kLink1)));
+    for (int r = 0; r < kContactRows; ++r) contact[r].push_back(g[r]);
+  }
+  double largest = -1;
+  for (int r = 0; r < kContactRows; ++r) {
+    const test::FineGridBound b = test::fine_grid_bound(contact[r], dt, h, tol);
+    EXPECT_LE(b.maximum, b.allowed) << "contact row " << r;
+    largest = std::max(largest, b.maximum);
+  }
+  // A contact row is active at this optimum (the centre of pressure on the
+  // heel, docs/optimizer.md): the constraint shapes the step.
+  EXPECT_GT(largest, -tol);
+  EXPECT_EQ(s.report.contact.outside_foot_fraction, 0.0);
 }
 
 TEST(FirstStepSolution, ReportDescribesTheTouchdown) {
