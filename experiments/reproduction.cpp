@@ -120,7 +120,8 @@ void validate(const ReproductionSettings& s) {
   require(!s.variants.empty(), "variants: name at least one problem preset");
   for (const auto* list :
        {&s.variants, &s.bounds_variants, &s.fixed_tf_variants, &s.hip_bound_variants,
-        &s.paper_era_variants, &s.torque_limit_variants, &s.foot_height_variants}) {
+        &s.paper_era_variants, &s.torque_limit_variants, &s.foot_height_variants,
+        &s.contact_variants}) {
     for (const std::string& v : *list) problem_preset(v);  // throws naming the choices
   }
   require(s.starts >= 2, "starts must be at least 2 (stability compares half of them with all)");
@@ -139,6 +140,12 @@ void validate(const ReproductionSettings& s) {
   }
   for (double h : s.foot_height_values) {
     require(std::isfinite(h) && h > 0, "foot-height-values must be positive (m)");
+  }
+  for (double mu : s.friction_values) {
+    require(std::isfinite(mu) && mu > 0 && mu <= 10, "friction-values must be in (0, 10]");
+  }
+  for (double k : s.foot_length_scales) {
+    require(std::isfinite(k) && k > 0 && k <= 4, "foot-length-scales must be in (0, 4]");
   }
   for (int e : s.paper_era_evaluations) require(e > 0, "paper-era-evals must be positive");
   for (int r : s.paper_era_restarts) require(r >= 0, "paper-era-restarts must not be negative");
@@ -159,7 +166,9 @@ std::string reproduction_group_name(ReproductionGroup g) {
       {ReproductionGroup::hip_bound, "hip_bound"},
       {ReproductionGroup::paper_era, "paper_era"},
       {ReproductionGroup::torque_limit, "torque_limit"},
-      {ReproductionGroup::foot_height, "foot_height"}};
+      {ReproductionGroup::foot_height, "foot_height"},
+      {ReproductionGroup::friction, "friction"},
+      {ReproductionGroup::foot_length, "foot_length"}};
   return name_of(kGroups, g);
 }
 
@@ -175,6 +184,10 @@ std::string ReproductionRow::label() const {
     std::snprintf(text, sizeof text, "%s, |T| <= %g N m/kg", variant.c_str(), torque_limit);
   } else if (group == ReproductionGroup::foot_height) {
     std::snprintf(text, sizeof text, "%s, swing foot <= %g m", variant.c_str(), foot_height);
+  } else if (group == ReproductionGroup::friction) {
+    std::snprintf(text, sizeof text, "%s, contact, mu = %g", variant.c_str(), friction);
+  } else if (group == ReproductionGroup::foot_length) {
+    std::snprintf(text, sizeof text, "%s, contact, foot x%g", variant.c_str(), foot_scale);
   } else if (group == ReproductionGroup::paper_era) {
     if (restarts > 0) {
       std::snprintf(text, sizeof text, "%s, NM %d evals, %d restarts, from tf %g s",
@@ -212,6 +225,7 @@ class ReproductionRunner {
     for (const std::string& v : s_.hip_bound_variants) run_hip_bound(v);
     for (const std::string& v : s_.torque_limit_variants) run_torque_limit(v);
     for (const std::string& v : s_.foot_height_variants) run_foot_height(v);
+    for (const std::string& v : s_.contact_variants) run_contact(v);
     run_paper_era();
     return std::move(rows_);
   }
@@ -259,11 +273,12 @@ class ReproductionRunner {
     row.group = group;
     row.variant = variant;
     row.bounds_scale = scale;
+    row.parameters = model_.parameters();
     row.definition = problem_preset(variant);
     row.definition.speed = s_.speed;
     row.definition.bounds = widened(row.definition.bounds, scale);
     if (adjust) adjust(row);
-    const FirstStepProblem problem(model_, row.definition);
+    const FirstStepProblem problem(FiveLinkModel(row.parameters), row.definition);
     row.solution = solve_first_step(problem, SolverOptions{}, starts_);
     for (std::size_t n = row.solution.search.runs.size();
          !stable(row.solution.search) && n < static_cast<std::size_t>(s_.max_starts);
@@ -292,7 +307,7 @@ class ReproductionRunner {
     std::vector<FirstStepProblem> problems;
     for (const std::string& v : s_.variants) {
       variants.push_back(multistart(ReproductionGroup::variant, v, 1.0, {}));
-      problems.emplace_back(model_, variants.back().definition);
+      problems.emplace_back(FiveLinkModel(variants.back().parameters), variants.back().definition);
     }
     for (std::size_t i = 0; i < variants.size(); ++i) {
       std::vector<Seed> seeds;
@@ -316,7 +331,7 @@ class ReproductionRunner {
       if (const ReproductionRow* r = free_row(v)) previous.emplace_back(v, best_x(*r));
       for (double scale : s_.bounds_scales) {
         ReproductionRow row = multistart(ReproductionGroup::bounds, v, scale, {});
-        const FirstStepProblem problem(model_, row.definition);
+        const FirstStepProblem problem(FiveLinkModel(row.parameters), row.definition);
         add_seeds(problem, row, previous);
         previous = {{row.label(), best_x(row)}};
         record(finished(model_, problem, std::move(row)));
@@ -334,13 +349,13 @@ class ReproductionRunner {
     std::optional<FirstStepProblem> free_problem;
     std::vector<double> free_x;
     if (const ReproductionRow* free = free_row(v)) {
-      free_problem.emplace(model_, free->definition);
+      free_problem.emplace(FiveLinkModel(free->parameters), free->definition);
       free_x = best_x(*free);
     }
     std::optional<Seed> previous;
     for (double value : values) {
       ReproductionRow row = multistart(group, v, 1.0, [&](ReproductionRow& r) { apply(r, value); });
-      const FirstStepProblem problem(model_, row.definition);
+      const FirstStepProblem problem(FiveLinkModel(row.parameters), row.definition);
       std::vector<Seed> seeds;
       if (free_problem) seeds.emplace_back(v, carried_over(*free_problem, free_x, problem));
       if (previous) seeds.push_back(*previous);
@@ -388,6 +403,24 @@ class ReproductionRunner {
          });
   }
 
+  // The stance foot on the ground: contact on, mu scanned (the model's
+  // foot), then the sole's length scanned (the model's mu); each from the
+  // previous value's optimum too, as the other scans.
+  void run_contact(const std::string& v) {
+    scan(ReproductionGroup::friction, v, s_.friction_values, [](ReproductionRow& r, double mu) {
+      r.friction = mu;
+      r.parameters.mu = mu;
+      r.definition.contact = ContactBounds{};
+    });
+    scan(ReproductionGroup::foot_length, v, s_.foot_length_scales,
+         [](ReproductionRow& r, double k) {
+           r.foot_scale = k;
+           r.parameters.heel0 *= k;
+           r.parameters.L0 *= k;
+           r.definition.contact = ContactBounds{};
+         });
+  }
+
   // The paper's solver as it might have been run: one simplex on an exact
   // penalty from a rough start, stopped by an evaluation budget.
   void run_paper_era() {
@@ -410,6 +443,7 @@ class ReproductionRunner {
     row.variant = v;
     row.max_evaluations = evaluations;
     row.start_tf = tf;
+    row.parameters = model_.parameters();
     row.definition = problem_preset(v);
     row.definition.speed = s_.speed;
     const FirstStepProblem problem(model_, row.definition);

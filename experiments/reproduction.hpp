@@ -67,6 +67,13 @@ struct ReproductionSettings {
   std::vector<double> torque_limit_values;         // N m/kg, one limit for every joint
   std::vector<std::string> foot_height_variants;   // presets re-solved with the swing foot bounded
   std::vector<double> foot_height_values;          // m, the swing ankle's and toe's highest
+  // The stance foot on the ground (docs/reproduction.md, "Ground contact"):
+  // presets re-solved with contact on, at each friction coefficient (the
+  // model's foot), and at each length of the stance foot's sole (heel0 and
+  // L0 times the factor, the model's mu).
+  std::vector<std::string> contact_variants;
+  std::vector<double> friction_values;     // mu
+  std::vector<double> foot_length_scales;  // times the model's heel0 and L0
   std::vector<std::string> paper_era_variants;     // presets run as the paper might have
   std::vector<int> paper_era_evaluations;          // Nelder-Mead evaluation limits
   std::vector<double> paper_era_start_tf;          // s, the start's duration
@@ -87,6 +94,8 @@ enum class ReproductionGroup {
   paper_era,     // one early-stopped Nelder-Mead simplex
   torque_limit,  // with |T_j| <= each of torque_limit_values per kg, every joint
   foot_height,   // with the swing foot no higher than each of foot_height_values
+  friction,      // contact on, mu at each of friction_values
+  foot_length,   // contact on, the stance foot's sole scaled by each of foot_length_scales
 };
 std::string reproduction_group_name(ReproductionGroup g);  // "variant", ..., "paper_era"
 
@@ -100,6 +109,11 @@ struct ReproductionRow {
   double hip_bound = 0;     // hip_bound: the path bound on the hip, of L1 + L2
   double torque_limit = 0;  // torque_limit: N m/kg, every joint
   double foot_height = 0;   // foot_height: m
+  double friction = 0;      // friction: mu
+  double foot_scale = 0;    // foot_length: the sole's factor
+  // The model the row solves: the study's, with the friction and foot
+  // scans' changes.
+  ModelParameters parameters;
   FirstStepDefinition definition;
   FirstStepSolution solution;
   // Multi-start solves: the best of the first half of the starts is the best

@@ -39,6 +39,13 @@ po::options_description reproduction_options() {
       "presets re-solved with the swing ankle and toe no higher than each of foot-height-values")(
       "foot-height-values", po::value<std::string>()->default_value("0.5 0.4 0.3 0.2"),
       "m, the swing foot's highest point")(
+      "contact-variants", po::value<std::string>()->default_value(""),
+      "presets re-solved with the stance foot on the ground (--contact on), at each of "
+      "friction-values, then at each of foot-length-scales")(
+      "friction-values", po::value<std::string>()->default_value("0.4 0.6 0.8 1.2"),
+      "the friction coefficients mu of the contact scan (the model's foot)")(
+      "foot-length-scales", po::value<std::string>()->default_value("1 2 3 4"),
+      "factors on the stance foot's heel0 and L0 (the model's mu)")(
       "paper-era-variants", po::value<std::string>()->default_value(""),
       "presets run by a single Nelder-Mead simplex on a penalty")(
       "paper-era-evals", po::value<std::string>()->default_value("2000 5000 10000 20000 50000"),
@@ -86,6 +93,9 @@ ReproductionSettings reproduction_settings_from(const po::variables_map& vm) {
   s.torque_limit_values = numbers("torque-limit-values");
   s.foot_height_variants = words("foot-height-variants");
   s.foot_height_values = numbers("foot-height-values");
+  s.contact_variants = words("contact-variants");
+  s.friction_values = numbers("friction-values");
+  s.foot_length_scales = numbers("foot-length-scales");
   s.paper_era_variants = words("paper-era-variants");
   s.paper_era_evaluations = integers("paper-era-evals");
   s.paper_era_start_tf = numbers("paper-era-start-tf");

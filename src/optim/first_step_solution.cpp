@@ -74,9 +74,8 @@ StepReport describe_step(const FiveLinkModel& model, const Trajectory& plan, dou
       track_maximum(c.foremost_pressure, cop, t);
       track_maximum(c.peak_friction, load.friction_needed(), t);
     }
-    // 0.1 mm of slack: the dip between the constraint points of a plan
-    // whose centre of pressure rests on an edge is tens of micrometres.
-    if (!(Fy > 0 && cop >= -foot.heel - 1e-4 && cop <= foot.toe + 1e-4)) ++outside;
+    if (!(Fy > 0 && cop >= -foot.heel - kPressureSlack && cop <= foot.toe + kPressureSlack))
+      ++outside;
     // The path constraints hold on 0 < t < T, so by continuity at T too; at
     // t = 0 they hold by construction (the start state is a touchdown state
     // or upright rest).

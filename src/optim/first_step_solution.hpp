@@ -41,6 +41,12 @@ struct ActiveBound {
   bool at_lower;
 };
 
+// How far, m, a centre of pressure may pass the sole's end before a report
+// calls it outside: the dip between the constraint points of a plan whose
+// centre of pressure rests on an edge (up to ~0.2 mm at N = 100), well
+// below the few millimetres a force plate resolves.
+inline constexpr double kPressureSlack = 1e-3;
+
 // The stance foot's reaction on the fine grid (model/ground_reaction.hpp),
 // whether or not the problem constrains it: what the ground must supply for
 // the step, and where. Forces in N, the centre of pressure in m forward of
@@ -52,8 +58,8 @@ struct ContactReport {
   PathMargin foremost_pressure;   // the largest x_p (in `minimum`)
   PathMargin peak_friction;       // the largest |Fx| / Fy (in `minimum`)
   // Share of the fine grid's points whose centre of pressure lies outside
-  // the sole by more than 0.1 mm (behind the heel or beyond the toe), or
-  // whose Fy is not positive.
+  // the sole by more than kPressureSlack (behind the heel or beyond the
+  // toe), or whose Fy is not positive.
   double outside_foot_fraction = 0;
 };
 

@@ -89,19 +89,20 @@ Plausibility plausibility(const FirstStepProblem& problem, const FirstStepReport
       false, kThighSource);
   add("hip_drop", "hip's drop below standing", p.L1 + p.L2 - r.lowest_hip.minimum,
       r.lowest_hip.time, "m", kHipDrop, false, kHipSource);
-  // The contact items' slack: 0.1 mm and 1e-4 of mu or of body weight, far
-  // below what a force plate resolves, far above the rows' 1e-6 and the dip
-  // between their points.
+  // The contact items' slack: kPressureSlack (1 mm) for the centre of
+  // pressure, 0.01 of body weight or in the friction coefficient: below
+  // what a force plate resolves or a shoe's friction is known to, above the
+  // rows' 1e-6 and the dip between their points (1.4e-3 in mu seen).
   const ContactReport& c = r.contact;
-  const double weight = mass * p.g, fine = 1e-4;
+  const double weight = mass * p.g, fine = 0.01;
   add("least_normal_force", "least ground force Fy", c.least_normal_force.minimum / weight,
       c.least_normal_force.time, "BW", 0.0, true, "the foot stays on the ground", fine);
   add("peak_normal_force", "peak ground force Fy", c.peak_normal_force.minimum / weight,
       c.peak_normal_force.time, "BW", kPeakNormalForce, false, kForceSource);
   add("rearmost_pressure", "centre of pressure, rearmost", c.rearmost_pressure.minimum,
-      c.rearmost_pressure.time, "m", -p.heel0, true, kSoleSource, fine);
+      c.rearmost_pressure.time, "m", -p.heel0, true, kSoleSource, kPressureSlack);
   add("foremost_pressure", "centre of pressure, foremost", c.foremost_pressure.minimum,
-      c.foremost_pressure.time, "m", p.L0, false, kSoleSource, fine);
+      c.foremost_pressure.time, "m", p.L0, false, kSoleSource, kPressureSlack);
   add("peak_friction", "friction needed |Fx|/Fy", c.peak_friction.minimum, c.peak_friction.time,
       "-", p.mu, false, kFrictionSource, fine);
 

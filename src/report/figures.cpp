@@ -15,6 +15,7 @@
 #include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "model/units.hpp"
 #include "report/result_tables.hpp"
@@ -88,8 +89,19 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const std::string tag = dir.filename().string();
   const std::string speed = format_double(summary.at("step").at("speed").get<double>());
 
+  // The stance foot's reaction (model/ground_reaction.hpp): forces against
+  // t, the centre of pressure along the ground, and at each exposure of the
+  // stick figure the force drawn from it (0.25 m per body weight).
+  const double weight = model.total_mass() * p.g, arrow = 0.25 / weight;
+  const FootGeometry foot = stance_foot(p);
+  std::ostringstream reaction, pressure, forces;
   std::ostringstream angles, torques, path, stick, frames;
   for (const TrajectorySample& s : plan) {
+    const FootLoad load = stance_foot_load(model, link_trig(s.q), s.qd, s.qdd, s.torque(kLink1));
+    const double cop = load.force.y() > 0 ? load.centre_of_pressure() : std::nan("");
+    reaction << num(s.t) << ' ' << num(load.force.x()) << ' ' << num(load.force.y()) << ' '
+             << (std::isnan(cop) ? "NaN" : num(cop)) << '\n';
+    if (!std::isnan(cop)) pressure << num(cop) << " 0 " << num(s.t / tf) << '\n';
     angles << num(s.t / tf);
     torques << num(s.t / tf);
     for (Eigen::Index j = 0; j < 5; ++j) {
@@ -113,6 +125,12 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
     const std::size_t i = (plan.size() - 1) * k / (exposures - 1);
     polyline(stick, plan[i], plan[i].t / tf);
     stick << '\n';
+    const TrajectorySample& s = plan[i];
+    const FootLoad load = stance_foot_load(model, link_trig(s.q), s.qd, s.qdd, s.torque(kLink1));
+    if (load.force.y() > 0) {
+      forces << num(load.centre_of_pressure()) << " 0 " << num(arrow * load.force.x()) << ' '
+             << num(arrow * load.force.y()) << ' ' << num(s.t / tf) << '\n';
+    }
   }
   const int frame_count = 61;
   for (int k = 0; k < frame_count; ++k) {
@@ -126,6 +144,13 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   write_text(out / (id + "_stick.dat"),
              "# toe, ankle, knee, hip, knee, ankle (m), t/tf\n" + stick.str());
   write_text(out / (id + "_frames.dat"), "# one stick figure per index\n" + frames.str());
+  write_text(out / (id + "_reaction.dat"),
+             "# t (s), Fx, Fy (N), centre of pressure x (m from the stance ankle; NaN where "
+             "Fy <= 0)\n" + reaction.str());
+  write_text(out / (id + "_pressure.dat"), "# centre of pressure x, 0 (m), t/tf\n" + pressure.str());
+  write_text(out / (id + "_forces.dat"),
+             "# ground force at the exposures: from (x_p, 0), (Fx, Fy) at 0.25 m per body "
+             "weight, t/tf\n" + forces.str());
 
   const std::string names[] = {"{/Symbol q}_1 stance shank", "{/Symbol q}_2 stance thigh",
                                "{/Symbol q}_3 swing thigh", "{/Symbol q}_4 swing shank",
@@ -150,13 +175,45 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
 
   std::ostringstream fig3;
   fig3 << "set title 'First step, every t_f/10 (HAT not drawn)'\n"
-       << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nset key top right\n"
+       << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\n"
+       << "set key below horizontal maxcols 2 font ',18'\n"
        << "set cblabel 't / t_f'\nset palette defined (0 '#2166ac', 0.5 '#999999', 1 '#b2182b')\n"
        << "set xrange [-0.3:*]\nset yrange [-0.05:*]\n"
        << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n"
+       << "set arrow 2 from first " << num(-foot.heel) << ", first 0 to first " << num(foot.toe)
+       << ", first 0 nohead lw 6 lc rgb '#555555'\n"
        << "plot '" << id << "_stick.dat' u 1:2:3 w l lw 2 lc palette notitle, \\\n"
        << "     '" << id
-       << "_path.dat' u 1:2 w l dt 2 lw 2 lc rgb '#1b7837' t 'swing ankle path'\n";
+       << "_path.dat' u 1:2 w l dt 2 lw 2 lc rgb '#1b7837' t 'swing ankle path', \\\n"
+       << "     '" << id
+       << "_forces.dat' u 1:2:3:4:5 w vectors head filled lw 1.5 lc palette "
+          "t 'ground force (0.25 m per body weight)', \\\n"
+       << "     '" << id << "_pressure.dat' u 1:2:3 w p pt 7 ps 0.4 lc palette "
+       << "t 'centre of pressure'\n";
+  // The ground's reaction against t: the forces with body weight marked,
+  // the centre of pressure with the sole's ends.
+  std::ostringstream grf;
+  grf << "set multiplot layout 2,1 title 'Ground reaction on the stance foot (" << speed
+      << " m/s, t_f = " << significant(tf, 3) << " s)'\n"
+      << "set grid\nset key top left horizontal\nset xrange [0:" << num(tf) << "]\n"
+      << "set ylabel 'force (N)'\nunset xlabel\n"
+      << "set arrow 1 from graph 0, first " << num(weight) << " to graph 1, first " << num(weight)
+      << " nohead dt 2 lc rgb 'black'\n"
+      << "set label 1 'body weight " << significant(weight, 3) << " N' at graph 0.02, first "
+      << num(weight) << " offset 0,0.6 font ',18'\n"
+      << "plot '" << id << "_reaction.dat' u 1:3 w l lw 2 lc rgb '#2166ac' t 'F_y', \\\n"
+      << "     '' u 1:2 w l lw 2 lc rgb '#b2182b' t 'F_x'\n"
+      << "unset arrow 1\nunset label 1\n"
+      << "set xlabel 't (s)'\nset ylabel 'centre of pressure x_p (m)'\nunset key\n"
+      << "set label 2 'toe' at graph 0.98, first " << num(foot.toe) << " right offset 0,-0.8 "
+      << "font ',18'\nset label 3 'heel' at graph 0.98, first " << num(-foot.heel)
+      << " right offset 0,0.6 font ',18'\n"
+      << "set arrow 2 from graph 0, first " << num(foot.toe) << " to graph 1, first "
+      << num(foot.toe) << " nohead dt 2 lc rgb '#555555'\n"
+      << "set arrow 3 from graph 0, first " << num(-foot.heel) << " to graph 1, first "
+      << num(-foot.heel) << " nohead dt 2 lc rgb '#555555'\n"
+      << "plot '" << id << "_reaction.dat' u 1:4 w l lw 2 lc rgb '#1b7837' notitle\n"
+      << "unset multiplot\n";
 
   std::ostringstream anim;
   anim << "set title 'First step at " << speed
@@ -172,6 +229,8 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
       make_figure(out, id + "_fig2_angles", "Figure 2: joint angles against t/tf", fig2.str()),
       make_figure(out, id + "_fig3_stick", "Figure 3: multiple-exposure stick figure", fig3.str()),
       make_figure(out, id + "_fig4_torques", "Figure 4: joint torques against t/tf", fig4.str()),
+      make_figure(out, id + "_reaction", "The stance foot's ground reaction against t", grf.str(),
+                  false, true),
       make_figure(out, id + "_animation", "Animation of the step", anim.str(), true)};
 }
 
@@ -688,6 +747,10 @@ constexpr ScanAxis kScans[] = {
      "a torque limit on every joint"},
     {"foot_height", "foot_height", 1, "swing foot's highest point allowed (m)",
      "the swing foot's height bound"},
+    {"friction", "friction", 1, "friction coefficient mu (stance foot on the ground)",
+     "the friction the ground supplies"},
+    {"foot_length", "foot_scale", 1, "stance foot's sole, times the model's (heel0, L0)",
+     "the stance foot's length"},
 };
 
 std::vector<Figure> reproduction_figures(const fs::path& dir, const fs::path& out) {

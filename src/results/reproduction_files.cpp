@@ -11,7 +11,7 @@ namespace {
 
 std::string number(double v) { return format_double(v); }
 
-TextTable rows_table(const FiveLinkModel& model, const std::vector<ReproductionRow>& rows,
+TextTable rows_table(const std::vector<ReproductionRow>& rows,
                      const PhysicalStep& physical) {
   TextTable t;
   t.columns = {"group",
@@ -24,6 +24,8 @@ TextTable rows_table(const FiveLinkModel& model, const std::vector<ReproductionR
                "hip_bound",
                "torque_limit",
                "foot_height",
+               "friction",
+               "foot_scale",
                "status",
                "feasible",
                "stable",
@@ -50,7 +52,8 @@ TextTable rows_table(const FiveLinkModel& model, const std::vector<ReproductionR
   // Plausibility (optim/plausibility.hpp): the same items for every row.
   std::vector<Plausibility> human;
   for (const ReproductionRow& r : rows)
-    human.push_back(plausibility(FirstStepProblem(model, r.definition), r.solution.report));
+    human.push_back(
+        plausibility(FirstStepProblem(FiveLinkModel(r.parameters), r.definition), r.solution.report));
   if (!human.empty()) {
     for (const PlausibilityItem& i : human.front().items) t.columns.push_back(i.key);
     t.columns.push_back("outside_human");
@@ -75,6 +78,8 @@ TextTable rows_table(const FiveLinkModel& model, const std::vector<ReproductionR
                                  number(r.hip_bound),
                                  number(r.torque_limit),
                                  number(r.foot_height),
+                                 number(r.friction),
+                                 number(r.foot_scale),
                                  status_name(best.status),
                                  is_feasible(best.status) ? "1" : "0",
                                  r.stable ? "1" : "0",
@@ -142,6 +147,9 @@ Json reproduction_settings_json(const ReproductionSettings& s) {
           {"torque_limit_values_N_m_per_kg", s.torque_limit_values},
           {"foot_height_variants", s.foot_height_variants},
           {"foot_height_values_m", s.foot_height_values},
+          {"contact_variants", s.contact_variants},
+          {"friction_values", s.friction_values},
+          {"foot_length_scales", s.foot_length_scales},
           {"paper_era_variants", s.paper_era_variants},
           {"paper_era_evaluations", s.paper_era_evaluations},
           {"paper_era_start_tf_s", s.paper_era_start_tf},
@@ -168,7 +176,7 @@ void write_reproduction_result(const std::filesystem::path& out, ResultRecord re
     write_first_step_result(out / "variants" / r.variant, variant, problem, r.solution,
                             SolverOptions{}, starts, 0.0);
   }
-  write_text_csv(out / "reproduction.csv", rows_table(model, rows, s.physical));
+  write_text_csv(out / "reproduction.csv", rows_table(rows, s.physical));
   const ReproductionRow* closest = closest_to_paper(rows, ReproductionGroup::variant, std::nullopt);
   const ReproductionRow* physical = closest_to_paper(rows, ReproductionGroup::variant, s.physical);
   write_json_file(out / "reproduction.json", {{"record", record_json(record)},

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "support/fine_grid.hpp"
 #include "support/temp_dir.hpp"
@@ -220,6 +221,54 @@ TEST(Reproduction, TorqueLimitAndFootHeightScansBoundTheStep) {
   s.torque_limit_values = {2};
   s.foot_height_values = {-1};
   EXPECT_NE(test::error_of([&] { validate(s); }).find("foot-height-values"), std::string::npos);
+}
+
+// The contact scan solves each row on its own model (mu, the sole scaled)
+// with the stance foot on the ground: its five contact rows hold on the fine
+// grid for that row's foot and mu (within the between-node excess h^2/8
+// max|g''|), where the spec's step without contact leaves the sole.
+TEST(Reproduction, ContactScanSolvesEachRowOnItsOwnFoot) {
+  ReproductionSettings s;
+  s.variants = {"spec"};
+  s.starts = 2;
+  s.max_starts = 2;
+  s.contact_variants = {"spec"};
+  s.friction_values = {0.8};
+  s.foot_length_scales = {2};
+  const std::vector<ReproductionRow> rows = run_reproduction(FiveLinkModel(), s);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].group, ReproductionGroup::friction);
+  EXPECT_EQ(rows[1].label(), "spec, contact, mu = 0.8");
+  EXPECT_EQ(rows[1].parameters.mu, 0.8);
+  EXPECT_EQ(rows[2].group, ReproductionGroup::foot_length);
+  EXPECT_EQ(rows[2].label(), "spec, contact, foot x2");
+  EXPECT_EQ(rows[2].parameters.heel0, 2 * ModelParameters{}.heel0);
+  EXPECT_EQ(rows[2].parameters.L0, 2 * ModelParameters{}.L0);
+  EXPECT_GT(rows[0].solution.report.contact.outside_foot_fraction, 0.1);
+  for (const ReproductionRow* r : {&rows[1], &rows[2]}) {
+    ASSERT_TRUE(is_feasible(r->solution.search.best.status)) << r->label();
+    const FirstStepProblem problem(FiveLinkModel(r->parameters), r->definition);
+    const ContactLimits limits =
+        stance_contact_limits(problem.model(), r->definition.contact->min_normal_force);
+    const int fine = 2001;
+    const Trajectory plan = planned_trajectory(problem, r->solution.search.best.x, fine);
+    const double dt = r->solution.report.duration / (fine - 1);
+    const double h = r->solution.report.duration / r->definition.intervals;
+    std::array<std::vector<double>, kContactRows> g;
+    for (const TrajectorySample& k : plan) {
+      const ContactConstraints c = contact_constraints(
+          limits,
+          stance_foot_load(problem.model(), link_trig(k.q), k.qd, k.qdd, k.torque(kLink1)));
+      for (int row = 0; row < kContactRows; ++row) g[row].push_back(c[row]);
+    }
+    for (int row = 0; row < kContactRows; ++row) {
+      const test::FineGridBound b =
+          test::fine_grid_bound(g[row], dt, h, problem.constraint_tolerance());
+      EXPECT_LE(b.maximum, b.allowed) << r->label() << ", contact row " << row;
+    }
+  }
+  s.friction_values = {0};
+  EXPECT_NE(test::error_of([&] { validate(s); }).find("friction-values"), std::string::npos);
 }
 
 // The physical filter admits the hip's dip between the nodes (the bound holds

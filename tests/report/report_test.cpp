@@ -61,12 +61,12 @@ TEST(Report, PlotWritesAScriptPerFigureAndGnuplotDrawsThem) {
   std::vector<fs::path> dirs = fixture_dirs();
   dirs.erase(dirs.begin());  // the sweep: tabulated, not drawn (refused below)
   const std::vector<Figure> figures = write_figures(dirs, dir.path());
-  // plan: Figures 2-4 and the animation; cobyla: the same; two replays: two
-  // each; the paired study: bands and violations for its direct arm, the
-  // inverse errors, and the errors per joint for each of its two inverse
-  // arms; the reproduction: cost against fixed tf, tf and J against the hip
-  // bound.
-  EXPECT_EQ(figures.size(), 4u + 4u + 2u + 2u + 5u + 2u);
+  // plan: Figures 2-4, the ground reaction and the animation; cobyla: the
+  // same; two replays: two each; the paired study: bands and violations for
+  // its direct arm, the inverse errors, and the errors per joint for each of
+  // its two inverse arms; the reproduction: cost against fixed tf, tf and J
+  // against the hip bound.
+  EXPECT_EQ(figures.size(), 5u + 5u + 2u + 2u + 5u + 2u);
   for (const Figure& f : figures) {
     EXPECT_TRUE(fs::exists(f.script)) << f.id;
     EXPECT_GT(fs::file_size(f.script), 100u) << f.id;
