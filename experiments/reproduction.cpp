@@ -343,8 +343,11 @@ class ReproductionRunner {
   // free optimum (carried over by variable name) and from the previous
   // value's, since random starts alone found other basins than the free
   // solve did.
+  // With `both_ways`, every value also starts from every other value's
+  // optimum before the rows are recorded: a scan whose constraint is not
+  // active (friction) would otherwise keep a worse basin at one value.
   void scan(ReproductionGroup group, const std::string& v, const std::vector<double>& values,
-            const std::function<void(ReproductionRow&, double)>& apply) {
+            const std::function<void(ReproductionRow&, double)>& apply, bool both_ways = false) {
     // Copied out: recording rows below may move the free row.
     std::optional<FirstStepProblem> free_problem;
     std::vector<double> free_x;
@@ -353,6 +356,7 @@ class ReproductionRunner {
       free_x = best_x(*free);
     }
     std::optional<Seed> previous;
+    std::vector<ReproductionRow> scanned;
     for (double value : values) {
       ReproductionRow row = multistart(group, v, 1.0, [&](ReproductionRow& r) { apply(r, value); });
       const FirstStepProblem problem(FiveLinkModel(row.parameters), row.definition);
@@ -361,6 +365,22 @@ class ReproductionRunner {
       if (previous) seeds.push_back(*previous);
       add_seeds(problem, row, seeds);
       previous.emplace(row.label(), best_x(row));
+      scanned.push_back(std::move(row));
+    }
+    if (both_ways) {
+      std::vector<Seed> optima;
+      for (const ReproductionRow& r : scanned) optima.emplace_back(r.label(), best_x(r));
+      for (std::size_t i = 0; i < scanned.size(); ++i) {
+        std::vector<Seed> others;
+        for (std::size_t j = 0; j < scanned.size(); ++j) {
+          if (j != i) others.push_back(optima[j]);
+        }
+        add_seeds(FirstStepProblem(FiveLinkModel(scanned[i].parameters), scanned[i].definition),
+                  scanned[i], others);
+      }
+    }
+    for (ReproductionRow& row : scanned) {
+      const FirstStepProblem problem(FiveLinkModel(row.parameters), row.definition);
       record(finished(model_, problem, std::move(row)));
     }
   }
@@ -404,21 +424,26 @@ class ReproductionRunner {
   }
 
   // The stance foot on the ground: contact on, mu scanned (the model's
-  // foot), then the sole's length scanned (the model's mu); each from the
-  // previous value's optimum too, as the other scans.
+  // foot), then the sole's length scanned (the model's mu); each from every
+  // other value's optimum too.
   void run_contact(const std::string& v) {
-    scan(ReproductionGroup::friction, v, s_.friction_values, [](ReproductionRow& r, double mu) {
-      r.friction = mu;
-      r.parameters.mu = mu;
-      r.definition.contact = ContactBounds{};
-    });
-    scan(ReproductionGroup::foot_length, v, s_.foot_length_scales,
-         [](ReproductionRow& r, double k) {
-           r.foot_scale = k;
-           r.parameters.heel0 *= k;
-           r.parameters.L0 *= k;
-           r.definition.contact = ContactBounds{};
-         });
+    scan(
+        ReproductionGroup::friction, v, s_.friction_values,
+        [](ReproductionRow& r, double mu) {
+          r.friction = mu;
+          r.parameters.mu = mu;
+          r.definition.contact = ContactBounds{};
+        },
+        true);
+    scan(
+        ReproductionGroup::foot_length, v, s_.foot_length_scales,
+        [](ReproductionRow& r, double k) {
+          r.foot_scale = k;
+          r.parameters.heel0 *= k;
+          r.parameters.L0 *= k;
+          r.definition.contact = ContactBounds{};
+        },
+        true);
   }
 
   // The paper's solver as it might have been run: one simplex on an exact

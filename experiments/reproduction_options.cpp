@@ -42,10 +42,10 @@ po::options_description reproduction_options() {
       "contact-variants", po::value<std::string>()->default_value(""),
       "presets re-solved with the stance foot on the ground (--contact on), at each of "
       "friction-values, then at each of foot-length-scales")(
-      "friction-values", po::value<std::string>()->default_value("0.4 0.6 0.8 1.2"),
-      "the friction coefficients mu of the contact scan (the model's foot)")(
-      "foot-length-scales", po::value<std::string>()->default_value("1 2 3 4"),
-      "factors on the stance foot's heel0 and L0 (the model's mu)")(
+      "friction-values", po::value<std::string>()->default_value("1.2 0.8 0.6 0.4"),
+      "the friction coefficients mu of the contact scan (the model's foot), generous to tight")(
+      "foot-length-scales", po::value<std::string>()->default_value("4 3 2 1"),
+      "factors on the stance foot's heel0 and L0 (the model's mu), generous to tight")(
       "paper-era-variants", po::value<std::string>()->default_value(""),
       "presets run by a single Nelder-Mead simplex on a penalty")(
       "paper-era-evals", po::value<std::string>()->default_value("2000 5000 10000 20000 50000"),
