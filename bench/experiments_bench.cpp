@@ -4,6 +4,8 @@
 // (0.3 s before and after the step).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "bench/spec_plan.hpp"
 #include "experiments/study_runner.hpp"
 
@@ -64,6 +66,36 @@ void BM_StudyTrials(benchmark::State& state) {
                          "paired: torque noise, butterworth, quintic spline (GCV)"};
   state.SetLabel(kinds[state.range(0)]);
 }
+// What the stance foot's contact events cost a direct trial (issue 29:
+// under 5 %): 200 torque-noise trials (1 %, 100 Hz cubic) on one thread,
+// the contact roots off and on (the runs stop at a fall either way, so both
+// integrate the same steps), on the spec plan (its centre of pressure off
+// the sole: events fire often) and on the default plan.
+void BM_ContactEventTrials(benchmark::State& state) {
+  StudyDefinition s;
+  s.levels = {0.01};
+  s.trials = 200;
+  s.replay.input = ReplayInput::sampled;
+  s.replay.events.contact = state.range(0) != 0;
+  StudyArm arm;
+  arm.name = "arm";
+  arm.direct.torque_noise = 1;
+  s.arms = {arm};
+  const StudyContext context(FiveLinkModel(),
+                             state.range(1) ? bench::default_plan() : bench::spec_plan(), s);
+  RunSettings run;
+  run.threads = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(run_trials(context, run).size());
+  state.SetItemsProcessed(state.iterations() * s.trials);
+  state.SetLabel(std::string(state.range(0) ? "contact events" : "no contact events") +
+                 (state.range(1) ? ", default plan" : ", spec plan"));
+}
+BENCHMARK(BM_ContactEventTrials)
+    ->ArgNames({"contact", "default_plan"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 BENCHMARK(BM_StudyTrials)
     ->ArgNames({"kind", "threads"})
     ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1, 2}})

@@ -112,6 +112,24 @@ void BM_PresetEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_PresetEvaluation)->DenseRange(0, 4);
 
+// What the stance foot's contact rows cost (issue 29: under 10 % of one
+// evaluation): the physiological reading with contact off and on, one
+// evaluation with and without gradients at its nominal start.
+void BM_ContactEvaluation(benchmark::State& state) {
+  FirstStepDefinition d = problem_preset("physiological");
+  if (state.range(0) == 0) d.contact.reset();
+  const FirstStepProblem problem(FiveLinkModel(), d);
+  std::vector<double> x = problem.nominal_start();
+  NlpEvaluation e;
+  for (auto _ : state) {
+    x[0] += 1e-12;
+    problem.evaluate(x, state.range(1) != 0, e);
+    benchmark::DoNotOptimize(e.cost);
+  }
+  state.SetLabel(state.range(0) ? "contact rows" : "no contact rows");
+}
+BENCHMARK(BM_ContactEvaluation)->ArgNames({"contact", "gradients"})->ArgsProduct({{0, 1}, {0, 1}});
+
 void BM_OptimizePreset(benchmark::State& state) {
   const char* name = kBenchedPresets[state.range(0)];
   const FirstStepProblem problem(FiveLinkModel(), problem_preset(name));

@@ -20,13 +20,12 @@ inline const PlannedMotion& spec_plan() {
 
 namespace gaitlab::bench {
 
-// The default reading's 2.3 m/s optimum (what `make demo` and the studies
-// run on), for the linear theory's rows.
+// The default reading's optimum at its own speed (what `make demo` and the
+// studies run on: physiological at 1.8 m/s, the foot on the ground), for
+// the linear theory's and the contact events' rows.
 inline const PlannedMotion& default_plan() {
   static const PlannedMotion motion = [] {
-    FirstStepDefinition d = problem_preset(kDefaultProblem);
-    d.speed = 2.3;
-    const FirstStepProblem problem(FiveLinkModel(), d);
+    const FirstStepProblem problem(FiveLinkModel(), problem_preset(kDefaultProblem));
     return problem.motion(
         solve_first_step(problem, SolverOptions{}, MultiStartSettings{}).search.best.x);
   }();

@@ -59,27 +59,36 @@ ContactLimits stance_contact_limits(const FiveLinkModel& model, double min_norma
   return {stance_foot(p), p.mu, min_normal_force_bw * weight, weight};
 }
 
+namespace {
+
+// The sole's middle and half-length.
+double middle(const FootGeometry& f) { return 0.5 * (f.toe - f.heel); }
+double half_length(const FootGeometry& f) { return 0.5 * (f.toe + f.heel); }
+
+}  // namespace
+
 ContactConstraints contact_constraints(const ContactLimits& c, const FootLoad& load) {
   const double Fx = load.force.x(), Fy = load.force.y(), T = load.ankle_torque;
-  const double W = c.weight, moment = c.weight * c.foot.length();
+  const double W = c.weight, h = half_length(c.foot), moment = W * h;
+  const double offset = T - middle(c.foot) * Fy;
   ContactConstraints g;
   g[kNormalForce] = (c.min_normal_force - Fy) / W;
-  g[kToeEdge] = (T - c.foot.toe * Fy) / moment;
-  g[kHeelEdge] = (-T - c.foot.heel * Fy) / moment;
-  g[kSlipForward] = (Fx - c.mu * Fy) / W;
-  g[kSlipBackward] = (-Fx - c.mu * Fy) / W;
+  g[kPressure] = (offset * offset - h * h * Fy * Fy) / (moment * moment);
+  g[kFriction] = (Fx * Fx - c.mu * c.mu * Fy * Fy) / (W * W);
   return g;
 }
 
-Eigen::Matrix<double, kContactRows, 3> contact_constraint_jacobian(const ContactLimits& c) {
-  const double W = c.weight, moment = c.weight * c.foot.length();
+Eigen::Matrix<double, kContactRows, 3> contact_constraint_jacobian(const ContactLimits& c,
+                                                                   const FootLoad& load) {
+  const double Fx = load.force.x(), Fy = load.force.y(), T = load.ankle_torque;
+  const double W = c.weight, h = half_length(c.foot), m = middle(c.foot), moment = W * h;
+  const double offset = T - m * Fy;
   Eigen::Matrix<double, kContactRows, 3> J;
   // Columns: Fx, Fy, T1.
   J.row(kNormalForce) << 0, -1 / W, 0;
-  J.row(kToeEdge) << 0, -c.foot.toe / moment, 1 / moment;
-  J.row(kHeelEdge) << 0, -c.foot.heel / moment, -1 / moment;
-  J.row(kSlipForward) << 1 / W, -c.mu / W, 0;
-  J.row(kSlipBackward) << -1 / W, -c.mu / W, 0;
+  J.row(kPressure) << 0, (-2 * m * offset - 2 * h * h * Fy) / (moment * moment),
+      2 * offset / (moment * moment);
+  J.row(kFriction) << 2 * Fx / (W * W), -2 * c.mu * c.mu * Fy / (W * W), 0;
   return J;
 }
 

@@ -70,16 +70,19 @@ FootLoad stance_foot_load(const FiveLinkModel& model, const LinkTrig& trig, cons
                           const Vector5& qdd, double ankle_torque);
 
 // A foot's contact constraints, g <= 0 when each holds, written without
-// dividing by Fy (docs/spec-extensions.md):
-//   normal_force   (F_min - Fy) / W                    the foot stays down
-//   toe_edge       (T1 - toe Fy) / (W l)               x_p <= toe: the heel stays down
-//   heel_edge      (-T1 - heel Fy) / (W l)             x_p >= -heel: the toe stays down
-//   slip_forward   (Fx - mu Fy) / W                    friction holds when the ground pushes
-//   forward slip_backward  (-Fx - mu Fy) / W                   ... and backward
-// W = M g scales forces and W l (l the foot's length) moments, so that one
-// tolerance (1e-6) means the same for each row: 1e-6 of body weight.
-enum ContactRow { kNormalForce, kToeEdge, kHeelEdge, kSlipForward, kSlipBackward };
-inline constexpr int kContactRows = 5;
+// dividing by Fy (docs/spec-extensions.md, "The foot on the ground"):
+//   normal_force  (F_min - Fy) / W                        the foot stays down
+//   pressure      ((T1 - c Fy)^2 - (h Fy)^2) / (W h)^2    -heel <= x_p <= toe
+//   friction      (Fx^2 - (mu Fy)^2) / W^2                |Fx| <= mu Fy
+// with c = (toe - heel) / 2 the sole's middle and h = (toe + heel) / 2 its
+// half-length. Given Fy >= F_min >= 0 (the first row), each squared row
+// holds exactly when its two-sided bound does: |T1 - c Fy| <= h Fy, |Fx| <=
+// mu Fy. One smooth row for each two-sided bound, as the torque limits'
+// (T/limit)^2 - 1, so the optimizer carries three rows per point, not five.
+// W = M g scales forces, so that one tolerance (1e-6) means about the same
+// in each row: 1e-6 of body weight, 1e-6 of the half-sole times weight.
+enum ContactRow { kNormalForce, kPressure, kFriction };
+inline constexpr int kContactRows = 3;
 
 struct ContactLimits {
   FootGeometry foot;
@@ -93,7 +96,8 @@ ContactLimits stance_contact_limits(const FiveLinkModel& model, double min_norma
 
 using ContactConstraints = std::array<double, kContactRows>;
 ContactConstraints contact_constraints(const ContactLimits& limits, const FootLoad& load);
-// d g / d(Fx, Fy, T1): constant, since every row is linear in the load.
-Eigen::Matrix<double, kContactRows, 3> contact_constraint_jacobian(const ContactLimits& limits);
+// d g / d(Fx, Fy, T1) at the load: rows as ContactRow, columns Fx, Fy, T1.
+Eigen::Matrix<double, kContactRows, 3> contact_constraint_jacobian(const ContactLimits& limits,
+                                                                   const FootLoad& load);
 
 }  // namespace gaitlab

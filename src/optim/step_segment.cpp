@@ -104,7 +104,7 @@ std::string StepSegment::inequality_name(std::size_t i, double duration) const {
   const std::size_t torque_row_count = static_cast<std::size_t>(torque_rows());
   if (i >= point_rows + torque_row_count) {
     static constexpr const char* kContactNames[kContactRows] = {
-        "Fy >= minimum", "CoP <= toe", "CoP >= -heel", "Fx <= mu Fy", "-Fx <= mu Fy"};
+        "Fy >= minimum", "CoP within the sole", "|Fx| <= mu Fy"};
     const std::size_t k = i - point_rows - torque_row_count;
     std::snprintf(when, sizeof when, " at t = %.4g s",
                   duration * static_cast<double>(k / kContactRows) / points);
@@ -481,25 +481,29 @@ void StepSegment::append_torque_constraint_jacobian(const Workspace& ws, std::sp
   }
 }
 
-// The contact rows: g = C (Fx, Fy, T1) with C constant (contact_constraint_
-// jacobian), so dg/d(q, qd, qdd) = C d(Fx, Fy, T1)/d(q, qd, qdd), the force's
-// partials from ground_force_derivatives and T1's from the inverse dynamics.
-void StepSegment::append_contact_constraint_jacobian(const Workspace& ws, std::span<const double> x,
-                                                     int dim, std::size_t row,
-                                                     NlpEvaluation& out) const {
+// The contact rows: g(Fx, Fy, T1), so dg/d(q, qd, qdd) = dg/d(Fx, Fy, T1)
+// d(Fx, Fy, T1)/d(q, qd, qdd), the force's partials from
+// ground_force_derivatives and T1's from the inverse dynamics.
+void StepSegment::append_contact_constraint_jacobian(const Workspace& ws,
+                                                     std::span<const double> x, int dim,
+                                                     std::size_t row, NlpEvaluation& out) const {
   if (!settings_.contact) return;
-  const Eigen::Matrix<double, kContactRows, 3> C = contact_constraint_jacobian(*settings_.contact);
   for (int p = 0; p < load_points(); ++p) {
     const PointKinematics k = load_point(ws, p);
-    const InverseDynamicsDerivatives D =
-        k.node >= 0 ? ws.node_derivatives[static_cast<std::size_t>(k.node)]
-                    : inverse_dynamics_derivatives(model_, *k.trig, k.qd, k.qdd);
+    std::optional<InverseDynamicsDerivatives> between;
+    if (k.node < 0) between = inverse_dynamics_derivatives(model_, *k.trig, k.qd, k.qdd);
+    const InverseDynamicsDerivatives& D =
+        k.node >= 0 ? ws.node_derivatives[static_cast<std::size_t>(k.node)] : *between;
     const GroundForceDerivatives F = ground_force_derivatives(model_, *k.trig, k.qd, k.qdd);
+    const auto ankle = torque_map().row(kLink1);
+    const FootLoad load{F.force, ankle.dot(D.generalized)};
+    const Eigen::Matrix<double, kContactRows, 3> C =
+        contact_constraint_jacobian(*settings_.contact, load);
     // The load's partials, rows Fx, Fy, T1.
     Eigen::Matrix<double, 3, 5> dq, dqd, dqdd;
-    dq << F.d_angles, torque_map().row(kLink1) * D.d_angles;
-    dqd << F.d_rates, torque_map().row(kLink1) * D.d_rates;
-    dqdd << F.d_accelerations, torque_map().row(kLink1) * D.d_accelerations;
+    dq << F.d_angles, ankle * D.d_angles;
+    dqd << F.d_rates, ankle * D.d_rates;
+    dqdd << F.d_accelerations, ankle * D.d_accelerations;
     const Eigen::Matrix<double, kContactRows, 5> gq = C * dq, gqd = C * dqd, gqdd = C * dqdd;
     for (int r = 0; r < kContactRows; ++r) {
       add_load_row_gradient(ws, x, k, gq.row(r), gqd.row(r), gqdd.row(r), 1.0,

@@ -287,9 +287,11 @@ TEST(CliOptimize, PhysiologicalBoundsAreOptionsAndThePlausibilityIsReported) {
   TempDir dir;
   // One joint's limit in N m (the swing knee's 96 N m is not reached),
   // the swing foot and thigh bounded: recorded, and reported when active.
+  // At 1.6 m/s, where 2 seeded starts find the contact-bounded step.
   const CommandResult r =
       gaitlab(dir,
-              "optimize --starts 2 --torque-limit 1000,1000,1000,96,1000 --torque-limit-unit N_m "
+              "optimize --starts 2 --speed 1.6 --torque-limit 1000,1000,1000,96,1000 "
+              "--torque-limit-unit N_m "
               "--max-foot-height 0.45 --swing-thigh-range-deg 60:150 --out " +
                   (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;

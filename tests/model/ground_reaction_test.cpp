@@ -119,7 +119,9 @@ TEST(GroundReaction, DerivativesMatchCentralDifferences) {
 }
 
 // Each row is zero on its boundary, negative inside and positive beyond,
-// and its Jacobian is the exact slope (every row is linear in the load).
+// on both sides of a two-sided bound; its Jacobian matches a central
+// difference (the rows are at most quadratic in the load, so the central
+// difference of step 1 N is exact but for roundoff, ~1e-16 relative).
 TEST(GroundReaction, ContactRowsChangeSignAtTheFootsEdgesAndFrictionLimit) {
   const FiveLinkModel model;
   const ContactLimits c = stance_contact_limits(model, 0.05);
@@ -131,20 +133,27 @@ TEST(GroundReaction, ContactRowsChangeSignAtTheFootsEdgesAndFrictionLimit) {
   };
   // Inside: CoP mid-foot, friction half the limit, load well above minimum.
   for (double g : rows(0.3 * c.mu * Fy, Fy, 0.05 * Fy)) EXPECT_LT(g, 0);
-  EXPECT_NEAR(rows(0, Fy, c.foot.toe * Fy)[kToeEdge], 0, 1e-15);
-  EXPECT_GT(rows(0, Fy, (c.foot.toe + 0.01) * Fy)[kToeEdge], 0);
-  EXPECT_NEAR(rows(0, Fy, -c.foot.heel * Fy)[kHeelEdge], 0, 1e-15);
-  EXPECT_GT(rows(0, Fy, -(c.foot.heel + 0.01) * Fy)[kHeelEdge], 0);
-  EXPECT_NEAR(rows(c.mu * Fy, Fy, 0)[kSlipForward], 0, 1e-15);
-  EXPECT_GT(rows(-1.01 * c.mu * Fy, Fy, 0)[kSlipBackward], 0);
+  // Rows of order 1: roundoff ~1e-15 on the boundary.
+  EXPECT_NEAR(rows(0, Fy, c.foot.toe * Fy)[kPressure], 0, 1e-14);
+  EXPECT_GT(rows(0, Fy, (c.foot.toe + 0.01) * Fy)[kPressure], 0);
+  EXPECT_NEAR(rows(0, Fy, -c.foot.heel * Fy)[kPressure], 0, 1e-14);
+  EXPECT_GT(rows(0, Fy, -(c.foot.heel + 0.01) * Fy)[kPressure], 0);
+  EXPECT_LT(rows(0, Fy, -(c.foot.heel - 0.01) * Fy)[kPressure], 0);
+  EXPECT_NEAR(rows(c.mu * Fy, Fy, 0)[kFriction], 0, 1e-14);
+  EXPECT_NEAR(rows(-c.mu * Fy, Fy, 0)[kFriction], 0, 1e-14);
+  EXPECT_GT(rows(1.01 * c.mu * Fy, Fy, 0)[kFriction], 0);
+  EXPECT_GT(rows(-1.01 * c.mu * Fy, Fy, 0)[kFriction], 0);
   EXPECT_NEAR(rows(0, c.min_normal_force, 0)[kNormalForce], 0, 1e-15);
   EXPECT_GT(rows(0, 0.5 * c.min_normal_force, 0)[kNormalForce], 0);
-  const Eigen::Matrix<double, kContactRows, 3> J = contact_constraint_jacobian(c);
-  const ContactConstraints base = rows(10, 700, 20);
+  const FootLoad at{{100, 700}, 20};
+  const Eigen::Matrix<double, kContactRows, 3> J = contact_constraint_jacobian(c, at);
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d step = Eigen::Vector3d::Unit(k);
-    const ContactConstraints moved = rows(10 + step(0), 700 + step(1), 20 + step(2));
-    for (int r = 0; r < kContactRows; ++r) EXPECT_NEAR(moved[r] - base[r], J(r, k), 1e-15);
+    const ContactConstraints plus = rows(100 + step(0), 700 + step(1), 20 + step(2));
+    const ContactConstraints minus = rows(100 - step(0), 700 - step(1), 20 - step(2));
+    for (int r = 0; r < kContactRows; ++r) {
+      EXPECT_NEAR((plus[r] - minus[r]) / 2, J(r, k), 1e-15) << "row " << r << ", column " << k;
+    }
   }
 }
 

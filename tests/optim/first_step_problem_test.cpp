@@ -57,9 +57,14 @@ void expect_gradients_match(const FirstStepProblem& p, const std::vector<double>
     for (std::size_t r = 0; r < p.inequality_count(); ++r) {
       // A torque row (T_j / limit_j)^2 - 1 rounds like (T_scale / limit)^2:
       // T sums gravity moments up to m g (L1 + L2) ~ 750 N m, some 3 times
-      // the limits, so its rounding is ~10 times an O(1) value's.
+      // the limits, so its rounding is ~10 times an O(1) value's. So does
+      // the centre of pressure's row, ((T1 - c Fy) / (W h))^2 - ..., with
+      // W h ~ 98 N m, and the friction row is its like in Fx / W.
       const std::string name = p.inequality_name(r, x);
-      const double scale = name.find("|T") != std::string::npos ? 10.0 : 1.0;
+      const bool squared = name.find("|T") != std::string::npos ||
+                           name.find("CoP within") != std::string::npos ||
+                           name.find("mu Fy") != std::string::npos;
+      const double scale = squared ? 10.0 : 1.0;
       check(e.inequality_jacobian[r * n + j], plus.inequality[r], minus.inequality[r], scale, name);
     }
   }
@@ -144,12 +149,12 @@ TEST(FirstStepProblem, GradientsMatchFiniteDifferencesForTheContactRows) {
   d.constraint_refinement = 3;
   d.contact = ContactBounds{};
   const FirstStepProblem contact(FiveLinkModel(), d);
-  // 3 path rows at 59 points, 5 contact rows at 61, 3 at tf (knees, hip travel).
-  EXPECT_EQ(contact.inequality_count(), 3u * 59 + 5 * 61 + 3);
+  // 3 path rows at 59 points, 3 contact rows at 61, 3 at tf (knees, hip travel).
+  EXPECT_EQ(contact.inequality_count(), 3u * 59 + 3 * 61 + 3);
   expect_gradients_match(contact, near_nominal(contact, 49));
   d.torque_limits = TorqueLimits{Vector5(3.5, 3.0, 2.0, 1.2, 3.0), true};
   const FirstStepProblem both(FiveLinkModel(), d);
-  EXPECT_EQ(both.inequality_count(), 3u * 59 + 10 * 61 + 3);
+  EXPECT_EQ(both.inequality_count(), 3u * 59 + 8 * 61 + 3);
   expect_gradients_match(both, near_nominal(both, 50));
   d.fixed_duration = 0.7;
   const FirstStepProblem fixed(FiveLinkModel(), d);

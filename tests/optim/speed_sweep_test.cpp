@@ -10,12 +10,12 @@
 namespace gaitlab {
 namespace {
 
-// The default reading over 1.3-1.5 m/s on a coarse grid (N = 40) with 2
-// starts per speed: solved alone, 1.3 and 1.5 m/s end infeasible and 1.4
-// converges (deterministic: seeded starts), so the neighbours have work.
+// The default reading over 1.1-1.3 m/s on a coarse grid (N = 40) with 2
+// starts per speed: solved alone, 1.2 m/s ends infeasible and 1.1 and 1.3
+// converge (deterministic: seeded starts), so the neighbours have work.
 std::vector<FirstStepProblem> sweep_problems() {
   std::vector<FirstStepProblem> problems;
-  for (double v : {1.3, 1.4, 1.5}) {
+  for (double v : {1.1, 1.2, 1.3}) {
     FirstStepDefinition d = problem_preset(kDefaultProblem);
     d.speed = v;
     d.intervals = 40;
