@@ -438,9 +438,21 @@ void violation_figures(StudyFigures& f) {
   const std::vector<std::string> direct = summary.arms_on("direct");
   // Violation rates and times against level, one panel each.
   for (const std::string& arm : direct) {
-    const std::string kinds[] = {
-        "any_violation", "ankle_scuff", "stance_knee_hyperextension", "swing_knee_hyperextension",
-        "trunk_tilt",    "fall"};
+    // The posture's violations, the stance foot's (contact events) and the
+    // early touchdown, an outcome counted apart.
+    const std::vector<std::pair<std::string, std::string>> kinds = {
+        {"any_violation", "any"},
+        {"ankle_scuff", "ankle scuff"},
+        {"stance_knee_hyperextension", "stance knee hyperext."},
+        {"swing_knee_hyperextension", "swing knee hyperext."},
+        {"trunk_tilt", "trunk tilt"},
+        {"fall", "fall"},
+        {"heel_rise", "heel rise"},
+        {"toe_lift", "toe lift"},
+        {"lift_off", "lift-off"},
+        {"slip", "slip"},
+        {"early_touchdown", "early touchdown (not a violation)"}};
+    const std::size_t n = kinds.size();
     std::ostringstream data;
     data << "# level index, then per event: rate low high; then median t > 1 deg, median t to "
             "violation\n";
@@ -453,7 +465,7 @@ void violation_figures(StudyFigures& f) {
     }
     for (std::size_t l = 0; l < levels.size(); ++l) {
       data << l;
-      for (const std::string& k : kinds) {
+      for (const auto& [k, name] : kinds) {
         data << ' ' << summary.cell(arm, levels[l], k, "rate") << ' '
              << summary.cell(arm, levels[l], k, "rate_low") << ' '
              << summary.cell(arm, levels[l], k, "rate_high");
@@ -469,16 +481,21 @@ void violation_figures(StudyFigures& f) {
       << "set lmargin at screen 0.17\nset rmargin at screen 0.62\nset key outside right center "
          "font ',17'\n"
       << "unset xlabel\nset ylabel 'rate (95 % CI)'\nset yrange [-0.05:1.05]\nset grid\n"
-      << "array K[6] = ['any', 'ankle scuff', 'stance knee hyperext.', 'swing knee hyperext.', "
-         "'trunk tilt', 'fall']\n"
-      << "plot for [k=1:6] '" << id
-      << ".dat' u ($1 + 0.04*(k-3.5)):(column(3*k-1)):(column(3*k)):(column(3*k+1)) "
-      << "w yerrorlines lw 2 t K[k]\n"
+      << "array K[" << n << "] = [";
+    for (std::size_t k = 0; k < n; ++k) s << (k ? ", " : "") << "'" << kinds[k].second << "'";
+    s << "]\n"
+      // gnuplot's eight colours, then the same dashed: no two series alike.
+      << "plot for [k=1:" << std::min<std::size_t>(n, 8) << "] '" << id
+      << ".dat' u ($1 + 0.02*(k-" << (n + 1) / 2.0
+      << ")):(column(3*k-1)):(column(3*k)):(column(3*k+1)) w yerrorlines lw 2 lc k pt k t K[k], "
+      << "for [k=9:" << n << "] '" << id << ".dat' u ($1 + 0.02*(k-" << (n + 1) / 2.0
+      << ")):(column(3*k-1)):(column(3*k)):(column(3*k+1)) w yerrorlines lw 2 lc k pt k dt 2 "
+      << "t K[k]\n"
       << "set xlabel 'noise level'\nset ylabel 'median t (s)'\n";
     if (any_time) {
-      s << "set yrange [0:*]\nplot '" << id
-        << ".dat' u 1:20 w lp lw 2 pt 7 t 'to 1 deg', '' u 1:21 w lp lw 2 pt 5 t 'to first "
-           "violation'\n";
+      s << "set yrange [0:*]\nplot '" << id << ".dat' u 1:" << 3 * n + 2
+        << " w lp lw 2 pt 7 t 'to 1 deg', '' u 1:" << 3 * n + 3
+        << " w lp lw 2 pt 5 t 'to first violation'\n";
     } else {
       // No median time at any level (a closed loop may hold every trial within
       // 1 deg), and gnuplot refuses a plot whose every point is undefined: a constant
