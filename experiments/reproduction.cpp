@@ -118,10 +118,9 @@ SearchBounds widened(const SearchBounds& b, double scale) {
 void validate(const ReproductionSettings& s) {
   require(std::isfinite(s.speed) && s.speed > 0, "speed must be a positive number (m/s)");
   require(!s.variants.empty(), "variants: name at least one problem preset");
-  for (const auto* list :
-       {&s.variants, &s.bounds_variants, &s.fixed_tf_variants, &s.hip_bound_variants,
-        &s.paper_era_variants, &s.torque_limit_variants, &s.foot_height_variants,
-        &s.contact_variants}) {
+  for (const auto* list : {&s.variants, &s.bounds_variants, &s.fixed_tf_variants,
+                           &s.hip_bound_variants, &s.paper_era_variants, &s.torque_limit_variants,
+                           &s.foot_height_variants, &s.contact_variants}) {
     for (const std::string& v : *list) problem_preset(v);  // throws naming the choices
   }
   require(s.starts >= 2, "starts must be at least 2 (stability compares half of them with all)");

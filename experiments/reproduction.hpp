@@ -72,12 +72,12 @@ struct ReproductionSettings {
   // model's foot), and at each length of the stance foot's sole (heel0 and
   // L0 times the factor, the model's mu).
   std::vector<std::string> contact_variants;
-  std::vector<double> friction_values;     // mu
-  std::vector<double> foot_length_scales;  // times the model's heel0 and L0
-  std::vector<std::string> paper_era_variants;     // presets run as the paper might have
-  std::vector<int> paper_era_evaluations;          // Nelder-Mead evaluation limits
-  std::vector<double> paper_era_start_tf;          // s, the start's duration
-  std::vector<int> paper_era_restarts{0};          // simplex restarts within the budget
+  std::vector<double> friction_values;          // mu
+  std::vector<double> foot_length_scales;       // times the model's heel0 and L0
+  std::vector<std::string> paper_era_variants;  // presets run as the paper might have
+  std::vector<int> paper_era_evaluations;       // Nelder-Mead evaluation limits
+  std::vector<double> paper_era_start_tf;       // s, the start's duration
+  std::vector<int> paper_era_restarts{0};       // simplex restarts within the budget
   PhysicalStep physical;
 };
 

@@ -484,9 +484,9 @@ void StepSegment::append_torque_constraint_jacobian(const Workspace& ws, std::sp
 // The contact rows: g(Fx, Fy, T1), so dg/d(q, qd, qdd) = dg/d(Fx, Fy, T1)
 // d(Fx, Fy, T1)/d(q, qd, qdd), the force's partials from
 // ground_force_derivatives and T1's from the inverse dynamics.
-void StepSegment::append_contact_constraint_jacobian(const Workspace& ws,
-                                                     std::span<const double> x, int dim,
-                                                     std::size_t row, NlpEvaluation& out) const {
+void StepSegment::append_contact_constraint_jacobian(const Workspace& ws, std::span<const double> x,
+                                                     int dim, std::size_t row,
+                                                     NlpEvaluation& out) const {
   if (!settings_.contact) return;
   for (int p = 0; p < load_points(); ++p) {
     const PointKinematics k = load_point(ws, p);

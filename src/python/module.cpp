@@ -253,9 +253,8 @@ Plan optimize(std::optional<double> speed, std::optional<std::string> problem,
     const std::vector<std::string> tokens = keyword_tokens(options, all);
     const po::variables_map vm = parse_tokens(options, tokens);
     require(samples >= 2 && samples <= 1'000'000, "samples", "must be in 2..1000000");
-    const FirstStepProblem first_step(
-        with_foot_options(vm, model ? model->model : FiveLinkModel()),
-        first_step_definition_from(vm));
+    const FirstStepProblem first_step(with_foot_options(vm, model ? model->model : FiveLinkModel()),
+                                      first_step_definition_from(vm));
     const SolverOptions solver = solver_options_from(vm);
     const MultiStartSettings starts = multistart_settings_from(vm);
     const auto began = std::chrono::steady_clock::now();

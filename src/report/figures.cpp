@@ -146,11 +146,14 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   write_text(out / (id + "_frames.dat"), "# one stick figure per index\n" + frames.str());
   write_text(out / (id + "_reaction.dat"),
              "# t (s), Fx, Fy (N), centre of pressure x (m from the stance ankle; NaN where "
-             "Fy <= 0)\n" + reaction.str());
-  write_text(out / (id + "_pressure.dat"), "# centre of pressure x, 0 (m), t/tf\n" + pressure.str());
+             "Fy <= 0)\n" +
+                 reaction.str());
+  write_text(out / (id + "_pressure.dat"),
+             "# centre of pressure x, 0 (m), t/tf\n" + pressure.str());
   write_text(out / (id + "_forces.dat"),
              "# ground force at the exposures: from (x_p, 0), (Fx, Fy) at 0.25 m per body "
-             "weight, t/tf\n" + forces.str());
+             "weight, t/tf\n" +
+                 forces.str());
 
   const std::string names[] = {"{/Symbol q}_1 stance shank", "{/Symbol q}_2 stance thigh",
                                "{/Symbol q}_3 swing thigh", "{/Symbol q}_4 swing shank",
@@ -485,8 +488,8 @@ void violation_figures(StudyFigures& f) {
     for (std::size_t k = 0; k < n; ++k) s << (k ? ", " : "") << "'" << kinds[k].second << "'";
     s << "]\n"
       // gnuplot's eight colours, then the same dashed: no two series alike.
-      << "plot for [k=1:" << std::min<std::size_t>(n, 8) << "] '" << id
-      << ".dat' u ($1 + 0.02*(k-" << (n + 1) / 2.0
+      << "plot for [k=1:" << std::min<std::size_t>(n, 8) << "] '" << id << ".dat' u ($1 + 0.02*(k-"
+      << (n + 1) / 2.0
       << ")):(column(3*k-1)):(column(3*k)):(column(3*k+1)) w yerrorlines lw 2 lc k pt k t K[k], "
       << "for [k=9:" << n << "] '" << id << ".dat' u ($1 + 0.02*(k-" << (n + 1) / 2.0
       << ")):(column(3*k-1)):(column(3*k)):(column(3*k+1)) w yerrorlines lw 2 lc k pt k dt 2 "

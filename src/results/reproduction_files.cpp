@@ -11,8 +11,7 @@ namespace {
 
 std::string number(double v) { return format_double(v); }
 
-TextTable rows_table(const std::vector<ReproductionRow>& rows,
-                     const PhysicalStep& physical) {
+TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalStep& physical) {
   TextTable t;
   t.columns = {"group",
                "variant",
@@ -52,8 +51,8 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows,
   // Plausibility (optim/plausibility.hpp): the same items for every row.
   std::vector<Plausibility> human;
   for (const ReproductionRow& r : rows)
-    human.push_back(
-        plausibility(FirstStepProblem(FiveLinkModel(r.parameters), r.definition), r.solution.report));
+    human.push_back(plausibility(FirstStepProblem(FiveLinkModel(r.parameters), r.definition),
+                                 r.solution.report));
   if (!human.empty()) {
     for (const PlausibilityItem& i : human.front().items) t.columns.push_back(i.key);
     t.columns.push_back("outside_human");

@@ -257,8 +257,7 @@ TEST(Reproduction, ContactScanSolvesEachRowOnItsOwnFoot) {
     std::array<std::vector<double>, kContactRows> g;
     for (const TrajectorySample& k : plan) {
       const ContactConstraints c = contact_constraints(
-          limits,
-          stance_foot_load(problem.model(), link_trig(k.q), k.qd, k.qdd, k.torque(kLink1)));
+          limits, stance_foot_load(problem.model(), link_trig(k.q), k.qd, k.qdd, k.torque(kLink1)));
       for (int row = 0; row < kContactRows; ++row) g[row].push_back(c[row]);
     }
     for (int row = 0; row < kContactRows; ++row) {
