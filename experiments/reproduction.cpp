@@ -125,11 +125,14 @@ void validate(const ReproductionSettings& s) {
   }
   require(s.starts >= 2, "starts must be at least 2 (stability compares half of them with all)");
   require(s.max_starts >= s.starts, "max-starts must be at least starts");
+  require(s.max_starts <= 10000, "max-starts must be at most 10000");
   for (double scale : s.bounds_scales) {
     require(std::isfinite(scale) && scale >= 1, "bounds-scales must be numbers >= 1");
   }
   for (double tf : s.fixed_tf_values) {
-    require(std::isfinite(tf) && tf > 0, "fixed-tf-values must be positive (s)");
+    // A plan's duration lies in 0.001 .. 100 s (io/plan_file.cpp).
+    require(std::isfinite(tf) && tf >= 1e-3 && tf <= 100,
+            "fixed-tf-values must be in 0.001 .. 100 s");
   }
   for (double h : s.hip_bound_values) {
     require(std::isfinite(h) && h > 0 && h < 1, "hip-bound-values must be in (0, 1)");

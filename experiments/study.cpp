@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+
+#include "util/format_double.hpp"
 #include "util/named_values.hpp"
 
 namespace gaitlab {
@@ -17,9 +19,12 @@ StudySide parse_study_side(const std::string& name) { return parse_named(kSides,
 
 void validate(const StudyDefinition& s) {
   if (s.levels.empty()) throw std::invalid_argument("study: levels must list at least one level");
+  // A level scales each perturbation's own unit (a torque's RMS, a
+  // parameter, the angles' excursion): 10, a thousand per cent, is beyond
+  // any measurement and keeps every perturbed sample finite (issue 35, D7).
   for (double level : s.levels) {
-    if (!std::isfinite(level) || level < 0) {
-      throw std::invalid_argument("study: levels must be finite and not negative");
+    if (!std::isfinite(level) || level < 0 || level > 10) {
+      throw std::invalid_argument("study: levels must be in 0 .. 10, not " + format_double(level));
     }
   }
   if (s.trials < 1) throw std::invalid_argument("study: trials must be at least 1");

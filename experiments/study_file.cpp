@@ -135,6 +135,14 @@ auto in_section(const std::filesystem::path& file, const std::string& section, F
 }  // namespace
 
 StudyFile load_study_file(const std::filesystem::path& file, const StudyOverrides& overrides) {
+  // Every section is one the study reads (issue 35, D8: "[arms.white]" was
+  // ignored, and its arm with it).
+  for (const std::string& section : section_names(file, "")) {
+    if (section == "study" || section == "scan" || section.rfind("arm.", 0) == 0) continue;
+    throw FileError(file.string() + ": [" + section +
+                    "]: not a section of a study file ([study], [arm.NAME], and [scan] for "
+                    "gain-scan)");
+  }
   const po::variables_map vm = read_section(file, "study", study_section_options());
   StudyFile f;
   StudyDefinition& s = f.study;

@@ -62,6 +62,7 @@ add_executable(gaitlab_tests
   cli/cli_test.cpp
   cli/reliability_test.cpp
   cli/output_safety_test.cpp
+  cli/input_safety_test.cpp
   cli/opensim_cli_test.cpp
   cli/sensitivity_cli_test.cpp
   cli/feedback_cli_test.cpp)

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <stdexcept>
+#include <string>
+
+#include "io/file_error.hpp"
 
 namespace gaitlab {
 namespace {
@@ -20,12 +23,15 @@ struct Descriptor {
 
 }  // namespace
 
-FileBytes::FileBytes(const std::filesystem::path& path) {
-  const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+FileBytes::FileBytes(const std::filesystem::path& path, std::uintmax_t limit) {
+  // By the path's kind before opening: a FIFO's open would wait for a writer.
+  require_input_file(path, limit);
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (file.fd < 0) throw std::runtime_error(path.string() + ": cannot open for reading");
   struct stat status {};
   if (::fstat(file.fd, &status) != 0) throw std::runtime_error(path.string() + ": read error");
-  if (S_ISREG(status.st_mode) && status.st_size > 0) {
+  if (!S_ISREG(status.st_mode)) require_input_file(path, limit);  // replaced meanwhile
+  if (status.st_size > 0) {
     const auto size = static_cast<std::size_t>(status.st_size);
     void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.fd, 0);
     if (p != MAP_FAILED) {
@@ -35,13 +41,18 @@ FileBytes::FileBytes(const std::filesystem::path& path) {
       return;
     }
   }
-  // Not mappable (a pipe, a terminal, an empty or special file): read it.
+  // Not mappable (empty, or /proc's files that say size 0): read it, to
+  // the limit.
   char buffer[1 << 16];
   for (;;) {
     const ::ssize_t got = ::read(file.fd, buffer, sizeof buffer);
     if (got == 0) break;
     if (got < 0) throw std::runtime_error(path.string() + ": read error");
     read_.append(buffer, static_cast<std::size_t>(got));
+    if (read_.size() > limit) {
+      throw FileError(path.string() + ": more than the " + std::to_string(limit) +
+                      " bytes an input may have");
+    }
   }
   data_ = read_.data();
   size_ = read_.size();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/input_file_check.hpp"
 
 namespace gaitlab {
 
@@ -15,6 +16,7 @@ void write_json_file(const std::filesystem::path& path, const Json& json) {
 }
 
 Json read_json_file(const std::filesystem::path& path) {
+  require_input_file(path, kMaxDocumentBytes);
   std::ifstream in(path);
   if (!in || !std::filesystem::is_regular_file(path)) {
     throw FileError(path.string() + ": cannot open");

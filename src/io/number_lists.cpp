@@ -52,13 +52,37 @@ std::vector<std::string> parse_word_list(const std::string& text) {
   return words;
 }
 
+namespace {
+
+// A list's commas separate items: "0,,1", ",1" or "1," has an empty one
+// (issue 35, D8: it read as 0, 1), which is a typo, not a list.
+void require_no_empty_item(const std::string& text, const std::string& name) {
+  bool item = false, comma = false;
+  for (char c : text) {
+    if (c == ',') {
+      if (!item) throw std::invalid_argument(name + ": '" + text + "' has an empty item");
+      item = false;
+      comma = true;
+    } else if (!blank(c)) {
+      item = true;
+    } else if (item) {
+      comma = false;  // a blank ends an item as a comma would
+    }
+  }
+  if (comma && !item) throw std::invalid_argument(name + ": '" + text + "' has an empty item");
+}
+
+}  // namespace
+
 std::vector<double> parse_number_list(const std::string& text, const std::string& name) {
+  require_no_empty_item(text, name);
   std::vector<double> values;
   for (const std::string& w : parse_word_list(text)) values.push_back(parse_number(w, name));
   return values;
 }
 
 std::vector<int> parse_integer_list(const std::string& text, const std::string& name) {
+  require_no_empty_item(text, name);
   std::vector<int> values;
   for (const std::string& w : parse_word_list(text)) {
     const double v = parse_number(w, name);

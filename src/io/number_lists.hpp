@@ -13,8 +13,9 @@ namespace gaitlab {
 // A finite number, the whole text (surrounding blanks allowed).
 double parse_number(const std::string& text, const std::string& name);
 
-// Items separated by commas or blanks (or both), each a finite number;
-// integers when `integers` (refused otherwise).
+// Items separated by commas or blanks (or both), each a finite number
+// (parse_integer_list: each a whole number); an empty item between commas
+// ("0,,1", "1,") is refused, naming the setting.
 std::vector<double> parse_number_list(const std::string& text, const std::string& name);
 std::vector<int> parse_integer_list(const std::string& text, const std::string& name);
 // Words separated by blanks or commas.

@@ -1,5 +1,6 @@
 #include "io/opensim_files.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -37,18 +38,28 @@ std::string parent_path(const char* name) {
   return std::string(name) == "ground" ? "/ground" : "/bodyset/" + std::string(name);
 }
 
+// A column by name, each value within +-bound (in the file's unit; the
+// lab's CSV readers' ranges, io/trajectory_csv.cpp, docs/reliability.md).
 std::vector<double> column(const OpenSimTable& table, const std::string& name,
-                           const std::filesystem::path& path) {
+                           const std::filesystem::path& path, double bound, const char* unit) {
   const auto index = table.data.column_index(name);
   if (!index) throw FileError(path.string() + ": no column '" + name + "'");
   std::vector<double> values;
   values.reserve(table.data.row_count());
-  for (const std::span<const double> row : table.data.rows()) values.push_back(row[*index]);
+  for (std::size_t r = 0; r < table.data.row_count(); ++r) {
+    const double v = table.data.row(r)[*index];
+    if (!(std::abs(v) <= bound)) {
+      throw FileError(path.string() + ":" + std::to_string(table.data.line_numbers[r]) +
+                      ": column '" + name + "' = " + format_double(v) + " lies outside +-" +
+                      format_double(bound) + " " + unit + " (docs/reliability.md, \"Limits\")");
+    }
+    values.push_back(v);
+  }
   return values;
 }
 
 std::vector<double> increasing_times(const OpenSimTable& table, const std::filesystem::path& path) {
-  std::vector<double> t = column(table, "time", path);
+  std::vector<double> t = column(table, "time", path, 1e6, "s");
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (!(t[i] > t[i - 1])) {
       throw FileError(path.string() + ":" + std::to_string(table.data.line_numbers[i]) + ": time " +
@@ -247,10 +258,11 @@ AngleTable read_opensim_angles(const std::filesystem::path& path) {
   AngleTable angles;
   angles.t = increasing_times(table, path);
   std::array<std::vector<double>, 5> joint;
-  for (Eigen::Index j = 0; j < 5; ++j) {
-    joint[j] = column(table, opensim_coordinate_names()[j], path);
-  }
   const double scale = table.in_degrees ? kRadPerDeg : 1.0;
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    joint[j] = column(table, opensim_coordinate_names()[j], path, 1e3 / scale,
+                      table.in_degrees ? "deg" : "rad");
+  }
   angles.q.reserve(angles.t.size());
   for (std::size_t i = 0; i < angles.t.size(); ++i) {
     Vector5 phi;
@@ -265,7 +277,9 @@ TorqueTable read_opensim_moments(const std::filesystem::path& path) {
   TorqueTable torques;
   torques.t = increasing_times(table, path);
   std::array<std::vector<double>, 5> chain;
-  for (Eigen::Index j = 0; j < 5; ++j) chain[j] = column(table, opensim_moment_name(j), path);
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    chain[j] = column(table, opensim_moment_name(j), path, 1e7, "N m");
+  }
   torques.torque.reserve(torques.t.size());
   for (std::size_t i = 0; i < torques.t.size(); ++i) {
     Vector5 c;

@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/file_error.hpp"
+#include "io/input_file_check.hpp"
 #include "util/trim.hpp"
 
 namespace gaitlab {
@@ -48,6 +49,7 @@ std::size_t header_count(std::string_view value, const std::string& where) {
 }  // namespace
 
 OpenSimTable read_opensim_table(const std::filesystem::path& path) {
+  require_input_file(path, kMaxTableBytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path.string() + ": cannot open for reading");
   OpenSimTable table;

@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "io/file_error.hpp"
+#include "io/input_file_check.hpp"
 
 namespace gaitlab {
 namespace {
@@ -42,16 +43,11 @@ bool same_file(const fs::path& a, const fs::path& b) {
 }  // namespace
 
 void require_replaceable_file(const fs::path& out, std::span<const InputPath> inputs) {
+  if (out.empty()) throw FileError("an output's name is empty: give it a path");
   std::error_code ec;
   const fs::file_status status = fs::status(out, ec);
   if (fs::exists(status) && !fs::is_regular_file(status)) {
-    const char* kind = fs::is_directory(status)        ? "a directory"
-                       : fs::is_character_file(status) ? "a character device"
-                       : fs::is_block_file(status)     ? "a block device"
-                       : fs::is_fifo(status)           ? "a pipe"
-                       : fs::is_socket(status)         ? "a socket"
-                                                       : "not a regular file";
-    throw FileError(out.string() + ": exists and is " + kind +
+    throw FileError(out.string() + ": exists and is " + file_kind_name(status) +
                     "; a result replaces its file whole, so --out must be a regular file or a "
                     "new path");
   }
@@ -64,6 +60,7 @@ void require_replaceable_file(const fs::path& out, std::span<const InputPath> in
 }
 
 void require_apart_from_inputs(const fs::path& out, std::span<const InputPath> inputs) {
+  if (out.empty()) throw FileError("an output's name is empty: give it a path");
   const fs::path where = resolved(out);
   for (const InputPath& input : inputs) {
     const fs::path in = resolved(input.path);

@@ -2,10 +2,11 @@
 
 #include <boost/program_options.hpp>
 
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include "io/file_error.hpp"
+#include "io/input_file_check.hpp"
 
 namespace gaitlab {
 
@@ -13,14 +14,16 @@ namespace po = boost::program_options;
 
 ModelParameters read_parameter_file(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in || !std::filesystem::is_regular_file(path)) {
+  require_input_file(path, kMaxDocumentBytes);  // before the open: a FIFO's would wait
+  if (!std::filesystem::is_regular_file(path)) {
     throw FileError(file + ": cannot open parameter file (not a readable file)");
   }
+  const std::string text = read_document_text(path);  // a byte-order mark skipped
+  std::istringstream in(text);
   // The parameters live in [model]; a file without that section (a typo in
   // its header, another kind of file) would silently give the paper's.
   {
-    std::ifstream scan(path);
+    std::istringstream scan(text);
     bool found = false;
     for (std::string line; !found && std::getline(scan, line);) {
       const auto first = line.find_first_not_of(" \t");

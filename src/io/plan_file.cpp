@@ -1,8 +1,10 @@
 #include "io/plan_file.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
+#include "io/input_file_check.hpp"
 #include "model/types.hpp"
 #include "util/format_double.hpp"
 
@@ -11,10 +13,37 @@ namespace {
 
 Json state_json(const BoundaryState& s) { return Json::array({s.value, s.rate, s.acceleration}); }
 
-BoundaryState state_from(const Json& j) {
+// The ranges the trajectory readers accept (io/trajectory_csv.cpp, docs/
+// reliability.md "Limits"): a plan beyond them would overflow its samples
+// (issue 35, D7: a coefficient of 1e300 reached the writer as inf).
+constexpr double kMaxAngle = 1e3, kMaxRate = 1e5, kMaxAcceleration = 1e7;
+
+double bounded(const Json& j, double bound, const std::string& what) {
+  const double v = j.get<double>();
+  if (!(std::abs(v) <= bound)) {
+    throw std::runtime_error(what + " = " + format_double(v) + " lies outside +-" +
+                             format_double(bound));
+  }
+  return v;
+}
+
+BoundaryState state_from(const Json& j, const std::string& what) {
   if (!j.is_array() || j.size() != 3)
-    throw std::runtime_error("expected [value, rate, acceleration]");
-  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+    throw std::runtime_error(what + ": expected [value, rate, acceleration]");
+  return {bounded(j[0], kMaxAngle, what + " value (rad)"),
+          bounded(j[1], kMaxRate, what + " rate (rad/s)"),
+          bounded(j[2], kMaxAcceleration, what + " acceleration (rad/s^2)")};
+}
+
+std::vector<double> coefficients_from(const Json& j, const std::string& what) {
+  if (!j.is_array() || j.size() > 50) {
+    throw std::runtime_error(what + ": expected at most 50 Fourier coefficients");
+  }
+  std::vector<double> v;
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    v.push_back(bounded(j[k], kMaxAngle, what + "[" + std::to_string(k) + "] (rad)"));
+  }
+  return v;
 }
 
 PlannedMotion plan_from(const Json& plan, const char* key) {
@@ -29,9 +58,22 @@ PlannedMotion plan_from(const Json& plan, const char* key) {
     const Json& c = plan.at("coordinates");
     if (!c.is_array() || c.size() != 5) throw std::runtime_error("coordinates: expected 5 entries");
     const auto coordinate = [&](std::size_t j) {
-      return QuinticFourier(state_from(c[j].at("start")), state_from(c[j].at("end")),
-                            c[j].at("cosine").get<std::vector<double>>(),
-                            c[j].at("sine").get<std::vector<double>>(), duration);
+      // Each named for its place, in q order (issue 35, D8: "th9" or a
+      // second "th1" passed).
+      const std::string name = "th" + std::to_string(kLinkNumber[j]);
+      if (c[j].contains("name") && c[j].at("name") != name) {
+        throw std::runtime_error("coordinates[" + std::to_string(j) + "]: named " +
+                                 c[j].at("name").dump() + ", expected \"" + name +
+                                 "\" (th1, th2, th3, th4, th6 in that order)");
+      }
+      const std::string what = "coordinates[" + std::to_string(j) + "] (" + name + ")";
+      const std::vector<double> cosine = coefficients_from(c[j].at("cosine"), what + ".cosine");
+      const std::vector<double> sine = coefficients_from(c[j].at("sine"), what + ".sine");
+      if (cosine.size() != sine.size()) {
+        throw std::runtime_error(what + ": as many sine as cosine coefficients needed");
+      }
+      return QuinticFourier(state_from(c[j].at("start"), what + ".start"),
+                            state_from(c[j].at("end"), what + ".end"), cosine, sine, duration);
     };
     return PlannedMotion(
         {coordinate(0), coordinate(1), coordinate(2), coordinate(3), coordinate(4)});
@@ -60,6 +102,7 @@ Json plan_json(const PlannedMotion& plan) {
 PlanFile read_plan_file(const std::filesystem::path& path) {
   const std::filesystem::path file =
       std::filesystem::is_directory(path) ? path / "summary.json" : path;
+  require_input_file(file, kMaxDocumentBytes);
   std::ifstream in(file);
   if (!in || !std::filesystem::is_regular_file(file))
     throw FileError(file.string() + ": cannot open plan (summary.json of gaitlab optimize)");

@@ -12,6 +12,8 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +27,25 @@ namespace gaitlab {
 inline constexpr const char* kResultRecords[] = {
     "summary.json",      "sweep.json",       "replay.json", "study.json",
     "reproduction.json", "sensitivity.json", "export.json", "scan.json"};
+
+// An exclusive lock on one output, keyed on its real path (symlinks of
+// the existing part resolved, so two names of one place share it): flock
+// on ".NAME.lock" beside it, released by the kernel when the process dies.
+// Throws FileError naming the output when another run holds it.
+class OutputLock {
+ public:
+  OutputLock(const std::filesystem::path& real_out, const std::filesystem::path& shown);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// The path with every symlink of its existing part resolved, "." and ".."
+// removed and no trailing separator: where a result really goes.
+std::filesystem::path real_output_path(const std::filesystem::path& out);
 
 class ResultDirectory {
  public:
@@ -41,7 +62,7 @@ class ResultDirectory {
 
   // Where the set is written until commit().
   const std::filesystem::path& path() const { return temporary_; }
-  // Where it will be.
+  // Where it will be, as named.
   const std::filesystem::path& final_path() const { return out_; }
   // The final path of a file written at `temporary_file` (below path()).
   std::filesystem::path final_path_of(const std::filesystem::path& temporary_file) const;
@@ -49,9 +70,10 @@ class ResultDirectory {
   void commit();
 
  private:
-  std::filesystem::path out_;
+  std::filesystem::path out_;   // as named (for messages and records)
+  std::filesystem::path real_;  // where it is (symlinks resolved): what the lock and swap use
   std::filesystem::path temporary_;
-  int lock_ = -1;
+  std::optional<OutputLock> lock_;
   bool committed_ = false;
 };
 
@@ -65,13 +87,16 @@ class ResultFiles {
 
   // A temporary to write `final` at; renamed there by commit(), in the
   // order the files were added. Throws FileError (require_replaceable_file)
-  // when `final` is a special file or one of the inputs.
+  // when `final` is a special file, one of the inputs or already added,
+  // and, for the first file (the set's --out), when another run holds its
+  // lock. Holding it, removes the temporaries a killed run left.
   std::filesystem::path add(const std::filesystem::path& final);
   void commit();
 
  private:
   std::vector<InputPath> inputs_;
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // temporary, final
+  std::vector<std::unique_ptr<OutputLock>> locks_;
   bool committed_ = false;
 };
 

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
 
 #include "io/atomic_file.hpp"
+#include "io/input_file_check.hpp"
 
 namespace gaitlab {
 namespace {
@@ -57,6 +59,8 @@ std::string one_line(const std::string& text) {
 
 CsvReader::CsvReader(const std::filesystem::path& path, std::size_t buffer_bytes)
     : path_(path), buffer_(std::max<std::size_t>(buffer_bytes, 64)) {
+  // A regular file of any size: the reader streams it (a study's trials).
+  require_input_file(path, std::numeric_limits<std::uintmax_t>::max());
   in_.rdbuf()->pubsetbuf(nullptr, 0);  // the reader's buffer is the only one
   in_.open(path, std::ios::binary);
   if (!in_) throw std::runtime_error(path.string() + ": cannot open for reading");

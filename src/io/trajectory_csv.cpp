@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 #include "io/numeric_csv.hpp"
@@ -44,6 +45,34 @@ Vector5 gather(std::span<const double> row, const std::array<std::size_t, 5>& in
 
 enum class Columns { kinematics, trajectory, torques, angles };
 
+// The range of each schema column a reader accepts (issue 35, D5 and D7;
+// docs/reliability.md, "Limits"): a thousand times beyond what a body does
+// (a sprinter's joints turn at ~50 rad/s and accelerate at ~1e4 rad/s^2,
+// and their moments are ~1e3 N m), and small enough that every product
+// the dynamics, the differentiators and the splines form (qd^2 times
+// inertias, sums of squares over 10^7 samples) stays far inside the
+// doubles. A value beyond is the file's error, named by line and column.
+struct ColumnRange {
+  const char* prefix;
+  double bound;
+  const char* unit;
+};
+constexpr ColumnRange kTimeRange{"t", 1e6, "s"};
+constexpr ColumnRange kRanges[] = {
+    {"th", 1e3, "rad"}, {"thd", 1e5, "rad/s"}, {"thdd", 1e7, "rad/s^2"}, {"T", 1e7, "N m"}};
+
+void check_range(const NumericTable& table, const std::filesystem::path& path, std::size_t column,
+                 const ColumnRange& range) {
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    const double v = table.row(r)[column];
+    if (std::abs(v) <= range.bound) continue;
+    throw std::runtime_error(path.string() + ":" + std::to_string(table.line_numbers[r]) +
+                             ": column '" + table.columns[column] + "' = " + format_double(v) +
+                             " lies outside +-" + format_double(range.bound) + " " + range.unit +
+                             " (docs/reliability.md, \"Limits\")");
+  }
+}
+
 // Reads the table and checks what every file needs: the columns asked for,
 // at least one row, strictly increasing time.
 NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Columns columns,
@@ -73,6 +102,18 @@ NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Col
     map.torque = require_columns(table, path, "T");
   }
   if (table.row_count() == 0) throw std::runtime_error(path.string() + ": no data rows");
+  check_range(table, path, map.t, kTimeRange);
+  const auto check_group = [&](bool read, const std::array<std::size_t, 5>& index,
+                               const ColumnRange& range) {
+    if (!read) return;
+    for (std::size_t j : index) check_range(table, path, j, range);
+  };
+  check_group(columns != Columns::torques, map.q, kRanges[0]);
+  check_group(columns == Columns::kinematics || columns == Columns::trajectory, map.qd, kRanges[1]);
+  check_group(columns == Columns::kinematics || columns == Columns::trajectory, map.qdd,
+              kRanges[2]);
+  check_group(columns == Columns::trajectory || columns == Columns::torques, map.torque,
+              kRanges[3]);
   for (std::size_t r = 1; r < table.row_count(); ++r) {
     const double previous = table.row(r - 1)[map.t];
     const double current = table.row(r)[map.t];

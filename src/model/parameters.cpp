@@ -67,6 +67,18 @@ void validate(const ModelParameters& p) {
       reject(f.key, v, may_be_zero ? "must not be negative" : "must be positive");
     }
   }
+  // Upper bounds that keep the dynamics' products finite (issue 35, D7:
+  // 1e300 reached the integrator): a 100 m link, 1e5 kg, 1e5 kg m^2, 1e3
+  // m/s^2 are far beyond any body, and C = sum m L^2 <= 1e9, the gravity
+  // moments <= 1e10, stay far inside the doubles squared.
+  for (const ParameterField& f : parameter_fields()) {
+    const double v = p.*f.member;
+    const char k = f.key[0];
+    const double bound = k == 'L' || k == 'D' ? 100 : k == 'g' ? 1e3 : 1e5;
+    if (v > bound) {
+      reject(f.key, v, "must be at most " + format_double(bound) + " " + f.unit);
+    }
+  }
   // A COM must lie on its link; the HAT's length is not modelled, so D6 is
   // only required to be positive.
   const struct {

@@ -43,9 +43,14 @@ DifferentiationChoice differentiation_from(const po::variables_map& vm) {
   s.spline.order = parsed(vm, "spline-order", parse_spline_order);
   s.spline.criterion = parsed(vm, "spline-criterion", parse_spline_criterion);
   s.spline.lambda = vm["spline-lambda"].as<double>();
-  require(std::isfinite(s.cutoff), "cutoff", "must be a finite number");
-  require(s.savgol_window >= 3 && s.savgol_window <= 100001, "savgol-window",
-          "must be in 3 .. 100001 samples");
+  // What the record's length and rate do not decide is checked here, where
+  // the value is read, so that a file's section is named with it (issue 35,
+  // D7); the record then bounds the cutoff and the window from above.
+  require(std::isfinite(s.cutoff) && s.cutoff > 0, "cutoff", "must be a positive number (Hz)");
+  require(s.savgol_window >= 3 && s.savgol_window <= 100001 && s.savgol_window % 2 == 1,
+          "savgol-window", "must be odd, in 3 .. 100001 samples");
+  require(s.savgol_order >= 2 && s.savgol_order < s.savgol_window, "savgol-order",
+          "must be at least 2 (for accelerations) and below savgol-window");
   require(s.end_extension >= 0 && s.end_extension <= 100000, "end-extension",
           "must be in 0 .. 100000 samples");
   require(s.end_fit >= 3 && s.end_fit <= 100000, "end-fit", "must be in 3 .. 100000 samples");

@@ -205,10 +205,12 @@ FirstStepDefinition first_step_definition_from(const po::variables_map& vm) {
       d.torque_limits = t;
     }
   }
+  // Checked whether or not a limit is given (issue 35, D8: a bogus unit
+  // passed when it had nothing to apply to).
+  const std::string unit = text("torque-limit-unit");
+  require(unit == "N_m_per_kg" || unit == "N_m", "torque-limit-unit",
+          "must be N_m_per_kg or N_m, not '" + unit + "'");
   if (d.torque_limits && given("torque-limit-unit")) {
-    const std::string unit = text("torque-limit-unit");
-    require(unit == "N_m_per_kg" || unit == "N_m", "torque-limit-unit",
-            "must be N_m_per_kg or N_m, not '" + unit + "'");
     d.torque_limits->per_kg = unit == "N_m_per_kg";
   } else if (d.torque_limits && given("torque-limit")) {
     d.torque_limits->per_kg = true;  // the option's default unit
@@ -290,7 +292,8 @@ MultiStartSettings multistart_settings_from(const po::variables_map& vm) {
   m.spread = vm["start-spread"].as<double>();
   m.seed = seed_from(vm, "seed");
   m.threads = threads_from(vm, "threads");
-  require(m.starts >= 1, "starts", "must be at least 1");
+  // 10^4 starts of the largest problem is a day's work: beyond is a typo.
+  require(m.starts >= 1 && m.starts <= 10000, "starts", "must be in 1 .. 10000");
   require(m.spread >= 0 && m.spread <= 1, "start-spread", "must be in 0..1");
   return m;
 }

@@ -1,9 +1,10 @@
 #include "options/ini_sections.hpp"
 
-#include <fstream>
+#include <sstream>
 
 #include <stdexcept>
 #include "io/file_error.hpp"
+#include "io/input_file_check.hpp"
 
 namespace gaitlab {
 
@@ -11,10 +12,11 @@ namespace po = boost::program_options;
 
 void store_config_section(const std::filesystem::path& file, const std::string& section,
                           const po::options_description& options, po::variables_map& vm) {
-  std::ifstream in(file);
-  if (!in || !std::filesystem::is_regular_file(file)) {
+  if (!std::filesystem::is_regular_file(file)) require_input_file(file, kMaxDocumentBytes);
+  if (!std::filesystem::exists(file)) {
     throw FileError(file.string() + ": cannot open config file (not a readable file)");
   }
+  std::istringstream in(read_document_text(file));
   try {
     // With no options declared, every entry comes back unregistered as
     // "section.key"; keep this section's entries under their bare names.
@@ -41,7 +43,7 @@ void store_config_section(const std::filesystem::path& file, const std::string& 
 }
 
 bool config_has_section(const std::filesystem::path& file, const std::string& section) {
-  std::ifstream in(file);
+  std::istringstream in(read_document_text(file));
   std::string line;
   const std::string header = "[" + section + "]";
   while (std::getline(in, line)) {
@@ -53,7 +55,7 @@ bool config_has_section(const std::filesystem::path& file, const std::string& se
 
 std::vector<std::string> section_names(const std::filesystem::path& file,
                                        const std::string& prefix) {
-  std::ifstream in(file);
+  std::istringstream in(read_document_text(file));
   std::vector<std::string> names;
   std::string line;
   const std::string header = "[" + prefix;

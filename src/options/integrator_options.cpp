@@ -1,6 +1,7 @@
 #include "options/integrator_options.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,8 +67,11 @@ IntegratorSettings integrator_settings_from(const po::variables_map& vm) {
   s.atol = vm["atol"].as<double>();
   s.max_steps = vm["max-steps"].as<long>();
   s.max_step = vm["max-step"].as<double>();
-  require(s.rtol > 0 && std::isfinite(s.rtol), "rtol", "must be positive and finite");
-  require(s.atol > 0 && std::isfinite(s.atol), "atol", "must be positive and finite");
+  // Tolerances a run can meet and that still bound its error (issue 35,
+  // D7: atol = 1e300 reached the integrator as ARK_RHSFUNC_FAIL): rtol from
+  // a few ulps to 10 %, atol (rad, rad/s) up to 1.
+  require(s.rtol >= 1e-15 && s.rtol <= 0.1, "rtol", "must be in 1e-15 .. 0.1");
+  require(s.atol >= 1e-20 && s.atol <= 1, "atol", "must be in 1e-20 .. 1 (rad, rad/s)");
   require(s.max_steps >= 1, "max-steps", "must be at least 1");
   require(s.max_step >= 0 && std::isfinite(s.max_step), "max-step", "must be finite, not negative");
   return s;
@@ -80,10 +84,17 @@ EventSettings event_settings_from(const po::variables_map& vm) {
   e.hyperextension = vm["hyperextension-deg"].as<double>() * kRadPerDeg;
   e.trunk_tilt = vm["tilt-deg"].as<double>() * kRadPerDeg;
   e.fall_height = vm["fall-height"].as<double>();
-  require(std::isfinite(e.scuff_depth), "scuff-depth", "must be a finite number");
-  require(std::isfinite(e.hyperextension), "hyperextension-deg", "must be a finite number");
-  require(std::isfinite(e.trunk_tilt), "tilt-deg", "must be a finite number");
-  require(std::isfinite(e.fall_height), "fall-height", "must be a finite number");
+  // Each a margin beyond its constraint (docs/direct.md, "Events"): not
+  // negative (issue 35, D8), and within what the posture can reach.
+  require(std::isfinite(e.scuff_depth) && e.scuff_depth >= 0 && e.scuff_depth <= 10, "scuff-depth",
+          "must be in 0 .. 10 m");
+  require(std::isfinite(e.hyperextension) && e.hyperextension >= 0 &&
+              e.hyperextension <= std::numbers::pi,
+          "hyperextension-deg", "must be in 0 .. 180 deg");
+  require(std::isfinite(e.trunk_tilt) && e.trunk_tilt >= 0 && e.trunk_tilt <= std::numbers::pi,
+          "tilt-deg", "must be in 0 .. 180 deg");
+  require(std::isfinite(e.fall_height) && std::abs(e.fall_height) <= 100, "fall-height",
+          "must be in -100 .. 100 m");
   e.contact = vm["contact-events"].as<bool>();
   e.pressure_margin = vm["pressure-margin"].as<double>();
   e.friction_margin = vm["friction-margin"].as<double>();

@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/plan_file.hpp"
 #include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "io/trajectory_csv.hpp"
@@ -79,11 +80,9 @@ std::string label(std::string name) {
 std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
   const Trajectory plan = read_trajectory_csv(dir / "trajectory.csv");
   const Json summary = read_json_file(dir / "summary.json");
-  ModelParameters p;
-  for (const ParameterField& f : all_parameter_fields()) {
-    if (summary.at("model").contains(f.key))
-      p.*f.member = summary.at("model").at(f.key).get<double>();
-  }
+  // The plan and its model as every other command reads them, refused the
+  // same way (issue 35, D8: plot drew plans of duration 0 or M1 = 0).
+  const ModelParameters p = read_plan_file(dir).model;
   const FiveLinkModel model(p);
   const double tf = plan.back().t;
   const std::string tag = dir.filename().string();

@@ -7,6 +7,7 @@
 
 #include "io/json_file.hpp"
 #include "io/numeric_csv.hpp"
+#include "io/plan_file.hpp"
 #include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "model/types.hpp"
@@ -120,6 +121,9 @@ Table optimizer_table(const std::vector<fs::path>& dirs) {
   std::set<std::string> versions;
   for (const fs::path& dir : dirs)
     named_with_file(dir / "summary.json", [&] {
+      // The plan as every other command reads it, refused the same way
+      // (issue 35, D8: tables took a duration of 0 or 1e308, M1 = 0).
+      read_plan_file(dir);
       const ResultFile file(dir / "summary.json");
       const Json& s = file.json;
       const Json& solver = file.record.settings.at("solver");

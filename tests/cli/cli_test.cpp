@@ -241,13 +241,13 @@ TEST(Cli, ABadValueIsUsageOnTheCommandLineAndTheFilesErrorInAConfig) {
   TempDir dir;
   CommandResult r = gaitlab(dir, "optimize --starts 0 --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "gaitlab optimize: --starts must be at least 1\n");
+  EXPECT_EQ(r.err, "gaitlab optimize: --starts must be in 1 .. 10000\n");
   write_text(dir / "c.ini", "[optimize]\nstarts = 0\n");
   r = gaitlab(dir,
               "--config " + (dir / "c.ini").string() + " optimize --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "gaitlab optimize: " + (dir / "c.ini").string() +
-                       ": [optimize] starts must be at least 1\n");
+                       ": [optimize] starts must be in 1 .. 10000\n");
   // The command line wins over the file, and a good value there is no error.
   r = gaitlab(dir,
               "--config " + (dir / "c.ini").string() + " replay --plan " + (dir / "none").string());

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "io/result_directory.hpp"
 #include "support/gaitlab_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -88,6 +89,71 @@ TEST(OutputSafety, D2AnOutThatIsOrHoldsAnInputIsRefusedAndTheInputKept) {
   expect_refused(gaitlab(dir, "merge " + a0 + " " + a1 + " --out " + a0), "is the part input", a0);
   EXPECT_EQ(read_text(dir / "a0" / "trials.csv"), part);
   EXPECT_EQ(gaitlab(dir, "merge " + a0 + " " + a1 + " --out " + (dir / "m").string()).status, 0);
+}
+
+// D3: two runs on one --out of inverse or simulate both exited 0, their
+// files mixed. The set's first file is locked as a result directory is: a
+// run already holding it (here, this test) makes the second fail at once.
+// D4: temporaries a killed run left beside the outputs stayed after a
+// successful rerun; the next writer removes them.
+TEST(OutputSafety, D3D4SingleFileSetsAreLockedAndCleanUpAfterAKilledRun) {
+  TempDir dir;
+  const std::string k = (dir / "k.csv").string(), o = (dir / "o.csv").string();
+  ASSERT_EQ(gaitlab(dir, "sample --out " + k).status, 0);
+  {
+    const OutputLock held(real_output_path(dir / "o.csv"), dir / "o.csv");
+    expect_refused(gaitlab(dir, "inverse --in " + k + " --out " + o),
+                   "another gaitlab run is writing it", o);
+  }
+  for (const char* stale : {"o.csv.part-99999", "o.json.part-99999.tmp.99999"}) {
+    write_text(dir / stale, "killed");
+  }
+  ASSERT_EQ(gaitlab(dir, "inverse --in " + k + " --out " + o).status, 0);
+  for (const auto& e : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename().string().find(".part-"), std::string::npos) << e.path();
+  }
+}
+
+// D10: the lock was keyed on the path's name, so a writer through a symlink
+// to the same directory was not refused, and its commit replaced the link
+// with a directory. The lock and the swap now use the real path.
+TEST(OutputSafety, D10ASymlinkedOutShareTheLockAndStaysALink) {
+  TempDir dir;
+  const fs::path plan = dir / "plan";
+  fs::copy(kPlan, plan, fs::copy_options::recursive);
+  ASSERT_EQ(
+      gaitlab(dir, "replay --plan " + plan.string() + " --out " + (dir / "r").string()).status, 0);
+  fs::create_directory_symlink(dir / "r", dir / "link");
+  {
+    const OutputLock held(real_output_path(dir / "r"), dir / "r");
+    expect_refused(
+        gaitlab(dir, "replay --plan " + plan.string() + " --out " + (dir / "link").string()),
+        "another gaitlab run is writing it", "link");
+  }
+  ASSERT_EQ(
+      gaitlab(dir, "replay --plan " + plan.string() + " --out " + (dir / "link").string()).status,
+      0);
+  EXPECT_TRUE(fs::is_symlink(dir / "link"));
+  EXPECT_TRUE(fs::exists(dir / "r" / "replay.json"));
+}
+
+// D11: an empty --out said "cannot write : ..."; --events equal to --out
+// exited 1 after writing; --out . said "Device or resource busy" and left
+// a lock file. Each is refused before any work, naming what to do.
+TEST(OutputSafety, D11OutputsThatCannotBeAResultAreNamed) {
+  TempDir dir;
+  const std::string k = (dir / "k.csv").string(), t = (dir / "t.csv").string();
+  ASSERT_EQ(gaitlab(dir, "sample --out " + k).status, 0);
+  ASSERT_EQ(gaitlab(dir, "inverse --in " + k + " --out " + t).status, 0);
+  expect_refused(gaitlab(dir, "sample --out ''"), "name is empty", "empty --out");
+  const std::string o = (dir / "o.csv").string();
+  expect_refused(gaitlab(dir, "simulate --torques " + t + " --out " + o + " --events " + o),
+                 "named for two of the run's outputs", "--events = --out");
+  EXPECT_FALSE(fs::exists(o));
+  expect_refused(test::shell(dir, "cd " + dir.path().string() + " && " + GAITLAB_EXECUTABLE +
+                                      " optimize --max-evals 5 --out ."),
+                 "is or holds the working directory", "--out .");
+  EXPECT_FALSE(fs::exists(dir / "..lock"));
 }
 
 }  // namespace

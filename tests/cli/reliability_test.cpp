@@ -224,18 +224,23 @@ TEST(Reliability, Defect5MergeChecksPlansIndicesAndShards) {
 TEST(Reliability, Defect6ADivergingRunIsAResult) {
   TempDir dir;
   sample_torques(dir);
-  // T1 = 1e300 N m: the state overflows within the first step.
-  TextTable t = read_text_csv(dir / "t.csv");
-  for (auto& row : t.rows) row[t.column("T1")] = "1e300";
-  write_text_csv(dir / "huge.csv", t);
-  const CommandResult r = gaitlab(dir, "simulate --torques " + (dir / "huge.csv").string() +
-                                           " --out " + (dir / "s.csv").string());
+  // Bodies of 1e-300 kg under the motion's torques: the accelerations
+  // overflow at the first step. (A torque of 1e300 N m did this once; the
+  // reader now refuses it, issue 35 D7.)
+  write_text(dir / "light.ini",
+             "[model]\nM1 = 1e-300\nM2 = 1e-300\nM3 = 1e-300\nM4 = 1e-300\nM6 = 1e-300\n"
+             "I1 = 1e-300\nI2 = 1e-300\nI3 = 1e-300\nI4 = 1e-300\nI6 = 1e-300\n");
+  const CommandResult r =
+      gaitlab(dir, "simulate --torques " + (dir / "t.csv").string() + " --params " +
+                       (dir / "light.ini").string() + " --out " + (dir / "s.csv").string());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("simulate: diverged"), std::string::npos) << r.out;
-  // Written up to the last finite state (the reader refuses anything else).
-  const Trajectory written = read_trajectory_csv(dir / "s.csv");
-  EXPECT_GE(written.size(), 1u);
-  EXPECT_EQ(written.front().t, 0.0);
+  // Written up to the last finite state (the CSV reader refuses anything
+  // else; the schema's reader would also refuse its accelerations of
+  // 1e301, beyond its ranges).
+  const NumericTable written = read_numeric_csv(dir / "s.csv");
+  EXPECT_GE(written.row_count(), 1u);
+  EXPECT_EQ(written.row(0)[0], 0.0);
   EXPECT_EQ(read_json_file(dir / "s.json")["simulation"]["status"], "diverged");
 }
 
@@ -246,10 +251,10 @@ TEST(Reliability, Defect7BadFilesDoNotPassAsEmpty) {
       "inverse --in " + (dir / "k.csv").string() + " --out " + (dir / "i.csv").string();
   CommandResult r = gaitlab(dir, inverse + " --params " + dir.path().string());
   EXPECT_EQ(r.status, 1);
-  expect_one_line_naming(r, dir.path().string() + ": cannot open parameter file");
+  expect_one_line_naming(r, dir.path().string() + ": is a directory, not a regular file");
   r = gaitlab(dir, "--config " + dir.path().string() + " " + inverse);
   EXPECT_EQ(r.status, 1);
-  expect_one_line_naming(r, dir.path().string() + ": cannot open config file");
+  expect_one_line_naming(r, dir.path().string() + ": is a directory, not a regular file");
   write_text(dir / "typo.ini", "[modle]\nM1 = 9\n");
   r = gaitlab(dir, inverse + " --params " + (dir / "typo.ini").string());
   EXPECT_EQ(r.status, 1);
@@ -362,7 +367,7 @@ TEST(Reliability, Defect10ExitCodesAndMessagesNameTheInput) {
   expect_one_line_naming(r, "[study] seed must be a whole number 0 .. 18446744073709551615");
   r = gaitlab(dir, "simulate --torques " + t + " --atol inf --out " + (dir / "s.csv").string());
   EXPECT_EQ(r.status, 2);
-  expect_one_line_naming(r, "--atol must be positive and finite");
+  expect_one_line_naming(r, "--atol must be in 1e-20 .. 1");
   r = gaitlab(dir, "simulate --torques " + t + " --stop-on '' --out " + (dir / "s.csv").string());
   EXPECT_EQ(r.status, 2);
   expect_one_line_naming(r, "--stop-on must list events, or say none");

@@ -82,9 +82,9 @@ TEST(StudyFile, EveryErrorNamesTheFileSectionAndKey) {
   EXPECT_EQ(error_of(dir, std::regex_replace(study, std::regex("side = direct"), "side = up")),
             file + ": [arm.noise] side: unknown side 'up' (choices: direct, inverse)");
   EXPECT_EQ(error_of(dir, std::regex_replace(study, std::regex("rtol = 1e-10"), "rtol = 0")),
-            file + ": [study] rtol must be positive and finite");
+            file + ": [study] rtol must be in 1e-15 .. 0.1");
   EXPECT_EQ(error_of(dir, std::regex_replace(study, std::regex("levels = 0, 0.01"), "levels = -1")),
-            file + ": [study] levels must be finite and not negative");
+            file + ": [study] levels must be in 0 .. 10, not -1");
   EXPECT_EQ(error_of(dir, std::regex_replace(study, std::regex("plan = .*\n"), "")),
             file + ": [study] needs exactly one of plan and speed");
   EXPECT_NE(error_of(dir, std::regex_replace(study, std::regex("levels = .*\n"), ""))

@@ -30,6 +30,20 @@ TEST(NumberLists, BadItemsNameTheSetting) {
   EXPECT_EQ(parse_number(" 2.3 ", "speed"), 2.3);
 }
 
+// Issue 35, D8: "0,,1" read as 0, 1. An empty item is a typo.
+TEST(NumberLists, AnEmptyItemIsRefused) {
+  for (const char* text : {"0,,1", "0, ,1", ",1", "1,", "1, 2,"}) {
+    try {
+      parse_number_list(text, "levels");
+      ADD_FAILURE() << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "levels: '" + std::string(text) + "' has an empty item");
+    }
+    EXPECT_THROW(parse_integer_list(text, "evals"), std::invalid_argument) << text;
+  }
+  EXPECT_EQ(parse_number_list("0, 1 ,2 3", "levels"), (std::vector<double>{0, 1, 2, 3}));
+}
+
 TEST(NumberLists, RangesAndStepsAreTheTypedValues) {
   const NumberRange r = parse_number_range("0.2:1.5", "--tf-bounds");
   EXPECT_EQ(r.lower, 0.2);

@@ -75,7 +75,9 @@ TEST(ParameterFile, MissingFileIsReported) {
 TEST(ParameterFile, Defect7BadFilesDoNotPassAsEmpty) {
   TempDir dir;
   EXPECT_EQ(error_of([&] { read_parameter_file(dir.path()); }),
-            dir.path().string() + ": cannot open parameter file (not a readable file)");
+            dir.path().string() +
+                ": is a directory, not a regular file (gaitlab reads its inputs from regular "
+                "files)");
   write_text(dir / "typo.ini", "[modle]\nM1 = 9\n");
   EXPECT_EQ(error_of([&] { read_parameter_file(dir / "typo.ini"); }),
             (dir / "typo.ini").string() + ": no [model] section (the parameters go there)");

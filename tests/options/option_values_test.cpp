@@ -22,7 +22,7 @@ TEST(OptionValues, ABadValueNamesItsOption) {
     FAIL();
   } catch (const OptionError& e) {
     EXPECT_EQ(e.option(), "rtol");
-    EXPECT_STREQ(e.what(), "--rtol must be positive and finite");
+    EXPECT_STREQ(e.what(), "--rtol must be in 1e-15 .. 0.1");
   }
   try {
     replay_settings_from(parse(o, {"--method", "rk4"}));

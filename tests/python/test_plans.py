@@ -44,7 +44,7 @@ def test_options_and_their_errors_are_the_clis(tmp_path):
     cli = run_gaitlab("optimize", "--starts", 0, "--out", tmp_path / "x", check=False)
     with pytest.raises(ValueError) as e:
         gaitlab.optimize(starts=0)
-    assert str(e.value) == cli.stderr.strip() == "gaitlab optimize: --starts must be at least 1"
+    assert str(e.value) == cli.stderr.strip() == "gaitlab optimize: --starts must be in 1 .. 10000"
     with pytest.raises(ValueError, match="gaitlab optimize: unrecognised option '--bogus=1'"):
         gaitlab.optimize(bogus=1)
     with pytest.raises(ValueError, match="gaitlab optimize: .*problem"):
