@@ -142,6 +142,7 @@ gaitlab_library(gaitlab_io
   src/io/result_directory.cpp
   src/io/output_path.cpp
   src/io/input_file_check.cpp
+  src/io/content_hash.cpp
   src/io/opensim_table.cpp
   src/io/opensim_files.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory nlohmann_json::nlohmann_json

@@ -77,6 +77,11 @@ target_compile_definitions(gaitlab_tests PRIVATE
 # sanitizer builds and slow starts do not break the build.
 gtest_discover_tests(gaitlab_tests DISCOVERY_MODE PRE_TEST)
 
+# The reliability campaign's cases (issue 35) through the real executable.
+add_test(NAME Reliability.CampaignCases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_cases.sh $<TARGET_FILE:gaitlab>
+                 ${CMAKE_SOURCE_DIR})
+
 # The dependency rule of docs/architecture.md, on every source's includes.
 add_test(NAME Architecture.IncludesFollowTheLayerRule
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

@@ -107,7 +107,7 @@ int run(const po::variables_map& vm, const Context& context) {
                               ? differentiation_settings_json(*choice.method, choice.settings)
                               : Json("none (the file's rates and accelerations)")},
       {"noise_deg", noise * kDegPerRad}};
-  write_inverse_result(trajectory_file, record_file, context.record("inverse", {}, inputs),
+  write_inverse_result(trajectory_file, record_file, out, context.record("inverse", {}, inputs),
                        source.model, trajectory, settings, threads);
   files.commit();
 

@@ -128,7 +128,7 @@ int run(const po::variables_map& vm, const Context& context) {
     inputs.push_back(input_file("plan", reference->file));
     record_settings["feedback"] = feedback_settings_json(feedback);
   }
-  write_simulation_result(trajectory_file, events_file, record_file, events.string(),
+  write_simulation_result(trajectory_file, events_file, record_file, out, events.string(),
                           context.record("simulate", {}, inputs), model, result, record_settings);
   files.commit();
 

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/content_hash.hpp"
 #include "io/file_bytes.hpp"
 #include "parallel/ordered_parallel_for.hpp"
 #include "parallel/parallel_for.hpp"
@@ -219,7 +220,8 @@ void write_numeric_csv(const std::filesystem::path& path, const NumericTable& ta
 }
 
 void write_numeric_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
-                       std::size_t rows, const RowSource& row, unsigned threads) {
+                       std::size_t rows, const RowSource& row, unsigned threads,
+                       ContentHash* hash) {
   const std::size_t width = columns.size();
   const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
   const unsigned used = thread_count(threads);
@@ -257,8 +259,11 @@ void write_numeric_csv(const std::filesystem::path& path, const std::vector<std:
     return out;
   };
   write_file_atomically(path, [&](std::ostream& out) {
-    for (std::size_t i = 0; i < width; ++i) out << (i ? "," : "") << columns[i];
-    out << '\n';
+    std::string header;
+    for (std::size_t i = 0; i < width; ++i) header += (i ? "," : "") + columns[i];
+    header += '\n';
+    out << header;
+    if (hash) hash->update(header);
     // Formatted on every thread, written in order: two blocks per thread
     // ahead at most.
     ordered_parallel_for(blocks, used, 2 * std::size_t{used}, format_block, [&](Block&& block) {
@@ -269,6 +274,7 @@ void write_numeric_csv(const std::filesystem::path& path, const std::vector<std:
                                  columns[bad->second] + "' is " + format_double(block.bad_value));
       }
       out.write(block.text.get(), static_cast<std::streamsize>(block.size));
+      if (hash) hash->update({block.text.get(), block.size});
     });
   });
 }

@@ -21,6 +21,8 @@
 
 namespace gaitlab {
 
+class ContentHash;
+
 struct NumericTable {
   std::vector<std::string> columns;
   std::vector<double> cells;              // row_count() x columns.size(), row after row
@@ -79,7 +81,10 @@ void write_numeric_csv(const std::filesystem::path& path, const NumericTable& ta
 // r's columns.size() cells. It is called from the writing threads, in any
 // order, so it must only read shared data.
 using RowSource = std::function<void(std::size_t row, std::span<double> cells)>;
+// With `hash`, every byte written is fed to it, in order (a record's
+// OutputFile of the file without reading it back).
 void write_numeric_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
-                       std::size_t rows, const RowSource& row, unsigned threads = 1);
+                       std::size_t rows, const RowSource& row, unsigned threads = 1,
+                       ContentHash* hash = nullptr);
 
 }  // namespace gaitlab

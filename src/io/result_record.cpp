@@ -6,9 +6,12 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
+#include "io/content_hash.hpp"
 #include "io/file_bytes.hpp"
+#include "io/file_error.hpp"
 
 namespace gaitlab {
 
@@ -43,6 +46,37 @@ std::string sha1_of(Feed&& feed) {
 
 }  // namespace
 
+namespace {
+
+// A file that a record beside it lists with another hash was not published
+// whole with it; a record that is no gaitlab record, or lists no outputs
+// (a file of another kind that happens to sit there), says nothing.
+void check_against_record(const std::filesystem::path& path, std::string_view bytes) {
+  const std::filesystem::path record = record_path_of(path);
+  std::error_code ec;
+  if (record == path || !std::filesystem::is_regular_file(record, ec)) return;
+  Json j;
+  try {
+    j = read_json_file(record);
+  } catch (const std::exception&) {
+    return;
+  }
+  if (!j.is_object() || !j.contains("record") || !j["record"].is_object() ||
+      !j["record"].contains("outputs") || !j["record"]["outputs"].is_array()) {
+    return;
+  }
+  for (const Json& o : j["record"]["outputs"]) {
+    if (!o.is_object() || o.value("file", std::string()) != path.filename().string()) continue;
+    if (o.value("xxh3", std::string()) != content_hash_hex(bytes)) {
+      throw FileError(path.string() + ": does not match its record " + record.string() +
+                      " (the run that wrote them was interrupted between the two, or the file "
+                      "changed since): rerun the command that made it");
+    }
+  }
+}
+
+}  // namespace
+
 std::string sha1_hex(const std::string& bytes) {
   return sha1_of([&](const auto& update) { update(bytes.data(), bytes.size()); });
 }
@@ -58,7 +92,24 @@ InputFile input_file(std::string role, const std::filesystem::path& path) {
   }();
   std::string sha1 =
       sha1_of([&](const auto& update) { update(bytes.view().data(), bytes.view().size()); });
+  check_against_record(path, bytes.view());
   return {std::move(role), path.string(), std::move(sha1)};
+}
+
+OutputFile output_file(const std::filesystem::path& written, const std::filesystem::path& final) {
+  const FileBytes bytes(written);
+  return {final.filename().string(), content_hash_hex(bytes.view())};
+}
+
+OutputFile output_file(const ContentHash& hash, const std::filesystem::path& final) {
+  return {final.filename().string(), hash.hex()};
+}
+
+std::filesystem::path record_path_of(const std::filesystem::path& out) {
+  std::filesystem::path json = out;
+  json.replace_extension(".json");
+  if (json == out) json += ".record.json";
+  return json;
 }
 
 Json record_json(const ResultRecord& r) {
@@ -66,13 +117,19 @@ Json record_json(const ResultRecord& r) {
   for (const InputFile& f : r.inputs) {
     inputs.push_back({{"role", f.role}, {"path", f.path}, {"sha1", f.sha1}});
   }
-  return {{"gaitlab_version", r.version},
-          {"command", r.command},
-          {"command_line", r.command_line},
-          {"config_file", r.config_file ? Json(*r.config_file) : Json(nullptr)},
-          {"seed", r.seed ? Json(*r.seed) : Json(nullptr)},
-          {"settings", r.settings},
-          {"inputs", inputs}};
+  Json j = {{"gaitlab_version", r.version},
+            {"command", r.command},
+            {"command_line", r.command_line},
+            {"config_file", r.config_file ? Json(*r.config_file) : Json(nullptr)},
+            {"seed", r.seed ? Json(*r.seed) : Json(nullptr)},
+            {"settings", r.settings},
+            {"inputs", inputs}};
+  if (!r.outputs.empty()) {
+    Json outputs = Json::array();
+    for (const OutputFile& f : r.outputs) outputs.push_back({{"file", f.file}, {"xxh3", f.xxh3}});
+    j["outputs"] = outputs;
+  }
+  return j;
 }
 
 ResultRecord read_record(const Json& result, const std::string& where) {
@@ -88,6 +145,11 @@ ResultRecord read_record(const Json& result, const std::string& where) {
     for (const Json& f : j.at("inputs")) {
       r.inputs.push_back({f.at("role").get<std::string>(), f.at("path").get<std::string>(),
                           f.at("sha1").get<std::string>()});
+    }
+    if (j.contains("outputs")) {
+      for (const Json& f : j.at("outputs")) {
+        r.outputs.push_back({f.at("file").get<std::string>(), f.at("xxh3").get<std::string>()});
+      }
     }
     return r;
   } catch (const std::exception& e) {  // nlohmann's errors name the key

@@ -213,7 +213,8 @@ void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& k
 }
 
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
-                          const std::vector<ExtraColumn>& extras, unsigned threads) {
+                          const std::vector<ExtraColumn>& extras, unsigned threads,
+                          ContentHash* hash) {
   std::vector<std::string> columns = trajectory_column_names();
   for (const ExtraColumn& e : extras) {
     if (std::find(columns.begin(), columns.end(), e.name) != columns.end()) {
@@ -238,7 +239,7 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
           at = std::copy(v->begin(), v->end(), at);
         for (const ExtraColumn& e : extras) *at++ = e.values[i];
       },
-      threads);
+      threads, hash);
 }
 
 std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,

@@ -12,6 +12,8 @@
 
 namespace gaitlab {
 
+class ContentHash;
+
 // The schema's column names, in the schema's order.
 const std::vector<std::string>& kinematics_column_names();  // t, th*, thd*, thdd*
 const std::vector<std::string>& trajectory_column_names();  // the above, then T1..T6
@@ -60,6 +62,7 @@ std::vector<ExtraColumn> gait_extra_columns(const FiveLinkModel& model,
 void write_kinematics_csv(const std::filesystem::path& path, const Kinematics& kinematics,
                           unsigned threads = 1);
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory,
-                          const std::vector<ExtraColumn>& extras = {}, unsigned threads = 1);
+                          const std::vector<ExtraColumn>& extras = {}, unsigned threads = 1,
+                          ContentHash* hash = nullptr);
 
 }  // namespace gaitlab

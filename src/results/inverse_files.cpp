@@ -20,11 +20,15 @@ Json differentiation_settings_json(Differentiation method, const Differentiation
 }
 
 void write_inverse_result(const std::filesystem::path& out,
-                          const std::filesystem::path& record_file, ResultRecord record,
+                          const std::filesystem::path& record_file,
+                          const std::filesystem::path& out_name, ResultRecord record,
                           const FiveLinkModel& model, const Trajectory& trajectory, Json settings,
                           unsigned threads) {
-  write_trajectory_csv(out, trajectory, gait_extra_columns(model, trajectory, threads), threads);
+  ContentHash hash;  // of the bytes as they are written, for the record
+  write_trajectory_csv(out, trajectory, gait_extra_columns(model, trajectory, threads), threads,
+                       &hash);
   record.settings = std::move(settings);
+  record.outputs = {output_file(hash, out_name)};
   write_json_file(record_file, {{"record", record_json(record)}, {"samples", trajectory.size()}});
 }
 

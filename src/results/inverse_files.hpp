@@ -19,11 +19,14 @@ namespace gaitlab {
 Json differentiation_settings_json(Differentiation method, const DifferentiationSettings& s);
 
 // The trajectory at `out` and its record at `record_file` (either may be a
-// temporary of a ResultFiles set). threads compute the gait columns and
-// format the rows (0: every core); the bytes do not depend on them.
+// temporary of a ResultFiles set; `out_name` is the trajectory's final
+// name, which the record lists with its hash). threads compute the gait
+// columns and format the rows (0: every core); the bytes do not depend on
+// them.
 void write_inverse_result(const std::filesystem::path& out,
-                          const std::filesystem::path& record_file, ResultRecord record,
+                          const std::filesystem::path& record_file,
+                          const std::filesystem::path& out_name, ResultRecord record,
                           const FiveLinkModel& model, const Trajectory& trajectory, Json settings,
-                          unsigned threads = 1);
+                          unsigned threads);
 
 }  // namespace gaitlab

@@ -192,21 +192,17 @@ void write_replay_result(const std::filesystem::path& out, ResultRecord record,
   write_json_file(out / "replay.json", summary);
 }
 
-std::filesystem::path record_path_of(const std::filesystem::path& out) {
-  std::filesystem::path json = out;
-  json.replace_extension(".json");
-  if (json == out) json += ".record.json";
-  return json;
-}
-
 void write_simulation_result(const std::filesystem::path& out, const std::filesystem::path& events,
                              const std::filesystem::path& record_file,
-                             const std::string& events_name, ResultRecord record,
-                             const FiveLinkModel& model, const SimulationResult& result,
-                             Json settings) {
-  write_trajectory_csv(out, result.trajectory, gait_extra_columns(model, result.trajectory));
+                             const std::filesystem::path& out_name, const std::string& events_name,
+                             ResultRecord record, const FiveLinkModel& model,
+                             const SimulationResult& result, Json settings) {
+  ContentHash hash;  // of the bytes as they are written, for the record
+  write_trajectory_csv(out, result.trajectory, gait_extra_columns(model, result.trajectory), 1,
+                       &hash);
   write_events_csv(events, result.events);
   record.settings = std::move(settings);
+  record.outputs = {output_file(hash, out_name), output_file(events, events_name)};
   write_json_file(record_file, {{"record", record_json(record)},
                                 {"events_file", events_name},
                                 {"simulation", simulation_json(result)}});

@@ -39,17 +39,15 @@ void write_replay_result(const std::filesystem::path& out, ResultRecord record,
                          const ReplaySettings& settings, double plan_tf,
                          const NumericalFloor& floor, double integration_error);
 
-// Where a file output's record goes: OUT with the extension .json (OUT.record.json
-// if OUT is itself a .json).
-std::filesystem::path record_path_of(const std::filesystem::path& out);
-
 // The trajectory at `out`, the events at `events`, and the record (with
 // `settings`) and the outcome at `record_file` (each may be a temporary of
-// a ResultFiles set; `events_name` is the events file as the record names it).
+// a ResultFiles set: `out_name` is the trajectory's final name, and
+// `events_name` the events file's as the record names it). The record
+// lists both files with their hashes (OutputFile, io/result_record.hpp).
 void write_simulation_result(const std::filesystem::path& out, const std::filesystem::path& events,
                              const std::filesystem::path& record_file,
-                             const std::string& events_name, ResultRecord record,
-                             const FiveLinkModel& model, const SimulationResult& result,
-                             Json settings);
+                             const std::filesystem::path& out_name, const std::string& events_name,
+                             ResultRecord record, const FiveLinkModel& model,
+                             const SimulationResult& result, Json settings);
 
 }  // namespace gaitlab

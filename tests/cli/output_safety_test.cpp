@@ -114,6 +114,25 @@ TEST(OutputSafety, D3D4SingleFileSetsAreLockedAndCleanUpAfterAKilledRun) {
   }
 }
 
+// D3: a kill between a single-file set's renames left o.csv new beside
+// o.json old. The record lists each file with its hash (renamed last), and
+// every reader that hashes an input checks it: the mixed set is refused,
+// naming both files; the whole set reads.
+TEST(OutputSafety, D3AMixedSingleFileSetIsRefusedOnRead) {
+  TempDir dir;
+  const std::string k = (dir / "k.csv").string(), o = (dir / "o.csv").string();
+  ASSERT_EQ(gaitlab(dir, "sample --out " + k).status, 0);
+  ASSERT_EQ(gaitlab(dir, "inverse --in " + k + " --out " + o).status, 0);
+  const std::string sim = "simulate --torques " + o + " --out " + (dir / "s.csv").string();
+  ASSERT_EQ(gaitlab(dir, sim).status, 0);  // the whole set
+  const std::string old_record = read_text(dir / "o.json");
+  ASSERT_EQ(gaitlab(dir, "sample --duration 0.5 --out " + k).status, 0);
+  ASSERT_EQ(gaitlab(dir, "inverse --in " + k + " --out " + o).status, 0);
+  write_text(dir / "o.json", old_record);  // as a kill before the record's rename leaves it
+  expect_refused(gaitlab(dir, sim), o + ": does not match its record " + (dir / "o.json").string(),
+                 sim);
+}
+
 // D10: the lock was keyed on the path's name, so a writer through a symlink
 // to the same directory was not refused, and its commit replaced the link
 // with a directory. The lock and the swap now use the real path.
