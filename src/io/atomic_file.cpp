@@ -9,6 +9,7 @@
 #include <string>
 #include <system_error>
 
+#include "io/file_error.hpp"
 #include "io/output_path.hpp"
 
 namespace gaitlab {
@@ -22,7 +23,7 @@ void write_file_atomically(const std::filesystem::path& path,
   if (!parent.empty()) {
     fs::create_directories(parent, ec);
     if (ec) {
-      throw std::runtime_error("cannot create directory " + parent.string() + ": " + ec.message());
+      throw FileError("cannot create directory " + parent.string() + ": " + ec.message());
     }
   }
   // The pid keeps concurrent writers (parallel runs into one directory) apart.
@@ -31,7 +32,7 @@ void write_file_atomically(const std::filesystem::path& path,
 
   const auto fail = [&](const std::string& why) {
     fs::remove(temporary, ec);
-    throw std::runtime_error("cannot write " + path.string() + ": " + why);
+    throw FileError("cannot write " + path.string() + ": " + why);
   };
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

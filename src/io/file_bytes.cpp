@@ -27,9 +27,9 @@ FileBytes::FileBytes(const std::filesystem::path& path, std::uintmax_t limit) {
   // By the path's kind before opening: a FIFO's open would wait for a writer.
   require_input_file(path, limit);
   const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
-  if (file.fd < 0) throw std::runtime_error(path.string() + ": cannot open for reading");
+  if (file.fd < 0) throw FileError(path.string() + ": cannot open for reading");
   struct stat status {};
-  if (::fstat(file.fd, &status) != 0) throw std::runtime_error(path.string() + ": read error");
+  if (::fstat(file.fd, &status) != 0) throw FileError(path.string() + ": read error");
   if (!S_ISREG(status.st_mode)) require_input_file(path, limit);  // replaced meanwhile
   if (status.st_size > 0) {
     const auto size = static_cast<std::size_t>(status.st_size);
@@ -47,7 +47,7 @@ FileBytes::FileBytes(const std::filesystem::path& path, std::uintmax_t limit) {
   for (;;) {
     const ::ssize_t got = ::read(file.fd, buffer, sizeof buffer);
     if (got == 0) break;
-    if (got < 0) throw std::runtime_error(path.string() + ": read error");
+    if (got < 0) throw FileError(path.string() + ": read error");
     read_.append(buffer, static_cast<std::size_t>(got));
     if (read_.size() > limit) {
       throw FileError(path.string() + ": more than the " + std::to_string(limit) +

@@ -21,11 +21,20 @@ Json read_json_file(const std::filesystem::path& path) {
   if (!in || !std::filesystem::is_regular_file(path)) {
     throw FileError(path.string() + ": cannot open");
   }
+  Json j;
   try {
-    return Json::parse(in);
+    j = Json::parse(in);
   } catch (const Json::exception& e) {
     throw FileError(path.string() + ": " + json_error_text(e));
   }
+  // Every JSON the lab reads is an object of named fields: an array or a
+  // scalar would surface later as nlohmann's "cannot use at() with array",
+  // naming no key (issue 35, D11).
+  if (!j.is_object()) {
+    throw FileError(path.string() + ": not a JSON object (a gaitlab result file holds one), but " +
+                    j.type_name());
+  }
+  return j;
 }
 
 std::string json_error_text(const Json::exception& e) {

@@ -14,8 +14,8 @@ using Json = nlohmann::ordered_json;  // keys in the order they were written: re
 
 void write_json_file(const std::filesystem::path& path, const Json& json);
 
-// The file's JSON; FileError "PATH: cannot open" or "PATH: <the parser's
-// message>".
+// The file's JSON object; FileError "PATH: cannot open", "PATH: <the
+// parser's message>" or "PATH: not a JSON object ...".
 Json read_json_file(const std::filesystem::path& path);
 
 // nlohmann's message without its "[json.exception.type_error.302] " tag.

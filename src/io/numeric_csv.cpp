@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/content_hash.hpp"
 #include "io/file_bytes.hpp"
+#include "io/file_error.hpp"
 #include "parallel/ordered_parallel_for.hpp"
 #include "parallel/parallel_for.hpp"
 #include "util/trim.hpp"
@@ -161,17 +162,17 @@ NumericTable read_numeric_csv(const std::filesystem::path& path, unsigned thread
     rest.remove_prefix(std::min(end + 1, rest.size()));
   }
   if (trim(header).empty()) {
-    throw std::runtime_error(path.string() + ": empty file, expected a header line");
+    throw FileError(path.string() + ": empty file, expected a header line");
   }
   NumericTable table;
   std::unordered_set<std::string> seen;  // the header's names, for duplicates
   for (std::size_t from = 0;;) {
     const std::size_t comma = std::min(header.find(',', from), header.size());
     const std::string_view c = trim(header.substr(from, comma - from));
-    if (c.empty()) throw std::runtime_error(where(header_line) + ": empty column name in header");
+    if (c.empty()) throw FileError(where(header_line) + ": empty column name in header");
     if (!seen.insert(std::string(c)).second) {
-      throw std::runtime_error(where(header_line) + ": column '" + std::string(c) +
-                               "' appears twice in the header");
+      throw FileError(where(header_line) + ": column '" + std::string(c) +
+                      "' appears twice in the header");
     }
     table.columns.emplace_back(c);
     if (comma == header.size()) break;
@@ -192,7 +193,7 @@ NumericTable read_numeric_csv(const std::filesystem::path& path, unsigned thread
   std::size_t first_line = header_line + 1;
   for (ParsedSlice& slice : parsed) {
     if (slice.error)
-      throw std::runtime_error(where(first_line + slice.error->first) + ": " + slice.error->second);
+      throw FileError(where(first_line + slice.error->first) + ": " + slice.error->second);
     if (table.cells.empty()) {
       table.cells = std::move(slice.cells);
     } else {

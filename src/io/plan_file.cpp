@@ -108,6 +108,11 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
     throw FileError(file.string() + ": cannot open plan (summary.json of gaitlab optimize)");
   return named_with_file(file, [&] {
     const Json summary = Json::parse(in);
+    if (!summary.is_object()) {
+      throw std::runtime_error(std::string("not a JSON object (gaitlab optimize's summary.json), "
+                                           "but ") +
+                               summary.type_name());
+    }
     PlanFile out{file, ModelParameters{}, plan_from(summary.at("plan"), "plan"), std::nullopt};
     if (summary.contains("steady_plan")) {
       out.continuation = plan_from(summary.at("steady_plan"), "steady_plan");

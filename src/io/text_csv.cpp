@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "io/atomic_file.hpp"
+#include "io/file_error.hpp"
 #include "io/input_file_check.hpp"
 
 namespace gaitlab {
@@ -37,10 +38,6 @@ bool TextTable::has_column(const std::string& name) const {
   return std::find(columns.begin(), columns.end(), name) != columns.end();
 }
 
-namespace {
-
-// A cell as a message quotes it: its line breaks written as \n, so that the
-// message stays one line.
 std::string one_line(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -55,15 +52,13 @@ std::string one_line(const std::string& text) {
   return out;
 }
 
-}  // namespace
-
 CsvReader::CsvReader(const std::filesystem::path& path, std::size_t buffer_bytes)
     : path_(path), buffer_(std::max<std::size_t>(buffer_bytes, 64)) {
   // A regular file of any size: the reader streams it (a study's trials).
   require_input_file(path, std::numeric_limits<std::uintmax_t>::max());
   in_.rdbuf()->pubsetbuf(nullptr, 0);  // the reader's buffer is the only one
   in_.open(path, std::ios::binary);
-  if (!in_) throw std::runtime_error(path.string() + ": cannot open for reading");
+  if (!in_) throw FileError(path.string() + ": cannot open for reading");
   if (peek() == 0xEF) {  // a UTF-8 byte-order mark
     const std::size_t at = position_;
     if (filled_ - at >= 3 && static_cast<unsigned char>(buffer_[at + 1]) == 0xBB &&
@@ -77,14 +72,14 @@ CsvReader::CsvReader(const std::filesystem::path& path, std::size_t buffer_bytes
     std::unordered_set<std::string> seen;             // one pass: a wide header stays linear
     for (const std::string& name : row) {
       if (!seen.insert(name).second) {
-        throw std::runtime_error(path_.string() + ":" + std::to_string(row_line_) + ": column '" +
-                                 one_line(name) + "' appears twice in the header");
+        throw FileError(path_.string() + ":" + std::to_string(row_line_) + ": column '" +
+                        one_line(name) + "' appears twice in the header");
       }
     }
     columns_ = std::move(row);
     return;
   }
-  throw std::runtime_error(path_.string() + ": empty file, expected a header line");
+  throw FileError(path_.string() + ": empty file, expected a header line");
 }
 
 int CsvReader::peek() {
@@ -135,8 +130,7 @@ bool CsvReader::read_row(std::vector<std::string>& row) {
     }
   }
   if (quoted) {
-    throw std::runtime_error(path_.string() + ":" + std::to_string(row_line_) +
-                             ": unterminated quote");
+    throw FileError(path_.string() + ":" + std::to_string(row_line_) + ": unterminated quote");
   }
   if (!any) return false;
   row.push_back(std::move(cell));
@@ -147,9 +141,9 @@ bool CsvReader::next(std::vector<std::string>& row) {
   while (read_row(row)) {
     if (row.size() == 1 && row[0].empty()) continue;  // blank lines
     if (row.size() != columns_.size()) {
-      throw std::runtime_error(path_.string() + ":" + std::to_string(row_line_) + ": " +
-                               std::to_string(row.size()) + " cells, but the header has " +
-                               std::to_string(columns_.size()) + " columns");
+      throw FileError(path_.string() + ":" + std::to_string(row_line_) + ": " +
+                      std::to_string(row.size()) + " cells, but the header has " +
+                      std::to_string(columns_.size()) + " columns");
     }
     return true;
   }

@@ -25,6 +25,10 @@ struct TextTable {
 TextTable read_text_csv(const std::filesystem::path& path);
 void write_text_csv(const std::filesystem::path& path, const TextTable& table);
 
+// A cell as a message quotes it: its line breaks written as \n, so that the
+// message stays one line (a quoted cell may hold line breaks).
+std::string one_line(const std::string& text);
+
 // One line of cells as write_text_csv writes it (for writers that stream
 // their rows into write_file_atomically's stream).
 void write_csv_line(std::ostream& out, const std::vector<std::string>& cells);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/file_error.hpp"
 #include "io/numeric_csv.hpp"
 
 namespace gaitlab {
@@ -25,7 +26,7 @@ struct ColumnMap {
 std::size_t require_column(const NumericTable& table, const std::filesystem::path& path,
                            const std::string& name) {
   if (const auto i = table.column_index(name)) return *i;
-  throw std::runtime_error(path.string() + ":1: missing column '" + name + "'");
+  throw FileError(path.string() + ":1: missing column '" + name + "'");
 }
 
 std::array<std::size_t, 5> require_columns(const NumericTable& table,
@@ -66,10 +67,10 @@ void check_range(const NumericTable& table, const std::filesystem::path& path, s
   for (std::size_t r = 0; r < table.row_count(); ++r) {
     const double v = table.row(r)[column];
     if (std::abs(v) <= range.bound) continue;
-    throw std::runtime_error(path.string() + ":" + std::to_string(table.line_numbers[r]) +
-                             ": column '" + table.columns[column] + "' = " + format_double(v) +
-                             " lies outside +-" + format_double(range.bound) + " " + range.unit +
-                             " (docs/reliability.md, \"Limits\")");
+    throw FileError(path.string() + ":" + std::to_string(table.line_numbers[r]) + ": column '" +
+                    table.columns[column] + "' = " + format_double(v) + " lies outside +-" +
+                    format_double(range.bound) + " " + range.unit +
+                    " (docs/reliability.md, \"Limits\")");
   }
 }
 
@@ -101,7 +102,7 @@ NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Col
   if (columns == Columns::trajectory || columns == Columns::torques) {
     map.torque = require_columns(table, path, "T");
   }
-  if (table.row_count() == 0) throw std::runtime_error(path.string() + ": no data rows");
+  if (table.row_count() == 0) throw FileError(path.string() + ": no data rows");
   check_range(table, path, map.t, kTimeRange);
   const auto check_group = [&](bool read, const std::array<std::size_t, 5>& index,
                                const ColumnRange& range) {
@@ -118,10 +119,9 @@ NumericTable read_checked(const std::filesystem::path& path, ColumnMap& map, Col
     const double previous = table.row(r - 1)[map.t];
     const double current = table.row(r)[map.t];
     if (!(current > previous)) {
-      throw std::runtime_error(path.string() + ":" + std::to_string(table.line_numbers[r]) +
-                               ": t = " + format_double(current) +
-                               " does not increase (previous row: t = " + format_double(previous) +
-                               ")");
+      throw FileError(path.string() + ":" + std::to_string(table.line_numbers[r]) +
+                      ": t = " + format_double(current) +
+                      " does not increase (previous row: t = " + format_double(previous) + ")");
     }
   }
   return table;

@@ -130,7 +130,14 @@ ModelParameters parameters_from(const py::dict& values) {
         known += (known.empty() ? "" : ", ") + std::string(f.key);
       throw py::value_error("gaitlab model: unknown parameter '" + name + "' (" + known + ")");
     }
-    p.*(field->member) = value.cast<double>();
+    // A number, or a ValueError naming the parameter (issue 35, D11: pybind's
+    // "Unable to cast Python instance" named none).
+    try {
+      p.*(field->member) = value.cast<double>();
+    } catch (const py::cast_error&) {
+      throw py::value_error("gaitlab model: parameter '" + name +
+                            "' = " + py::repr(value).cast<std::string>() + " is not a number");
+    }
   }
   as_python_errors("model", [&] {
     validate(p);
@@ -420,8 +427,15 @@ py::dict run_study(const py::object& config, std::optional<int> trials, unsigned
       const std::string text = study_ini_text(sections);
       write_file_atomically(file, [&](std::ostream& s) { s << text; });
       from_dict = true;
-    } else {
+    } else if (py::isinstance<py::str>(config) || py::hasattr(config, "__fspath__")) {
       file = config.cast<std::filesystem::path>();
+    } else {
+      // Issue 35, D11: pybind's "Unable to cast Python instance" named no
+      // argument.
+      throw py::type_error(
+          "gaitlab.study: config must be a study file's path (str or "
+          "os.PathLike) or a dict of its sections, not " +
+          py::str(py::type::of(config).attr("__name__")).cast<std::string>());
     }
     StudyOverrides overrides;
     if (trials) {

@@ -130,7 +130,7 @@ std::optional<double> cell_number(const std::string& s, const Where& where) {
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-    throw FileError(where() + ": '" + s + "' is not a finite number");
+    throw FileError(where() + ": '" + one_line(s) + "' is not a finite number");
   }
   return v;
 }
@@ -142,7 +142,8 @@ int cell_index(const std::string& s, const Where& where) {
   int v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 0) {
-    throw FileError(where() + ": '" + s + "' is not an index (a whole number 0 .. 2147483647)");
+    throw FileError(where() + ": '" + one_line(s) +
+                    "' is not an index (a whole number 0 .. 2147483647)");
   }
   return v;
 }
@@ -150,7 +151,8 @@ int cell_index(const std::string& s, const Where& where) {
 // "PATH: data row N, column 'NAME'", for a cell's error.
 std::string cell_place(const std::filesystem::path& path, std::size_t row,
                        const std::string& column) {
-  return path.string() + ": data row " + std::to_string(row) + ", column '" + column + "'";
+  return path.string() + ": data row " + std::to_string(row) + ", column '" + one_line(column) +
+         "'";
 }
 
 }  // namespace
@@ -193,7 +195,7 @@ TrialRecord trial_from_row(const std::vector<std::string>& row,
   try {
     x.side = parse_study_side(row[c++]);
   } catch (const std::invalid_argument& e) {
-    throw FileError(where(c - 1) + ": " + e.what());
+    throw FileError(where(c - 1) + ": " + one_line(e.what()));
   }
   x.level_index = index();
   x.level = required();
@@ -218,7 +220,8 @@ TrialRecord trial_from_row(const std::vector<std::string>& row,
     for (std::size_t j = 0; j < 5; ++j) {
       if (joint == "T" + std::to_string(kLinkNumber[j])) x.worst_joint = static_cast<int>(j);
     }
-    if (!x.worst_joint) throw FileError(where(c - 1) + ": '" + joint + "' is not a joint");
+    if (!x.worst_joint)
+      throw FileError(where(c - 1) + ": '" + one_line(joint) + "' is not a joint");
   }
   x.worst_joint_relative_rms_error = number_cell();
   x.message = row[c++];
@@ -796,7 +799,7 @@ void advance(StudyPart& part, const StudyDefinition& study) {
   std::size_t arm = 0;
   while (arm < study.arms.size() && study.arms[arm].name != t.arm) ++arm;
   if (arm == study.arms.size() || study.arms[arm].side != t.side) {
-    throw FileError(where() + "arm '" + t.arm + "' (" + study_side_name(t.side) +
+    throw FileError(where() + "arm '" + one_line(t.arm) + "' (" + study_side_name(t.side) +
                     ") is not one of the study's");
   }
   if (static_cast<std::size_t>(t.level_index) >= study.levels.size() ||

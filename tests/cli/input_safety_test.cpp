@@ -38,7 +38,8 @@ TEST(InputSafety, D6DevicesAreRefusedByKindAtOnce) {
   for (const char* device : {"/dev/zero", "/dev/urandom"}) {
     const std::string d = device;
     for (const std::string& args :
-         {"inverse --in " + d + " --out " + out, "inverse --in " + d + " --differentiate spline --out " + out,
+         {"inverse --in " + d + " --out " + out,
+          "inverse --in " + d + " --differentiate spline --out " + out,
           "simulate --torques " + d + " --out " + out,
           "export-opensim --trajectory " + d + " --out " + (dir / "x").string(),
           "optimize --params " + d + " --out " + (dir / "p").string()}) {
@@ -60,8 +61,8 @@ TEST(InputSafety, D5AnAbsurdAngleIsRefusedByEveryMethodAtOnce) {
   test::write_text(dir / "angles.csv", text);
   const std::string in = (dir / "angles.csv").string();
   for (const char* method : {"spline", "butterworth", "savgol", "central"}) {
-    const std::string args = "inverse --in " + in + " --differentiate " + method + " --out " +
-                             (dir / "o.csv").string();
+    const std::string args =
+        "inverse --in " + in + " --differentiate " + method + " --out " + (dir / "o.csv").string();
     expect_refused(gaitlab_within(dir, 10, args), 1,
                    in + ":5: column 'th6' = 1e+308 lies outside +-1000 rad", args);
   }
@@ -84,9 +85,8 @@ fs::path changed_plan(const TempDir& dir, const std::string& name,
 // now refused where it is read, naming the file (and key) or the option.
 TEST(InputSafety, D7AbsurdValuesAreRefusedWhereTheyAreRead) {
   TempDir dir;
-  const fs::path coefficient = changed_plan(dir, "coefficient", [](Json& s) {
-    s["plan"]["coordinates"][1]["cosine"][0] = 1e300;
-  });
+  const fs::path coefficient = changed_plan(
+      dir, "coefficient", [](Json& s) { s["plan"]["coordinates"][1]["cosine"][0] = 1e300; });
   std::string args = "replay --plan " + coefficient.string() + " --out " + (dir / "r").string();
   expect_refused(gaitlab_within(dir, 10, args), 1,
                  "coordinates[1] (th2).cosine[0] (rad) = 1e+300 lies outside +-1000", args);
@@ -101,8 +101,7 @@ TEST(InputSafety, D7AbsurdValuesAreRefusedWhereTheyAreRead) {
            {"differentiate = savgol\nsavgol-window = 10", "[arm.a] savgol-window"},
            {"differentiate = butterworth\ncutoff = 0", "[arm.a] cutoff"}}) {
     test::write_text(study, "[study]\nplan = " + kPlan.string() +
-                                "\nlevels = 0\ntrials = 1\n[arm.a]\nside = inverse\n" + key +
-                                "\n");
+                                "\nlevels = 0\ntrials = 1\n[arm.a]\nside = inverse\n" + key + "\n");
     args = "study " + study + " --out " + (dir / "st").string();
     expect_refused(gaitlab_within(dir, 10, args), 1, study + ": " + what, args);
   }
@@ -132,10 +131,10 @@ TEST(InputSafety, D8SilentlyAcceptedValuesAreRefused) {
   for (const char* bad : {"optimize --torque-limit-unit=bogus", "replay --scuff-depth=-1",
                           "replay --hyperextension-deg=-1", "replay --tilt-deg=-5",
                           "reproduce --fixed-tf-variants spec --fixed-tf-values=1e308"}) {
-    args = std::string(bad) + (std::string(bad).rfind("replay", 0) == 0
-                                   ? " --plan " + kPlan.string()
-                                   : std::string()) +
-           " --out " + (dir / "x").string();
+    args =
+        std::string(bad) +
+        (std::string(bad).rfind("replay", 0) == 0 ? " --plan " + kPlan.string() : std::string()) +
+        " --out " + (dir / "x").string();
     const CommandResult r = gaitlab_within(dir, 30, args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
@@ -169,6 +168,29 @@ TEST(InputSafety, D11AByteOrderMarkIsSkippedInIniFiles) {
   const CommandResult r =
       gaitlab_within(dir, 60, "study " + study + " --out " + (dir / "st").string());
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// D11: a JSON that is an array (or nested arrays a thousand deep) came back
+// as nlohmann's "cannot use at() with array", naming no key; a reader's
+// error inside another file's read named both files; an unwritable --out of
+// plot was blamed on the input.
+TEST(InputSafety, D11JsonAndNestedErrorsNameTheRightFile) {
+  TempDir dir;
+  fs::create_directories(dir / "array");
+  test::write_text(dir / "array" / "summary.json", std::string(1000, '[') + std::string(1000, ']'));
+  std::string args = "replay --plan " + (dir / "array").string() + " --out " + (dir / "r").string();
+  expect_refused(gaitlab_within(dir, 10, args), 1,
+                 (dir / "array" / "summary.json").string() + ": not a JSON object", args);
+  fs::create_directories(dir / "half");
+  fs::copy(kPlan / "summary.json", dir / "half" / "summary.json");  // no trajectory.csv
+  args = "plot " + (dir / "half").string() + " --out " + (dir / "f").string();
+  const CommandResult r = gaitlab_within(dir, 10, args);
+  expect_refused(r, 1, (dir / "half" / "trajectory.csv").string() + ": cannot open", args);
+  EXPECT_EQ(r.err.find("summary.json"), std::string::npos) << r.err;
+  args = "plot " + kPlan.string() + " --out /proc/gaitlab_figures";
+  const CommandResult unwritable = gaitlab_within(dir, 10, args);
+  expect_refused(unwritable, 1, "/proc/gaitlab_figures", args);
+  EXPECT_EQ(unwritable.err.find("summary.json"), std::string::npos) << unwritable.err;
 }
 
 }  // namespace

@@ -137,3 +137,11 @@ def test_the_example_script_draws_its_figure(tmp_path, plan_dir):
     assert r.returncode == 0, r.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "direct: rate > 1 deg" in r.stdout
+
+
+def test_issue35_d11_bad_arguments_are_named():
+    # pybind's "Unable to cast Python instance" named no argument.
+    with pytest.raises(TypeError, match="gaitlab.study: config must be a study file's path"):
+        gaitlab.study(5)
+    with pytest.raises(ValueError, match="parameter 'M1' = 'abc' is not a number"):
+        gaitlab.Model({"M1": "abc"})
