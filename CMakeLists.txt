@@ -214,6 +214,9 @@ gaitlab_library(gaitlab_experiments
   experiments/trial.cpp
   experiments/study_runner.cpp
   experiments/study_summary.cpp
+  experiments/study_floors.cpp
+  experiments/study_run.cpp
+  experiments/study_plan.cpp
   experiments/linear_prediction.cpp
   experiments/gain_scan.cpp
   experiments/sensitivity_report.cpp
@@ -228,7 +231,11 @@ gaitlab_library(gaitlab_results
   src/results/sweep_files.cpp
   src/results/simulation_files.cpp
   src/results/inverse_files.cpp
-  src/results/study_files.cpp
+  src/results/trials_csv.cpp
+  src/results/summary_csv.cpp
+  src/results/study_json.cpp
+  src/results/study_directory.cpp
+  src/results/study_merge.cpp
   src/results/gain_scan_files.cpp
   src/results/reproduction_files.cpp
   src/results/opensim_export.cpp

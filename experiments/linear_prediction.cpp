@@ -275,4 +275,18 @@ DeviationPrediction predict_deviation(const LinearResponse& response, double lev
   return out;
 }
 
+std::vector<ArmPrediction> predict_direct_arms(const StudyContext& context,
+                                               const LinearSettings& settings) {
+  const StudyDefinition& study = context.study();
+  std::vector<ArmPrediction> predictions;
+  for (std::size_t a = 0; a < study.arms.size(); ++a) {
+    if (study.arms[a].side != StudySide::direct) continue;
+    ArmPrediction p{study.arms[a].name, linear_response(context, a, settings), {}};
+    for (double level : study.levels)
+      p.levels.push_back(predict_deviation(p.response, level, settings));
+    predictions.push_back(std::move(p));
+  }
+  return predictions;
+}
+
 }  // namespace gaitlab

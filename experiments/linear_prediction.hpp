@@ -19,6 +19,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "experiments/trial.hpp"
@@ -59,5 +60,15 @@ struct DeviationPrediction {
 };
 DeviationPrediction predict_deviation(const LinearResponse& response, double level,
                                       const LinearSettings& settings = {});
+
+// One direct arm's linear theory: its response and a prediction per level.
+struct ArmPrediction {
+  std::string arm;
+  LinearResponse response;
+  std::vector<DeviationPrediction> levels;
+};
+// Each direct arm of the context's study, at each of its levels.
+std::vector<ArmPrediction> predict_direct_arms(const StudyContext& context,
+                                               const LinearSettings& settings);
 
 }  // namespace gaitlab

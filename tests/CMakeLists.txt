@@ -43,7 +43,7 @@ add_executable(gaitlab_tests
   experiments/study_file_test.cpp
   experiments/linear_prediction_test.cpp
   experiments/gain_scan_test.cpp
-  results/study_files_test.cpp
+  results/study_directory_test.cpp
   experiments/reproduction_test.cpp
   report/report_test.cpp
   io/atomic_file_test.cpp

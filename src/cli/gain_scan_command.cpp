@@ -7,7 +7,6 @@
 #include "experiments/study_file.hpp"
 #include "io/result_directory.hpp"
 #include "results/gain_scan_files.hpp"
-#include "results/study_files.hpp"
 
 namespace gaitlab::cli {
 namespace {

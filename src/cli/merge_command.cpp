@@ -4,7 +4,7 @@
 
 #include "cli/command.hpp"
 #include "io/result_directory.hpp"
-#include "results/study_files.hpp"
+#include "results/study_merge.hpp"
 
 namespace gaitlab::cli {
 namespace {

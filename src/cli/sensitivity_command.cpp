@@ -54,14 +54,7 @@ int run(const po::variables_map& vm, const Context& context) {
   std::vector<ArmPrediction> predictions;
   if (study) {
     const StudyContext trials(model, plan.plan, study->study, plan.continuation);
-    for (std::size_t a = 0; a < study->study.arms.size(); ++a) {
-      if (study->study.arms[a].side != StudySide::direct) continue;
-      ArmPrediction p{study->study.arms[a].name, linear_response(trials, a, linear), {}};
-      for (double level : study->study.levels) {
-        p.levels.push_back(predict_deviation(p.response, level, linear));
-      }
-      predictions.push_back(std::move(p));
-    }
+    predictions = predict_direct_arms(trials, linear);
   }
   write_sensitivity_result(set.path(), context.record("sensitivity", linear.seed, inputs), report,
                            replay, linear, predictions);

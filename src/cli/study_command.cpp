@@ -10,8 +10,9 @@
 #include "cli/command.hpp"
 #include "cli/study_inputs.hpp"
 #include "experiments/study_file.hpp"
+#include "experiments/study_run.hpp"
 #include "io/result_directory.hpp"
-#include "results/study_files.hpp"
+#include "results/study_directory.hpp"
 
 namespace gaitlab::cli {
 namespace {
@@ -72,7 +73,9 @@ int run(const po::variables_map& vm, const Context& context) {
                                        plan.continuation);
   // The trials stream into the files as they finish (memory does not grow
   // with their number).
-  const StudyRunResult ran = run_study(set.path(), record, context_of_trials, run);
+  const StudyOutcome ran = write_study_directory(
+      set.path(), record, context_of_trials, run,
+      [&](const StudyRecordSink& sink) { return run_study(context_of_trials, run, sink); });
   set.commit();
 
   std::printf("study %s: %zu trials (%zu arms x %zu levels x %d, shard %d/%d) in %.2f s, %.0f/s\n",

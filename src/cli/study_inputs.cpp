@@ -1,6 +1,6 @@
 #include "cli/study_inputs.hpp"
 
-#include "results/study_files.hpp"
+#include "results/study_directory.hpp"
 
 namespace gaitlab::cli {
 
@@ -32,7 +32,9 @@ StudyRun study_run_from(const po::variables_map& vm) {
 
 PlanFile resolve_study_plan(const PlanSource& source, const ResultDirectory& set,
                             ResultRecord& record) {
-  PlanFile plan = study_plan(source, set.path(), record);
+  PlanFile plan = source.directory ? read_plan_file(*source.directory)
+                                   : write_study_plan(set.path(), record,
+                                                      solve_study_plan(source.speed.value()));
   InputFile input = input_file("plan", plan.file);
   if (!source.directory) input.path = set.final_path_of(plan.file).string();
   record.inputs.push_back(input);

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "experiments/study_file.hpp"
+#include "experiments/study_run.hpp"
 #include "experiments/study_runner.hpp"
 #include "integrators/replay.hpp"
 #include "io/atomic_file.hpp"
@@ -37,7 +38,9 @@
 #include "python/arrays.hpp"
 #include "python/keyword_options.hpp"
 #include "results/first_step_files.hpp"
-#include "results/study_files.hpp"
+#include "results/study_directory.hpp"
+#include "results/summary_csv.hpp"
+#include "results/trials_csv.hpp"
 #include "version.hpp"
 
 namespace gaitlab::python {
@@ -478,7 +481,10 @@ py::dict run_study(const py::object& config, std::optional<int> trials, unsigned
       plan_read = given_plan->file;
       record.inputs.push_back({"plan", "(a gaitlab.Plan)", sha1_hex(given_plan->summary_json)});
     } else {
-      plan_read = study_plan(definition.plan, work, record);
+      plan_read =
+          definition.plan.directory
+              ? read_plan_file(*definition.plan.directory)
+              : write_study_plan(work, record, solve_study_plan(definition.plan.speed.value()));
       InputFile plan_input = input_file("plan", plan_read->file);
       if (set && !definition.plan.directory)
         plan_input.path = set->final_path_of(plan_read->file).string();
@@ -497,7 +503,9 @@ py::dict run_study(const py::object& config, std::optional<int> trials, unsigned
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     if (set) {
-      write_study_result(set->path(), record, context, records, run, seconds);
+      write_study_directory(set->path(), record, context, run, [&](const StudyRecordSink& sink) {
+        return study_outcome(context, records, seconds, sink);
+      });
       set->commit();
     }
     py::dict result;

@@ -3,7 +3,7 @@
 #include "io/json_file.hpp"
 #include "io/text_csv.hpp"
 #include "results/simulation_files.hpp"
-#include "results/study_files.hpp"
+#include "results/study_json.hpp"
 #include "util/format_double.hpp"
 
 namespace gaitlab {

@@ -17,13 +17,6 @@
 
 namespace gaitlab {
 
-// One direct arm's linear theory: its response and a prediction per level.
-struct ArmPrediction {
-  std::string arm;
-  LinearResponse response;
-  std::vector<DeviationPrediction> levels;
-};
-
 void write_sensitivity_result(const std::filesystem::path& out, ResultRecord record,
                               const SensitivityReport& report, const ReplaySettings& replay,
                               const LinearSettings& linear,

@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <numbers>
 
+#include "experiments/study_floors.hpp"
 #include "experiments/study_runner.hpp"
 #include "optim/first_step_problem.hpp"
-#include "results/study_files.hpp"
+#include "results/trials_csv.hpp"
 #include "support/plans.hpp"
 #include "support/studies.hpp"
 #include "support/temp_dir.hpp"
@@ -178,13 +180,16 @@ TEST(Study, ALoopsToleranceFactorLoosensItsTrialsAndItsFloorIsMeasuredThere) {
   const StudyContext context(FiveLinkModel(), test::reference_plan(), s);
   const TrialRecord at_one = context.run(1, 0, 0), at_hundred = context.run(2, 0, 0);
   EXPECT_LT(*at_hundred.steps, *at_one.steps);
-  const Json floors = study_floors_json(context)["trials"];
-  EXPECT_DOUBLE_EQ(floors["open"]["rtol"].get<double>(), s.replay.integrator.rtol);
-  EXPECT_DOUBLE_EQ(floors["loose"]["rtol"].get<double>(), 100 * s.replay.integrator.rtol);
-  EXPECT_DOUBLE_EQ(floors["loose"]["atol"].get<double>(), 100 * s.replay.integrator.atol);
-  EXPECT_EQ(floors["loose"]["steps"].get<double>(), *at_hundred.steps);
+  const StudyFloors all = study_floors(context);
+  ASSERT_TRUE(all.trials.has_value());
+  const std::map<std::string, StudyContext::TrialFloor> floors(all.trials->arms.begin(),
+                                                               all.trials->arms.end());
+  EXPECT_DOUBLE_EQ(floors.at("open").rtol, s.replay.integrator.rtol);
+  EXPECT_DOUBLE_EQ(floors.at("loose").rtol, 100 * s.replay.integrator.rtol);
+  EXPECT_DOUBLE_EQ(floors.at("loose").atol, 100 * s.replay.integrator.atol);
+  EXPECT_EQ(static_cast<double>(floors.at("loose").steps), *at_hundred.steps);
   for (const char* arm : {"open", "closed", "loose"}) {
-    const double floor = floors[arm]["floor_deg"].get<double>();
+    const double floor = floors.at(arm).floor_deg;
     EXPECT_TRUE(std::isfinite(floor)) << arm;
     EXPECT_LT(floor, 1e-4) << arm;
   }

@@ -1,6 +1,6 @@
 // The study readers merge relies on: trials.csv and deviation_curves.csv.
 #include "fuzz_input.hpp"
-#include "results/study_files.hpp"
+#include "results/trials_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gaitlab;

@@ -1,4 +1,4 @@
-#include "results/study_files.hpp"
+#include "results/study_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -9,8 +9,12 @@
 #include <new>
 
 #include "experiments/study_file.hpp"
+#include "experiments/study_run.hpp"
 #include "io/json_file.hpp"
 #include "io/text_csv.hpp"
+#include "results/study_merge.hpp"
+#include "results/summary_csv.hpp"
+#include "results/trials_csv.hpp"
 #include "support/plans.hpp"
 
 #include "optim/first_step_problem.hpp"
@@ -18,6 +22,23 @@
 
 namespace gaitlab {
 namespace {
+
+// The study command's writer: the trials streamed into the directory.
+StudyOutcome run_study(const std::filesystem::path& out, const ResultRecord& record,
+                       const StudyContext& context, const RunSettings& run) {
+  return write_study_directory(out, record, context, run, [&](const StudyRecordSink& sink) {
+    return gaitlab::run_study(context, run, sink);
+  });
+}
+
+// The Python module's: records run first, then written.
+void write_study_result(const std::filesystem::path& out, const ResultRecord& record,
+                        const StudyContext& context, const std::vector<TrialRecord>& records,
+                        const RunSettings& run, double seconds) {
+  write_study_directory(out, record, context, run, [&](const StudyRecordSink& sink) {
+    return study_outcome(context, records, seconds, sink);
+  });
+}
 
 using test::rough_plan;
 
@@ -131,7 +152,7 @@ TEST(StudyFiles, StreamedStudiesAreTheInMemoryStudiesByteForByte) {
     const StudyContext context(FiveLinkModel(), plan, study);
     RunSettings two;
     two.threads = 2;
-    const StudyRunResult ran = run_study(dir / name / "streamed", ResultRecord{}, context, two);
+    const StudyOutcome ran = run_study(dir / name / "streamed", ResultRecord{}, context, two);
     EXPECT_EQ(ran.trials, study.arms.size() * study.levels.size() * 3);
     RunSettings one;
     one.threads = 1;
