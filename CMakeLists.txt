@@ -94,7 +94,7 @@ add_custom_target(gaitlab_version
 
 # One static library per folder, each linking only the layers below it
 # (docs/architecture.md): model <- trajectory <- io <- {signal, optim,
-# integrators} <- options <- experiments <- results <- cli, and report <- io.
+# integrators} <- experiments <- {options, results} <- cli, and report <- io.
 # tests/architecture_test.cmake checks that no source includes a header of a
 # layer its library does not link.
 function(gaitlab_library name)
@@ -134,11 +134,9 @@ gaitlab_library(gaitlab_io
   src/io/text_csv.cpp
   src/io/number_lists.cpp
   src/io/trajectory_csv.cpp
-  src/io/parameter_file.cpp
   src/io/json_file.cpp
   src/io/plan_file.cpp
   src/io/result_record.cpp
-  src/io/file_error.cpp
   src/io/result_directory.cpp
   src/io/output_path.cpp
   src/io/input_file_check.cpp
@@ -146,7 +144,7 @@ gaitlab_library(gaitlab_io
   src/io/opensim_table.cpp
   src/io/opensim_files.cpp)
 target_link_libraries(gaitlab_io PUBLIC gaitlab_trajectory nlohmann_json::nlohmann_json
-                      PRIVATE Boost::program_options Boost::headers OpenSSL::Crypto)
+                      PRIVATE Boost::headers OpenSSL::Crypto)
 
 # Filters, differentiators and noise for measured kinematics and torques.
 gaitlab_library(gaitlab_signal
@@ -193,24 +191,10 @@ target_link_libraries(gaitlab_integrators PUBLIC gaitlab_trajectory
                               SUNDIALS::sunmatrixdense SUNDIALS::sunnonlinsolfixedpoint
                               Boost::headers)
 
-# Every setting as a named key with its default, for the command line, INI
-# files and study files alike.
-gaitlab_library(gaitlab_options
-  src/options/option_values.cpp
-  src/options/ini_sections.cpp
-  src/options/first_step_options.cpp
-  src/options/integrator_options.cpp
-  src/options/differentiation_options.cpp
-  src/options/linear_options.cpp
-  src/options/feedback_options.cpp)
-target_link_libraries(gaitlab_options PUBLIC gaitlab_optim gaitlab_integrators gaitlab_signal
-                      gaitlab_io Boost::program_options)
-
 # Experiments as library types: study definitions and files, trials, Monte
 # Carlo, summaries; the reproduction study.
 gaitlab_library(gaitlab_experiments
   experiments/study.cpp
-  experiments/study_file.cpp
   experiments/trial.cpp
   experiments/study_runner.cpp
   experiments/study_summary.cpp
@@ -220,10 +204,26 @@ gaitlab_library(gaitlab_experiments
   experiments/linear_prediction.cpp
   experiments/gain_scan.cpp
   experiments/sensitivity_report.cpp
-  experiments/reproduction.cpp
-  experiments/reproduction_options.cpp)
-target_link_libraries(gaitlab_experiments PUBLIC gaitlab_options gaitlab_optim
-                      gaitlab_integrators gaitlab_signal gaitlab_io)
+  experiments/reproduction.cpp)
+target_link_libraries(gaitlab_experiments PUBLIC gaitlab_optim gaitlab_integrators gaitlab_signal
+                      gaitlab_io)
+
+# Every setting as a named key with its default, for the command line, INI
+# files and study files alike (the only library with Boost.Program_options:
+# the library below it knows no command line).
+gaitlab_library(gaitlab_options
+  src/options/option_values.cpp
+  src/options/ini_sections.cpp
+  src/options/first_step_options.cpp
+  src/options/integrator_options.cpp
+  src/options/differentiation_options.cpp
+  src/options/linear_options.cpp
+  src/options/feedback_options.cpp
+  src/options/option_error_text.cpp
+  src/options/parameter_file.cpp
+  src/options/study_file.cpp
+  src/options/reproduction_options.cpp)
+target_link_libraries(gaitlab_options PUBLIC gaitlab_experiments Boost::program_options)
 
 # Every result a command writes: its files, written as a set, with its record.
 gaitlab_library(gaitlab_results
@@ -252,7 +252,7 @@ target_link_libraries(gaitlab_report PUBLIC gaitlab_io)
 
 # Everything the executable, tests and benchmarks build on.
 add_library(gaitlab_core INTERFACE)
-target_link_libraries(gaitlab_core INTERFACE gaitlab_results gaitlab_report)
+target_link_libraries(gaitlab_core INTERFACE gaitlab_options gaitlab_results gaitlab_report)
 
 add_executable(gaitlab
   src/cli/main.cpp

@@ -8,7 +8,7 @@
 
 #include "bench/spec_plan.hpp"
 #include "experiments/gain_scan.hpp"
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "experiments/trial.hpp"
 
 namespace gaitlab {

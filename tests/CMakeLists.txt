@@ -40,7 +40,7 @@ add_executable(gaitlab_tests
   integrators/feedback_test.cpp
   integrators/deviation_ode_test.cpp
   experiments/study_test.cpp
-  experiments/study_file_test.cpp
+  options/study_file_test.cpp
   experiments/linear_prediction_test.cpp
   experiments/gain_scan_test.cpp
   results/study_directory_test.cpp
@@ -57,7 +57,7 @@ add_executable(gaitlab_tests
   io/file_bytes_test.cpp
   io/numeric_csv_test.cpp
   io/trajectory_csv_test.cpp
-  io/parameter_file_test.cpp
+  options/parameter_file_test.cpp
   io/opensim_files_test.cpp
   cli/cli_test.cpp
   cli/reliability_test.cpp
@@ -86,6 +86,13 @@ add_test(NAME Reliability.CampaignCases
 add_test(NAME Architecture.IncludesFollowTheLayerRule
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+
+# ... and the rule fails where it should: a tree whose sources include a
+# higher layer and Boost.Program_options below src/options.
+add_test(NAME Architecture.TheLayerRuleNamesEachViolation
+         COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake
+                 -DTREE=${CMAKE_CURRENT_SOURCE_DIR}/architecture/violating_tree
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers_fails.cmake)
 
 # The fuzz harnesses' corpus and regressions, replayed as tests.
 add_subdirectory(fuzz)

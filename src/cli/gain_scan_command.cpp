@@ -4,7 +4,7 @@
 
 #include "cli/command.hpp"
 #include "cli/study_inputs.hpp"
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "io/result_directory.hpp"
 #include "results/gain_scan_files.hpp"
 

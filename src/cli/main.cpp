@@ -17,6 +17,7 @@
 #include "cli/command.hpp"
 #include "io/file_error.hpp"
 #include "options/ini_sections.hpp"
+#include "options/option_error_text.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {

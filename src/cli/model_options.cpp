@@ -1,5 +1,5 @@
 #include "cli/command.hpp"
-#include "io/parameter_file.hpp"
+#include "options/parameter_file.hpp"
 #include "options/ini_sections.hpp"
 #include "version.hpp"
 

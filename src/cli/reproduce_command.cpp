@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "cli/command.hpp"
-#include "experiments/reproduction_options.hpp"
+#include "options/reproduction_options.hpp"
 #include "io/result_directory.hpp"
 #include "results/reproduction_files.hpp"
 

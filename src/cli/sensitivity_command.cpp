@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "cli/command.hpp"
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "model/units.hpp"

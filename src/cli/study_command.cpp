@@ -9,7 +9,7 @@
 
 #include "cli/command.hpp"
 #include "cli/study_inputs.hpp"
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "experiments/study_run.hpp"
 #include "io/result_directory.hpp"
 #include "results/study_directory.hpp"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "io/result_record.hpp"

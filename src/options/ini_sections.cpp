@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include "io/file_error.hpp"
 #include "io/input_file_check.hpp"
+#include "options/option_error_text.hpp"
 
 namespace gaitlab {
 

@@ -19,13 +19,11 @@
 #include <sstream>
 #include <thread>
 
-#include "experiments/study_file.hpp"
 #include "experiments/study_run.hpp"
 #include "experiments/study_runner.hpp"
 #include "integrators/replay.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_error.hpp"
-#include "io/parameter_file.hpp"
 #include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "io/trajectory_csv.hpp"
@@ -35,6 +33,9 @@
 #include "options/feedback_options.hpp"
 #include "options/first_step_options.hpp"
 #include "options/integrator_options.hpp"
+#include "options/option_error_text.hpp"
+#include "options/parameter_file.hpp"
+#include "options/study_file.hpp"
 #include "python/arrays.hpp"
 #include "python/keyword_options.hpp"
 #include "results/first_step_files.hpp"

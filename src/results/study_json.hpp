@@ -3,7 +3,7 @@
 // floors and the run; and the parts of it other result files share.
 #pragma once
 
-#include "experiments/study_file.hpp"
+#include "experiments/study.hpp"
 #include "experiments/study_floors.hpp"
 #include "experiments/study_run.hpp"
 #include "io/json_file.hpp"

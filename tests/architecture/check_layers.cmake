@@ -13,14 +13,14 @@ set(allowed_io "trajectory;model;util;parallel")
 set(allowed_signal "model;util;parallel")
 set(allowed_optim "trajectory;model;util;parallel")
 set(allowed_integrators "trajectory;model;util")
-set(allowed_options "optim;integrators;signal;io;trajectory;model;util")
-set(allowed_experiments "options;optim;integrators;signal;io;trajectory;model;util;parallel")
-set(allowed_results "experiments;options;optim;integrators;signal;io;trajectory;model;util")
+set(allowed_options "experiments;optim;integrators;signal;io;trajectory;model;util;parallel")
+set(allowed_experiments "optim;integrators;signal;io;trajectory;model;util;parallel")
+set(allowed_results "experiments;optim;integrators;signal;io;trajectory;model;util;parallel")
 set(allowed_report "io;trajectory;model;util")
 set(allowed_cli "results;report;experiments;options;optim;integrators;signal;io;trajectory;model;util;parallel")
 # The Python module sits beside the CLI: the library up to its results.
 set(allowed_python "results;experiments;options;optim;integrators;signal;io;trajectory;model;util;parallel")
-set(layers util parallel model trajectory io signal optim integrators options experiments results
+set(layers util parallel model trajectory io signal optim integrators experiments options results
     report cli python)
 
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}"
@@ -40,6 +40,17 @@ foreach(source IN LISTS sources)
     message(SEND_ERROR "${source}: folder '${layer}' has no row in the layer table")
     math(EXPR violations "${violations} + 1")
     continue()
+  endif()
+  # The command line's library stays at the top: the library below knows
+  # no options (the Python module reads its keywords through src/options
+  # until it builds its settings from keywords directly, issue 33).
+  if(NOT layer MATCHES "^(options|cli|python)$")
+    file(STRINGS "${SOURCE_DIR}/${source}" uses_program_options
+         REGEX "(boost/program_options|boost::program_options|po::)")
+    foreach(line IN LISTS uses_program_options)
+      message(SEND_ERROR "${source}: ${layer} may not use Boost.Program_options (${line})")
+      math(EXPR violations "${violations} + 1")
+    endforeach()
   endif()
   file(STRINGS "${SOURCE_DIR}/${source}" includes REGEX "^#include \"[a-z_]+/")
   foreach(line IN LISTS includes)

@@ -7,8 +7,8 @@
 #    (make fuzz runs each for FUZZ_SECONDS on corpus/NAME).
 set(GAITLAB_FUZZ_TARGETS csv ini parameter_file plan_file trials_csv opensim)
 set(GAITLAB_FUZZ_LIBRARY_csv gaitlab_io)
-set(GAITLAB_FUZZ_LIBRARY_ini gaitlab_experiments)
-set(GAITLAB_FUZZ_LIBRARY_parameter_file gaitlab_io)
+set(GAITLAB_FUZZ_LIBRARY_ini gaitlab_options)
+set(GAITLAB_FUZZ_LIBRARY_parameter_file gaitlab_options)
 set(GAITLAB_FUZZ_LIBRARY_plan_file gaitlab_io)
 set(GAITLAB_FUZZ_LIBRARY_trials_csv gaitlab_results)
 set(GAITLAB_FUZZ_LIBRARY_opensim gaitlab_io)

@@ -1,7 +1,7 @@
 // The INI readers: a --config file's [optimize] section through a command's
 // options, a study file's [study] and [arm.NAME] sections, and a gain-scan
 // file's [scan] section.
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "fuzz_input.hpp"
 #include "options/first_step_options.hpp"
 #include "options/ini_sections.hpp"

@@ -1,6 +1,6 @@
 // The model parameter file (--params): a [model] section of numbers.
 #include "fuzz_input.hpp"
-#include "io/parameter_file.hpp"
+#include "options/parameter_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gaitlab;

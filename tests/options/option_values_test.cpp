@@ -4,6 +4,7 @@
 
 #include "io/file_error.hpp"
 #include "options/integrator_options.hpp"
+#include "options/option_error_text.hpp"
 
 namespace gaitlab {
 namespace {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <new>
 
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 #include "experiments/study_run.hpp"
 #include "io/json_file.hpp"
 #include "io/text_csv.hpp"

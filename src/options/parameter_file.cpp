@@ -1,4 +1,4 @@
-#include "io/parameter_file.hpp"
+#include "options/parameter_file.hpp"
 
 #include <boost/program_options.hpp>
 
@@ -7,6 +7,7 @@
 #include <string>
 #include "io/file_error.hpp"
 #include "io/input_file_check.hpp"
+#include "options/option_error_text.hpp"
 
 namespace gaitlab {
 

@@ -1,4 +1,4 @@
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 
 #include <stdexcept>
 
@@ -9,6 +9,7 @@
 #include "options/ini_sections.hpp"
 #include "options/integrator_options.hpp"
 #include "options/linear_options.hpp"
+#include "options/option_error_text.hpp"
 
 namespace gaitlab {
 

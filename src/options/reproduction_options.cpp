@@ -1,4 +1,4 @@
-#include "experiments/reproduction_options.hpp"
+#include "options/reproduction_options.hpp"
 
 #include "io/number_lists.hpp"
 

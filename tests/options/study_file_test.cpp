@@ -1,4 +1,4 @@
-#include "experiments/study_file.hpp"
+#include "options/study_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "io/file_error.hpp"
+#include "options/option_error_text.hpp"
 
 namespace gaitlab {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/parameter_file.hpp"
+#include "options/parameter_file.hpp"
 
 #include <gtest/gtest.h>
 
