@@ -201,6 +201,7 @@ gaitlab_library(gaitlab_experiments
   experiments/study_floors.cpp
   experiments/study_run.cpp
   experiments/study_plan.cpp
+  experiments/first_step_analysis.cpp
   experiments/linear_prediction.cpp
   experiments/gain_scan.cpp
   experiments/sensitivity_report.cpp

@@ -59,11 +59,8 @@ ReproductionRow finished(const FiveLinkModel& model, const FirstStepProblem& pro
   row.lowest_hip = lowest;
   row.lowest_hip_fraction = lowest / (p.L1 + p.L2);
   row.shortest_step_fraction = shortest / (p.L1 + p.L2);
-  if (problem.has_steady_step()) {
-    row.largest_floquet =
-        floquet_multipliers(model, problem.steady_motion(x), LinearSettings{}.integrator)
-            .largest_modulus;
-  }
+  row.analysis = analyse_first_step(problem, row.solution);
+  if (row.analysis.floquet) row.largest_floquet = row.analysis.floquet->largest_modulus;
   return row;
 }
 

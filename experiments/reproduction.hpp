@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/first_step_analysis.hpp"
 #include "optim/first_step_solution.hpp"
 
 namespace gaitlab {
@@ -127,6 +128,7 @@ struct ReproductionRow {
   double lowest_hip = 0;              // m, over every step
   double lowest_hip_fraction = 0;     // the same, of L1 + L2
   double shortest_step_fraction = 0;  // the shortest step's length, of L1 + L2
+  FirstStepAnalysis analysis;         // plausibility; a continuation's steady step
   // With a periodic continuation: the largest Floquet multiplier's modulus
   // of its steady step (integrators/sensitivity.hpp).
   std::optional<double> largest_floquet;

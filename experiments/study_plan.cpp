@@ -14,7 +14,7 @@ SolvedStudyPlan solve_study_plan(double speed) {
   FirstStepDefinition d = problem_preset(kDefaultProblem);
   d.speed = speed;
   SolvedStudyPlan plan{
-      FirstStepProblem(FiveLinkModel(), d), {}, SolverOptions{}, MultiStartSettings{}, 0};
+      FirstStepProblem(FiveLinkModel(), d), {}, SolverOptions{}, MultiStartSettings{}, 0, {}};
   const auto began = std::chrono::steady_clock::now();
   plan.solution = solve_first_step(plan.problem, plan.solver, plan.starts);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -22,6 +22,7 @@ SolvedStudyPlan solve_study_plan(double speed) {
     throw std::runtime_error("the plan for v = " + format_double(d.speed) + " m/s is infeasible: " +
                              worst_violation(plan.problem, plan.solution.search.best.x));
   }
+  plan.analysis = analyse_first_step(plan.problem, plan.solution);
   return plan;
 }
 

@@ -4,6 +4,7 @@
 // optimize` writes a plan, is write_study_plan (results/study_directory.hpp).
 #pragma once
 
+#include "experiments/first_step_analysis.hpp"
 #include "optim/first_step_problem.hpp"
 #include "optim/first_step_solution.hpp"
 
@@ -15,6 +16,7 @@ struct SolvedStudyPlan {
   SolverOptions solver;
   MultiStartSettings starts;
   double seconds = 0;  // the solve's wall time
+  FirstStepAnalysis analysis;
 };
 
 // Throws std::runtime_error, naming the worst violation, if the solve ends

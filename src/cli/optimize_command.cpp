@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "experiments/first_step_analysis.hpp"
 #include "io/result_directory.hpp"
 #include "optim/plausibility.hpp"
 #include "options/first_step_options.hpp"
@@ -22,7 +23,8 @@ po::options_description options() {
   return o;
 }
 
-void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, double seconds) {
+void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s,
+                   const FirstStepAnalysis& analysis, double seconds) {
   const FirstStepReport& r = s.report;
   const SolveResult& best = s.search.best;
   std::printf("optimize: v = %.3g m/s, %zu starts (best #%zu), %ld evaluations, %.2f s\n",
@@ -56,14 +58,14 @@ void print_summary(const FirstStepProblem& problem, const FirstStepSolution& s, 
         problem.definition().steady_steps, st.duration, st.step_length, st.mean_hip_speed,
         st.hip_speed_rms_error, st.lowest_hip.minimum, r.periodicity_error);
   }
-  if (problem.has_steady_step()) {
-    const Json f = floquet_json(problem.model(), problem.steady_motion(best.x));
+  if (analysis.floquet) {
+    const double largest = analysis.floquet->largest_modulus;
     std::printf(
         "  Floquet multipliers of the steady step with the leg swap: largest |mu| = %.4g (a "
         "deviation grows %.3gx per step open loop; docs/sensitivity.md)\n",
-        f["largest_modulus"].get<double>(), f["largest_modulus"].get<double>());
+        largest, largest);
   }
-  const Plausibility human = plausibility(problem, r);
+  const Plausibility& human = analysis.plausibility;
   std::printf("  plausibility (* outside the human range, docs/optimizer.md):\n");
   for (const PlausibilityItem& i : human.items) {
     std::printf("    %-34s %8.3g %-6s at %.3g s  (human %s %.3g)%s\n", i.name.c_str(), i.value,
@@ -97,11 +99,12 @@ int run(const po::variables_map& vm, const Context& context) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   const std::span<const double> x = solution.search.best.x;
+  const FirstStepAnalysis analysis = analyse_first_step(problem, solution);
   write_first_step_result(set.path(), context.record("optimize", starts.seed, model.inputs),
-                          problem, solution, solver, starts, seconds, samples);
+                          problem, solution, analysis, solver, starts, seconds, samples);
   set.commit();
 
-  print_summary(problem, solution, seconds);
+  print_summary(problem, solution, analysis, seconds);
   std::printf("  wrote %s and %s\n", (out / "trajectory.csv").c_str(),
               (out / "summary.json").c_str());
   if (solution.search.best.status == SolveStatus::failed) {

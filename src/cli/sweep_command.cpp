@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "experiments/first_step_analysis.hpp"
 #include "io/number_lists.hpp"
 #include "io/result_directory.hpp"
 #include "optim/speed_sweep.hpp"
@@ -53,8 +54,12 @@ int run(const po::variables_map& vm, const Context& context) {
   const SpeedSweepResult result = solve_speed_sweep(problems, sweep);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  std::vector<FirstStepAnalysis> analyses;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    analyses.push_back(analyse_first_step(problems[i], result.solutions[i]));
+  }
   write_sweep_result(set.path(), context.record("sweep", sweep.starts.seed, model.inputs), problems,
-                     result, sweep, seconds);
+                     result, analyses, sweep, seconds);
   set.commit();
 
   std::printf("sweep: %zu speeds, %s, %d starts each", speeds.size(),

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "experiments/first_step_analysis.hpp"
 #include "experiments/study_run.hpp"
 #include "experiments/study_runner.hpp"
 #include "integrators/replay.hpp"
@@ -280,7 +281,8 @@ Plan optimize(std::optional<double> speed, std::optional<std::string> problem,
     // and trajectory are the CLI's, byte for byte.
     const ScratchDirectory scratch;
     write_first_step_result(scratch.path(), python_record("optimize", tokens, starts.seed),
-                            first_step, *solution, solver, starts, seconds, samples);
+                            first_step, *solution, analyse_first_step(first_step, *solution),
+                            solver, starts, seconds, samples);
     return load_plan(scratch.path());
   });
 }

@@ -1,6 +1,5 @@
 #include "results/first_step_files.hpp"
 
-#include "integrators/sensitivity.hpp"
 #include "optim/plausibility.hpp"
 #include "results/simulation_files.hpp"
 
@@ -160,9 +159,7 @@ Json first_step_settings_json(const FirstStepDefinition& definition, const Solve
   return {{"problem", problem_json(definition)}, {"solver", solver_json(solver, starts)}};
 }
 
-Json floquet_json(const FiveLinkModel& model, const PlannedMotion& steady) {
-  const LinearSettings linear;
-  const FloquetResult f = floquet_multipliers(model, steady, linear.integrator);
+Json floquet_json(const FloquetResult& f, const IntegratorSettings& integrator) {
   Json multipliers = Json::array();
   for (const std::complex<double>& m : f.multipliers) multipliers.push_back({m.real(), m.imag()});
   return {{"largest_modulus", f.largest_modulus},
@@ -171,11 +168,11 @@ Json floquet_json(const FiveLinkModel& model, const PlannedMotion& steady) {
           {"of",
            "S Phi(T, 0): one steady step's state-transition matrix, then the leg swap "
            "(docs/sensitivity.md)"},
-          {"integrator", integrator_settings_json(linear.integrator)}};
+          {"integrator", integrator_settings_json(integrator)}};
 }
 
 Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolution& solution,
-                            double wall_seconds) {
+                            const FirstStepAnalysis& analysis, double wall_seconds) {
   const SolveResult& best = solution.search.best;
   const FirstStepReport& r = solution.report;
   long evaluations = 0;
@@ -252,20 +249,19 @@ Json first_step_result_json(const FirstStepProblem& problem, const FirstStepSolu
          "(docs/optimizer.md, \"Physiological bounds\")"}};
   }
   summary["steps"] = std::move(steps);
-  summary["plausibility"] = plausibility_json(plausibility(problem, r));
-  if (problem.has_steady_step()) {
+  summary["plausibility"] = plausibility_json(analysis.plausibility);
+  if (analysis.steady) {
     summary["periodicity_error"] = r.periodicity_error;
-    const PlannedMotion steady = problem.steady_motion(best.x);
-    summary["steady_plan"] = plan_json(steady);
-    summary["floquet"] = floquet_json(problem.model(), steady);
+    summary["steady_plan"] = plan_json(*analysis.steady);
+    summary["floquet"] = floquet_json(*analysis.floquet, analysis.floquet_integrator);
   }
   return summary;
 }
 
 void write_first_step_result(const std::filesystem::path& out, ResultRecord record,
                              const FirstStepProblem& problem, const FirstStepSolution& solution,
-                             const SolverOptions& solver, const MultiStartSettings& starts,
-                             double seconds, int samples) {
+                             const FirstStepAnalysis& analysis, const SolverOptions& solver,
+                             const MultiStartSettings& starts, double seconds, int samples) {
   WalkingPlan plan = walking_plan(problem, solution.search.best.x, samples);
   std::vector<ExtraColumn> extra = gait_extra_columns(problem.model(), plan.samples);
   extra.insert(extra.end(), {{"step", std::move(plan.step)},
@@ -275,7 +271,7 @@ void write_first_step_result(const std::filesystem::path& out, ResultRecord reco
   record.settings = first_step_settings_json(problem.definition(), solver, starts);
   record.settings["samples"] = samples;
   Json summary = {{"record", record_json(record)}};
-  summary.update(first_step_result_json(problem, solution, seconds));
+  summary.update(first_step_result_json(problem, solution, analysis, seconds));
   write_json_file(out / "summary.json", summary);
 }
 

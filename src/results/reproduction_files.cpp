@@ -50,9 +50,7 @@ TextTable rows_table(const std::vector<ReproductionRow>& rows, const PhysicalSte
   }
   // Plausibility (optim/plausibility.hpp): the same items for every row.
   std::vector<Plausibility> human;
-  for (const ReproductionRow& r : rows)
-    human.push_back(plausibility(FirstStepProblem(FiveLinkModel(r.parameters), r.definition),
-                                 r.solution.report));
+  for (const ReproductionRow& r : rows) human.push_back(r.analysis.plausibility);
   if (!human.empty()) {
     for (const PlausibilityItem& i : human.front().items) t.columns.push_back(i.key);
     t.columns.push_back("outside_human");
@@ -172,7 +170,7 @@ void write_reproduction_result(const std::filesystem::path& out, ResultRecord re
     const FirstStepProblem problem(model, r.definition);
     ResultRecord variant = record;
     variant.command = "reproduce (variant " + r.variant + ")";
-    write_first_step_result(out / "variants" / r.variant, variant, problem, r.solution,
+    write_first_step_result(out / "variants" / r.variant, variant, problem, r.solution, r.analysis,
                             SolverOptions{}, starts, 0.0);
   }
   write_text_csv(out / "reproduction.csv", rows_table(rows, s.physical));

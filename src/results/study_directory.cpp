@@ -79,8 +79,8 @@ StudyOutcome write_study_directory(const std::filesystem::path& out, ResultRecor
 PlanFile write_study_plan(const std::filesystem::path& out, ResultRecord record,
                           const SolvedStudyPlan& plan) {
   record.command = "study (plan)";
-  write_first_step_result(out / "plan", record, plan.problem, plan.solution, plan.solver,
-                          plan.starts, plan.seconds);
+  write_first_step_result(out / "plan", record, plan.problem, plan.solution, plan.analysis,
+                          plan.solver, plan.starts, plan.seconds);
   return read_plan_file(out / "plan");
 }
 

@@ -8,8 +8,9 @@ namespace gaitlab {
 
 void write_sweep_result(const std::filesystem::path& out, ResultRecord record,
                         const std::vector<FirstStepProblem>& problems,
-                        const SpeedSweepResult& result, const SpeedSweepSettings& settings,
-                        double seconds) {
+                        const SpeedSweepResult& result,
+                        const std::vector<FirstStepAnalysis>& analyses,
+                        const SpeedSweepSettings& settings, double seconds) {
   NumericTable table;
   table.columns = {"speed",      "tf",       "step_length", "hip_travel",  "J",
                    "T1_peak",    "T2_peak",  "T3_peak",     "T4_peak",     "T6_peak",
@@ -17,8 +18,7 @@ void write_sweep_result(const std::filesystem::path& out, ResultRecord record,
   // Plausibility (optim/plausibility.hpp), in its items' order and units:
   // the same items for every speed.
   std::vector<Plausibility> human;
-  for (std::size_t i = 0; i < problems.size(); ++i)
-    human.push_back(plausibility(problems[i], result.solutions[i].report));
+  for (const FirstStepAnalysis& a : analyses) human.push_back(a.plausibility);
   for (const PlausibilityItem& item : human.front().items) table.columns.push_back(item.key);
   table.columns.push_back("outside_human");
   Json rows = Json::array();
@@ -42,7 +42,7 @@ void write_sweep_result(const std::filesystem::path& out, ResultRecord record,
     for (const PlausibilityItem& item : human[i].items) row.push_back(item.value);
     row.push_back(human[i].outside_count());
     table.add_row(row);
-    rows.push_back(first_step_result_json(problems[i], solution, run_seconds));
+    rows.push_back(first_step_result_json(problems[i], solution, analyses[i], run_seconds));
   }
   write_numeric_csv(out / "sweep.csv", table);
   record.settings =

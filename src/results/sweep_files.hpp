@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "experiments/first_step_analysis.hpp"
 #include "io/result_record.hpp"
 #include "optim/speed_sweep.hpp"
 
@@ -13,7 +14,8 @@ namespace gaitlab {
 
 void write_sweep_result(const std::filesystem::path& out, ResultRecord record,
                         const std::vector<FirstStepProblem>& problems,
-                        const SpeedSweepResult& result, const SpeedSweepSettings& settings,
-                        double seconds);
+                        const SpeedSweepResult& result,
+                        const std::vector<FirstStepAnalysis>& analyses,
+                        const SpeedSweepSettings& settings, double seconds);
 
 }  // namespace gaitlab
