@@ -248,7 +248,8 @@ gaitlab_library(gaitlab_report
   src/report/table.cpp
   src/report/study_summary.cpp
   src/report/result_tables.cpp
-  src/report/figures.cpp)
+  src/report/figures.cpp
+  src/report/recorded_settings.cpp)
 target_link_libraries(gaitlab_report PUBLIC gaitlab_io)
 
 # Everything the executable, tests and benchmarks build on.

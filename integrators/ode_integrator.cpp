@@ -6,6 +6,7 @@
 
 #include "integrators/cvode_integrator.hpp"
 #include "integrators/erk_integrator.hpp"
+#include "util/integrator_label.hpp"
 #include "util/named_values.hpp"
 
 namespace gaitlab {
@@ -41,11 +42,8 @@ std::string nonlinear_iteration_name(NonlinearIteration n) { return name_of(kIte
 std::string jacobian_source_name(JacobianSource j) { return name_of(kJacobians, j); }
 
 std::string integrator_label(const IntegratorSettings& s) {
-  if (s.method == OdeMethod::erk) return "erk/" + erk_table_name(s.table);
-  std::string label = ode_method_name(s.method) + "/" + nonlinear_iteration_name(s.iteration);
-  if (s.iteration == NonlinearIteration::newton)
-    label += " (" + jacobian_source_name(s.jacobian) + ")";
-  return label;
+  return integrator_label(ode_method_name(s.method), erk_table_name(s.table),
+                          nonlinear_iteration_name(s.iteration), jacobian_source_name(s.jacobian));
 }
 
 IntegratorSettings tightened(IntegratorSettings settings, double factor) {

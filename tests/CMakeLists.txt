@@ -46,6 +46,7 @@ add_executable(gaitlab_tests
   results/study_directory_test.cpp
   experiments/reproduction_test.cpp
   report/report_test.cpp
+  report/recorded_settings_test.cpp
   io/atomic_file_test.cpp
   io/result_record_test.cpp
   io/result_directory_test.cpp

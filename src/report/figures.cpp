@@ -19,6 +19,7 @@
 #include "model/ground_reaction.hpp"
 #include "model/kinematics.hpp"
 #include "model/units.hpp"
+#include "report/recorded_settings.hpp"
 #include "report/result_tables.hpp"
 #include "report/study_summary.hpp"
 
@@ -241,8 +242,7 @@ std::vector<Figure> step_figures(const fs::path& dir, const fs::path& out) {
 // "sampled torques, erk/fehlberg78 rtol 1e-09": how a replay was made.
 std::string integrator_text(const Json& integrator, const Json& input) {
   return input.at("kind").get<std::string>() + " torques, " +
-         integrator.at("method").get<std::string>() + "/" +
-         integrator.value("table", integrator.value("iteration", std::string("?"))) + " rtol " +
+         recorded_integrator_label(integrator) + " rtol " +
          significant(integrator.at("rtol").get<double>(), 1);
 }
 

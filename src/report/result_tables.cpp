@@ -11,6 +11,7 @@
 #include "io/result_record.hpp"
 #include "io/text_csv.hpp"
 #include "model/types.hpp"
+#include "report/recorded_settings.hpp"
 #include "report/study_summary.hpp"
 
 namespace gaitlab {
@@ -164,11 +165,7 @@ Table integrator_table(const std::vector<fs::path>& dirs) {
       const ResultFile file(dir / "replay.json");
       const Json& r = file.json;
       const Json& integrator = file.record.settings.at("replay").at("integrator");
-      // erk/TABLE, or a CVODE method/iteration (with Newton's Jacobian source).
-      std::string method = integrator.at("method").get<std::string>() + "/" +
-                           integrator.value("table", integrator.value("iteration", "?"));
-      if (integrator.value("iteration", "") == "newton")
-        method += " (" + integrator.at("jacobian").get<std::string>() + ")";
+      const std::string method = recorded_integrator_label(integrator);
       const Json& sim = r.at("simulation");
       const Json& stats = sim.at("stats");
       const Json& dev = r.at("deviation");
