@@ -177,6 +177,7 @@ target_link_libraries(gaitlab_optim PUBLIC gaitlab_trajectory PRIVATE ${GAITLAB_
 gaitlab_library(gaitlab_integrators
   integrators/serial_vector_ops.cpp
   integrators/sundials_handles.cpp
+  integrators/sundials_integrator.cpp
   integrators/ode_integrator.cpp
   integrators/cvode_integrator.cpp
   integrators/erk_integrator.cpp

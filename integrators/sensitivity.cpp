@@ -24,33 +24,6 @@
 namespace gaitlab {
 namespace {
 
-std::string flag_name(int flag) {
-  const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
-  return name ? std::string(name.get()) : "flag " + std::to_string(flag);
-}
-
-struct CvodeMemoryDeleter {
-  void operator()(void* mem) const { CVodeFree(&mem); }
-};
-
-// N_VCloneVectorArray's array, freed with its count.
-class VectorArray {
- public:
-  VectorArray(int count, N_Vector like)
-      : count_(count), vectors_(N_VCloneVectorArray(count, like)) {
-    if (!vectors_) throw std::runtime_error("SUNDIALS could not allocate the sensitivity vectors");
-  }
-  ~VectorArray() { N_VDestroyVectorArray(vectors_, count_); }
-  VectorArray(const VectorArray&) = delete;
-  VectorArray& operator=(const VectorArray&) = delete;
-  N_Vector* get() const { return vectors_; }
-  double* data(int i) const { return N_VGetArrayPointer(vectors_[i]); }
-
- private:
-  int count_;
-  N_Vector* vectors_;
-};
-
 // What the callbacks reach: the walker (rhs, Jacobian) and what df/dp needs.
 struct State : sundials_handles::CallbackState {
   const FiveLinkModel* model = nullptr;
@@ -115,14 +88,6 @@ struct State : sundials_handles::CallbackState {
         out.noalias() = s.cached_a * si;
         if (i >= 10) out.tail<5>() += s.forcing[static_cast<std::size_t>(i - 10)];
       }
-      return 0;
-    });
-  }
-
-  static int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
-                      N_Vector, N_Vector) {
-    return guarded(data, [&](CallbackState& st) {
-      st.system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));
       return 0;
     });
   }
@@ -217,15 +182,12 @@ SensitivityResult forward_sensitivities(const FiveLinkModel& model, const Torque
   x0 << q0, qd0;
   const double t0 = times.front();
   Vector y = serial_vector(10, context, x0.data());
-  std::unique_ptr<void, CvodeMemoryDeleter> memory(
-      CVodeCreate(is.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, context));
-  if (!memory) throw std::runtime_error("SUNDIALS could not allocate the CVODES memory");
+  const Memory memory =
+      owned_memory(kCvode, CVodeCreate(is.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, context),
+                   "the CVODES memory");
   void* mem = memory.get();
   const auto check = [&](int flag, const char* call) {
-    if (flag < 0) {
-      throw std::invalid_argument(std::string(call) + " failed: " + flag_name(flag) +
-                                  (s.last_message.empty() ? "" : " (" + s.last_message + ")"));
-    }
+    sundials_handles::check(kCvode, flag, call, s.last_message);
   };
   CallbackState* state = &s;
   check(CVodeSetErrHandlerFn(mem, &CallbackState::error_text, state), "CVodeSetErrHandlerFn");
@@ -246,7 +208,7 @@ SensitivityResult forward_sensitivities(const FiveLinkModel& model, const Torque
     linear_solver = owned<LinearSolverDeleter>(SUNLinSol_Dense(y.get(), matrix.get(), context),
                                                "a dense linear solver");
     check(CVodeSetLinearSolver(mem, linear_solver.get(), matrix.get()), "CVodeSetLinearSolver");
-    check(CVodeSetJacFn(mem, &State::jacobian), "CVodeSetJacFn");
+    check(CVodeSetJacFn(mem, &CallbackState::jacobian), "CVodeSetJacFn");
   }
 
   const int count = 10 + static_cast<int>(parameters.size());
@@ -298,7 +260,7 @@ SensitivityResult forward_sensitivities(const FiveLinkModel& model, const Torque
     s.end_call();
     if (flag < 0) {
       throw std::runtime_error("sensitivities: CVODES failed at t = " + std::to_string(t) + ": " +
-                               flag_name(flag) +
+                               flag_name(kCvode, flag) +
                                (s.last_message.empty() ? "" : " (" + s.last_message + ")"));
     }
     check(CVodeGetSens(mem, &t, yS.get()), "CVodeGetSens");

@@ -1,7 +1,8 @@
 // What the SUNDIALS integrators share: RAII owners of their handles
-// (vectors, matrices, solvers: a deleter per handle type and one checked
-// constructor), the state their C callbacks reach through user_data, and
-// the meaning of their return flags. Internal to integrators/.
+// (vectors, matrices, solvers, the integrator memory: a deleter per handle
+// type and one checked constructor), the state their C callbacks reach
+// through user_data, and the meaning of their return flags (one check, one
+// flag name). Internal to integrators/.
 #pragma once
 
 #include <nvector/nvector_serial.h>
@@ -20,6 +21,50 @@
 
 namespace gaitlab::sundials_handles {
 
+// The C signatures CVODE's and ARKODE's callbacks share (CVErrHandlerFn and
+// ARKErrHandlerFn, CVEwtFn and ARKEwtFn, CVRootFn and ARKRootFn).
+using ErrorHandlerFn = void (*)(int, const char*, const char*, char*, void*);
+using ErrorWeightsFn = int (*)(N_Vector, N_Vector, void*);
+using RootFn = int (*)(sunrealtype, N_Vector, sunrealtype*, void*);
+
+// A call `int f(void* memory, Args...)` of an integrator package, with the
+// name its errors give.
+template <typename... Args>
+struct Call {
+  int (*function)(void*, Args...);
+  const char* name;
+};
+
+// What differs between CVODE(S) and ARKODE's ERKStep where their calls have
+// the same signature: the shared stepping (integrators/sundials_integrator.hpp)
+// and the memory's owner go through one of these.
+struct Package {
+  char* (*return_flag_name)(long int);  // a malloc'ed string
+  void (*free)(void**);                 // CVodeFree, ERKStepFree
+  int normal, one_step;                 // the tasks of evolve
+  Call<ErrorHandlerFn, void*> set_error_handler;
+  Call<void*> set_user_data;
+  Call<sunrealtype, sunrealtype> scalar_tolerances;
+  Call<ErrorWeightsFn> weight_function;
+  Call<long int> set_max_num_steps;
+  Call<sunrealtype> set_max_step;
+  Call<int, RootFn> root_init;
+  Call<int*> set_root_direction;
+  Call<sunrealtype> set_stop_time;
+  Call<sunrealtype, N_Vector, sunrealtype*, int> evolve;  // CVode, ERKStepEvolve
+  Call<int*> get_root_info;
+  Call<sunrealtype, int, N_Vector> get_dky;
+};
+extern const Package kCvode;    // CVODES, for CVODE's methods and the sensitivities
+extern const Package kErkStep;  // ARKODE's ERKStep
+
+// The flag's name from the package's GetReturnFlagName, or "flag N".
+std::string flag_name(const Package& package, int flag);
+
+// A negative flag throws std::invalid_argument: "CALL failed: FLAG_NAME",
+// with the integrator's last error text in brackets when it gave one.
+void check(const Package& package, int flag, const char* call, const std::string& last_message);
+
 struct VectorDeleter {
   void operator()(N_Vector v) const { N_VDestroy(v); }
 };
@@ -32,11 +77,18 @@ struct LinearSolverDeleter {
 struct NonlinearSolverDeleter {
   void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
 };
+// The integrator memory (void*), freed by its package: SUNDIALS's own C++
+// layer owns none.
+struct MemoryDeleter {
+  const Package* package = nullptr;
+  void operator()(void* memory) const { package->free(&memory); }
+};
 
 using Vector = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
 using Matrix = std::unique_ptr<_generic_SUNMatrix, MatrixDeleter>;
 using LinearSolver = std::unique_ptr<_generic_SUNLinearSolver, LinearSolverDeleter>;
 using NonlinearSolver = std::unique_ptr<_generic_SUNNonlinearSolver, NonlinearSolverDeleter>;
+using Memory = std::unique_ptr<void, MemoryDeleter>;
 
 // Takes ownership of `handle`; a null handle (SUNDIALS could not allocate)
 // throws std::runtime_error naming `what`.
@@ -45,12 +97,30 @@ std::unique_ptr<std::remove_pointer_t<T>, D> owned(T handle, const char* what) {
   if (!handle) throw std::runtime_error(std::string("SUNDIALS could not allocate ") + what);
   return std::unique_ptr<std::remove_pointer_t<T>, D>(handle);
 }
+// The same for the memory `package` created.
+Memory owned_memory(const Package& package, void* memory, const char* what);
+
+// N_VCloneVectorArray's array of `count` vectors like `like`, freed with its
+// count (N_VDestroyVectorArray).
+class VectorArray {
+ public:
+  VectorArray(int count, N_Vector like);
+  ~VectorArray();
+  VectorArray(const VectorArray&) = delete;
+  VectorArray& operator=(const VectorArray&) = delete;
+  N_Vector* get() const { return vectors_; }
+  double* data(int i) const { return N_VGetArrayPointer(vectors_[i]); }
+
+ private:
+  int count_;
+  N_Vector* vectors_;
+};
 
 // A serial vector of n entries, copied from `values` (n of them) when given,
 // with fused kernels on and its arithmetic compiled with this project
 // (integrators/serial_vector_ops.hpp: Debian's library is built without
-// optimisation): for a 10-state system the integrators' per-step vector
-// work, not the right-hand side, was most of the cost.
+// optimisation, and for the walker's 10 states the integrators' vector work
+// is a large part of a step; docs/performance.md).
 Vector serial_vector(sunindextype n, SUNContext context, const double* values = nullptr);
 
 // What the callbacks reach through user_data (pass a CallbackState*): the
@@ -83,6 +153,9 @@ struct CallbackState {
   // CVEwtFn / ARKEwtFn: the system's error weights (has_error_weights()).
   static int error_weights(N_Vector y, N_Vector w, void* data);
   static void error_text(int, const char*, const char* function, char* message, void* data);
+  // CVLsJacFn: the system's Jacobian, column-major into the dense J.
+  static int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
+                      N_Vector, N_Vector);
 
   // Before a call into the integrator: forget the last one's error text.
   void begin_call() { last_message.clear(); }

@@ -28,6 +28,7 @@ add_executable(gaitlab_tests
   signal/noise_test.cpp
   signal/smoothing_spline_test.cpp
   integrators/ode_integrator_test.cpp
+  integrators/sundials_handles_test.cpp
   integrators/walker_ode_test.cpp
   integrators/torque_input_test.cpp
   integrators/cubic_b_splines_test.cpp
