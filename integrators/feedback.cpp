@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -192,7 +193,7 @@ const FeedbackLoop::PlanTerms& FeedbackLoop::plan_terms(double t) const {
   return e.terms;
 }
 
-AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
+AppliedTorque FeedbackLoop::torque(double t, const double* y, const LinkTrig* trig) const {
   AppliedTorque out;
   const Vector5 input = input_.torque(t);
   if (settings_.law != FeedbackLaw::none) {
@@ -215,7 +216,9 @@ AppliedTorque FeedbackLoop::torque(double t, const double* y) const {
       out.feedback =
           joint_torques(settings_.pd_diagonal ? Vector5(M.diagonal().cwiseProduct(v)) : M * v);
     } else {
-      out.feedback = inverse_dynamics(controller_, q, qd, p.qdd + 2 * z * w * ed + w * w * e) -
+      const bool measured_is_y = trig && std::memcmp(q.data(), y, sizeof(double) * 5) == 0;
+      out.feedback = inverse_dynamics(controller_, measured_is_y ? *trig : link_trig(q), qd,
+                                      p.qdd + 2 * z * w * ed + w * w * e) -
                      plan_terms(tp).plan_torque;
     }
   }

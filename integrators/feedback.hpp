@@ -29,6 +29,7 @@
 #include "integrators/recent_by_time.hpp"
 #include "integrators/torque_input.hpp"
 #include "model/five_link_model.hpp"
+#include "model/link_trig.hpp"
 #include "trajectory/planned_motion.hpp"
 
 namespace gaitlab {
@@ -127,7 +128,9 @@ class FeedbackLoop {
   const KinematicSample& plan_at(double t) const;
   // At t with the current state y = (q, qd): the state measured at
   // t - delay (from the history for a delay; before the start, the start).
-  AppliedTorque torque(double t, const double* y) const;
+  // `trig`, when given, is link_trig of y's angles, used where the measured
+  // angles are those (no noise, no delay) rather than computed again.
+  AppliedTorque torque(double t, const double* y, const LinkTrig* trig = nullptr) const;
   // Records an accepted state (t increasing) with its derivative;
   // `derivatives_jump` marks a breaking point the interpolant must not span.
   void accept(double t, const double* y, const double* ydot, bool derivatives_jump);
@@ -157,6 +160,10 @@ class FeedbackLoop {
   };
   const PlanTerms& plan_terms(double t) const;
   // The plan and its terms at the last 16 times (integrators/recent_by_time.hpp).
+  // A member, not a workspace the caller passes: the loop is already one
+  // run's state (its history above), its callers (the walker, the
+  // simulation, the deviation ODE) hold it const, and the answers are the
+  // ones a new evaluation gives.
   struct PlanEntry {
     KinematicSample sample{};
     bool have_terms = false;

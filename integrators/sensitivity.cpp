@@ -46,7 +46,8 @@ struct State : sundials_handles::CallbackState {
     system->jacobian(t, yv, cached_a.data());
     const Eigen::Map<const Vector5> q(yv), qd(yv + 5);
     const Eigen::Map<const Vector5> qdd(ydot + 5);
-    const Eigen::LLT<Matrix5> M(mass_matrix(*model, q));
+    const LinkTrig trig = link_trig(q);  // every parameter's model at this one state
+    const Eigen::LLT<Matrix5> M(mass_matrix(*model, trig));
     const Vector5 torque = input->torque(t);
     forcing.resize(parameters->size());
     std::size_t model_index = 0;
@@ -56,8 +57,8 @@ struct State : sundials_handles::CallbackState {
         case SensitivityParameter::Kind::model: {
           // p dQ_id/dp by a central difference in ln p (exact for the
           // quadratic dependence, docs/sensitivity.md).
-          const Vector5 dq = inverse_dynamics_generalized(plus[model_index], q, qd, qdd) -
-                             inverse_dynamics_generalized(minus[model_index], q, qd, qdd);
+          const Vector5 dq = inverse_dynamics_generalized(plus[model_index], trig, qd, qdd) -
+                             inverse_dynamics_generalized(minus[model_index], trig, qd, qdd);
           forcing[k] = -M.solve(dq / (2 * relative_step));
           ++model_index;
           break;

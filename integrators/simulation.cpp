@@ -141,15 +141,16 @@ class Run {
   bool record(double t) {
     if (diverged()) return false;
     const Vector5 q = y_.head<5>(), qd = y_.tail<5>();
+    const LinkTrig trig = link_trig(q);
     Vector5 T;
     AppliedTorque applied;
     if (settings_.feedback) {
-      applied = settings_.feedback->torque(t, y_.data());
+      applied = settings_.feedback->torque(t, y_.data(), &trig);
       T = applied.total;
     } else {
       T = input_.torque(t);
     }
-    const Vector5 qdd = forward_dynamics(model_, q, qd, T);
+    const Vector5 qdd = forward_dynamics(model_, trig, qd, T);
     if (!(q.allFinite() && qd.allFinite() && T.allFinite() && qdd.allFinite())) {
       if (result_.trajectory.empty()) return false;
       result_.status = SimulationStatus::diverged;

@@ -26,6 +26,8 @@ Vector5 PlanTorques::evaluate(double t) const {
 }
 
 Vector5 PlanTorques::torque(double t) const {
+  // Per thread: the object is shared read-only (torque_input.hpp says why
+  // the memo is not the caller's).
   thread_local struct {
     std::uint64_t owner = 0;
     RecentByTime<Vector5, 16> kept;  // a step's 13 stage times fit

@@ -26,7 +26,11 @@ class TorqueInput {
 // The inverse dynamics of a planned motion, evaluated exactly at every t.
 // The last 16 answers are kept per thread (integrators/recent_by_time.hpp)
 // and returned for a time with the same bits: the value a new evaluation
-// gives.
+// gives. The memo is hidden, not a workspace the caller passes: torque() is
+// a const function of t behind TorqueInput, one PlanTorques is shared by a
+// study's threads, and of the inputs only this one is costly, so a
+// workspace would burden every caller of every input (the walker, the
+// feedback loop, the sensitivities, sample_torques) for one of them.
 class PlanTorques final : public TorqueInput {
  public:
   PlanTorques(FiveLinkModel model, PlannedMotion plan);

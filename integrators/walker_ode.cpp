@@ -26,7 +26,6 @@ constexpr Named<EventKind> kEvents[] = {
     {EventKind::slip, "slip"},
     {EventKind::early_touchdown, "early_touchdown"}};
 
-Vector5 angles(const double* y) { return Eigen::Map<const Vector5>(y); }
 Vector5 rates(const double* y) { return Eigen::Map<const Vector5>(y + 5); }
 
 }  // namespace
@@ -51,8 +50,9 @@ WalkerOde::WalkerOde(const FiveLinkModel& model, const TorqueInput& input,
 }
 
 bool WalkerOde::rhs(double t, const double* y, double* ydot) {
+  const LinkTrig& trig = trig_(angles(y));
   const Vector5 qd = rates(y);
-  const Vector5 qdd = forward_dynamics(model_, angles(y), qd, torque(t, y));
+  const Vector5 qdd = forward_dynamics(model_, trig, qd, torque(t, y, trig));
   Eigen::Map<Vector5> velocity(ydot), acceleration(ydot + 5);
   velocity = qd;
   acceleration = qdd;
@@ -60,9 +60,10 @@ bool WalkerOde::rhs(double t, const double* y, double* ydot) {
 }
 
 void WalkerOde::jacobian(double t, const double* y, double* column_major) {
-  const Vector5 q = angles(y), qd = rates(y);
-  const Vector5 qdd = forward_dynamics(model_, q, qd, input_.torque(t));
-  const InverseDynamicsDerivatives d = inverse_dynamics_derivatives(model_, q, qd, qdd);
+  const LinkTrig& trig = trig_(angles(y));
+  const Vector5 qd = rates(y);
+  const Vector5 qdd = forward_dynamics(model_, trig, qd, input_.torque(t));
+  const InverseDynamicsDerivatives d = inverse_dynamics_derivatives(model_, trig, qd, qdd);
   // Q(q, qd, qdd(q, qd)) = Q(T) is constant in y, so M dqdd/dy = -dQ/dy.
   const Eigen::LLT<Matrix5> M(d.d_accelerations);
   Eigen::Map<Eigen::Matrix<double, 10, 10>> J(column_major);
@@ -76,7 +77,7 @@ void WalkerOde::roots(double time, const double* y, double* g) {
   const Vector5 q = angles(y);
   // Heights straight from the chain (spec: H = K1 + L2 u(th2), A2 = K2 - L4 u(th4)).
   const ModelParameters& p = model_.parameters();
-  const LinkTrig t = recent_link_trig(q);
+  const LinkTrig& t = trig_(q);
   const double hip = p.L1 * t.sin_q(kLink1) + p.L2 * t.sin_q(kLink2);
   const double ankle = hip - p.L3 * t.sin_q(kLink3) - p.L4 * t.sin_q(kLink4);
   constexpr double upright = std::numbers::pi / 2;
@@ -92,9 +93,9 @@ void WalkerOde::roots(double time, const double* y, double* g) {
   // The stance foot's load at this state: the applied T1 and the ground's
   // force from the accelerations it produces (ground_reaction.hpp), each
   // row without a division by Fy.
-  const Vector5 qd = rates(y), T = torque(time, y);
+  const Vector5 qd = rates(y), T = torque(time, y, t);
   const FootLoad load =
-      stance_foot_load(model_, t, qd, forward_dynamics(model_, q, qd, T), T(kLink1));
+      stance_foot_load(model_, t, qd, forward_dynamics(model_, t, qd, T), T(kLink1));
   const FootGeometry foot = stance_foot(p);
   const double Fx = load.force.x(), Fy = load.force.y(), T1 = load.ankle_torque;
   const double friction = p.mu + events_.friction_margin;

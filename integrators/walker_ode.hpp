@@ -13,6 +13,7 @@
 #include "integrators/ode_system.hpp"
 #include "integrators/torque_input.hpp"
 #include "model/five_link_model.hpp"
+#include "model/link_trig.hpp"
 
 namespace gaitlab {
 
@@ -67,10 +68,6 @@ class WalkerOde final : public OdeSystem {
   int size() const override { return 10; }
   bool rhs(double t, const double* y, double* ydot) override;
   bool has_jacobian() const override { return feedback_ == nullptr; }
-  // The torque applied at (t, y).
-  Vector5 torque(double t, const double* y) const {
-    return feedback_ ? feedback_->torque(t, y).total : input_.torque(t);
-  }
   // dqdd/dq = -M^-1 dQ/dq and dqdd/dqd = -M^-1 dQ/dqd at the current qdd, from
   // the inverse dynamics' derivatives (open loop: T does not depend on y).
   void jacobian(double t, const double* y, double* column_major) override;
@@ -81,12 +78,23 @@ class WalkerOde final : public OdeSystem {
   EventKind root_kind(int i) const { return root_kinds_[i]; }
 
  private:
+  static Vector5 angles(const double* y) { return Eigen::Map<const Vector5>(y); }
+  // The torque applied at (t, y); `trig` is link_trig of y's angles.
+  Vector5 torque(double t, const double* y, const LinkTrig& trig) const {
+    return feedback_ ? feedback_->torque(t, y, &trig).total : input_.torque(t);
+  }
+
   const FiveLinkModel& model_;
   const TorqueInput& input_;
   EventSettings events_;
   const FeedbackLoop* feedback_;
   std::vector<EventKind> root_kinds_;  // trunk tilt and slip have two roots each
   std::vector<int> directions_;
+  // The right-hand side, its Jacobian and the event check ask for one state
+  // several times in a row (a step's end is the next step's first stage).
+  // SUNDIALS reaches this object through user_data, one per integration, so
+  // the workspace lives here.
+  LinkTrigMemo trig_;
 };
 
 }  // namespace gaitlab

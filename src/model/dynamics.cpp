@@ -65,15 +65,19 @@ Vector5 cholesky_solve(Matrix5& L, Vector5 x) {
 }  // namespace
 
 Matrix5 mass_matrix(const FiveLinkModel& model, const Vector5& q) {
-  return mass_matrix_from(model, recent_link_trig(q));
+  return mass_matrix_from(model, link_trig(q));
+}
+
+Matrix5 mass_matrix(const FiveLinkModel& model, const LinkTrig& t) {
+  return mass_matrix_from(model, t);
 }
 
 Vector5 velocity_terms(const FiveLinkModel& model, const Vector5& q, const Vector5& qd) {
-  return coupled(model, recent_link_trig(q), Vector5::Zero(), qd.cwiseAbs2());
+  return coupled(model, link_trig(q), Vector5::Zero(), qd.cwiseAbs2());
 }
 
 Vector5 gravity_terms(const FiveLinkModel& model, const Vector5& q) {
-  return model.gravity_moments().cwiseProduct(recent_link_trig(q).cos_q);
+  return model.gravity_moments().cwiseProduct(link_trig(q).cos_q);
 }
 
 Vector5 generalized_forces(const Vector5& T) {
@@ -104,7 +108,7 @@ Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const LinkTrig&
 
 Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const Vector5& q,
                                      const Vector5& qd, const Vector5& qdd) {
-  return inverse_dynamics_generalized(model, recent_link_trig(q), qd, qdd);
+  return inverse_dynamics_generalized(model, link_trig(q), qd, qdd);
 }
 
 Vector5 inverse_dynamics(const FiveLinkModel& model, const LinkTrig& t, const Vector5& qd,
@@ -114,13 +118,13 @@ Vector5 inverse_dynamics(const FiveLinkModel& model, const LinkTrig& t, const Ve
 
 Vector5 inverse_dynamics(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
                          const Vector5& qdd) {
-  return inverse_dynamics(model, recent_link_trig(q), qd, qdd);
+  return inverse_dynamics(model, link_trig(q), qd, qdd);
 }
 
 InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& model,
                                                         const Vector5& q, const Vector5& qd,
                                                         const Vector5& qdd) {
-  return inverse_dynamics_derivatives(model, recent_link_trig(q), qd, qdd);
+  return inverse_dynamics_derivatives(model, link_trig(q), qd, qdd);
 }
 
 InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& model,
@@ -161,7 +165,11 @@ const Matrix5& torque_map() {
 
 Vector5 forward_dynamics(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
                          const Vector5& torques) {
-  const LinkTrig t = recent_link_trig(q);
+  return forward_dynamics(model, link_trig(q), qd, torques);
+}
+
+Vector5 forward_dynamics(const FiveLinkModel& model, const LinkTrig& t, const Vector5& qd,
+                         const Vector5& torques) {
   const Vector5 rhs = generalized_forces(torques) - bias_terms(model, t, qd);
   // M is SPD for any valid parameter set (a positive kinetic energy for every
   // nonzero qd), so the unpivoted Cholesky factor exists.

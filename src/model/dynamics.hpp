@@ -10,8 +10,10 @@
 
 namespace gaitlab {
 
-// M(q), 5x5 symmetric positive definite, kg m^2.
+// M(q), 5x5 symmetric positive definite, kg m^2; also from precomputed
+// link_trig(q).
 Matrix5 mass_matrix(const FiveLinkModel& model, const Vector5& q);
+Matrix5 mass_matrix(const FiveLinkModel& model, const LinkTrig& trig);
 // c(q, qd): Coriolis and centripetal terms, N m; quadratic in qd.
 Vector5 velocity_terms(const FiveLinkModel& model, const Vector5& q, const Vector5& qd);
 // g(q) = dV/dq: gravity terms, N m.
@@ -32,7 +34,7 @@ Vector5 inverse_dynamics(const FiveLinkModel& model, const Vector5& q, const Vec
                          const Vector5& qdd);
 
 // The same three from precomputed link_trig(q), for callers that also need
-// kinematics at the state.
+// kinematics at the state or ask for one state several times.
 Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const LinkTrig& trig,
                                      const Vector5& qd, const Vector5& qdd);
 Vector5 inverse_dynamics(const FiveLinkModel& model, const LinkTrig& trig, const Vector5& qd,
@@ -60,6 +62,8 @@ const Matrix5& torque_map();
 // Non-finite inputs give non-finite output (no throw), so an integrator can
 // treat them as a failed step.
 Vector5 forward_dynamics(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
+                         const Vector5& torques);
+Vector5 forward_dynamics(const FiveLinkModel& model, const LinkTrig& trig, const Vector5& qd,
                          const Vector5& torques);
 
 }  // namespace gaitlab

@@ -34,25 +34,13 @@ void link_trig_rows(const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic,
   }
 }
 
-LinkTrig recent_link_trig(const Vector5& q) {
-  thread_local struct {
-    Vector5 q[2];
-    LinkTrig trig[2];
-    bool filled[2] = {false, false};
-    int older = 0;
-  } memo;
-  for (int i = 0; i < 2; ++i) {
-    if (memo.filled[i] && std::memcmp(memo.q[i].data(), q.data(), sizeof(double) * 5) == 0) {
-      return memo.trig[i];
-    }
+const LinkTrig& LinkTrigMemo::operator()(const Vector5& q) {
+  if (!filled_ || std::memcmp(q_.data(), q.data(), sizeof(double) * 5) != 0) {
+    q_ = q;
+    trig_ = link_trig(q);
+    filled_ = true;
   }
-  const LinkTrig t = link_trig(q);
-  const int i = memo.older;
-  memo.q[i] = q;
-  memo.trig[i] = t;
-  memo.filled[i] = true;
-  memo.older = 1 - i;
-  return t;
+  return trig_;
 }
 
 }  // namespace gaitlab

@@ -25,12 +25,20 @@ LinkTrig link_trig(const Vector5& q);
 void link_trig_rows(const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 5>>& Q,
                     std::vector<LinkTrig>& out);
 
-// link_trig with a memo of its last two answers per thread, for the
-// dynamics functions that take angles (the simulation asks for the same
-// state several times in a row: the walker's right-hand side, a feedback
-// law at the measured state, the event check at a step's end). A hit
-// compares the bytes (so -0 is not +0) and returns sincos's own bits. The
-// optimizer, whose every node is new, calls link_trig.
-LinkTrig recent_link_trig(const Vector5& q);
+// link_trig of the last angles asked, for a caller that asks for one state
+// several times in a row (the walker's right-hand side, Jacobian and event
+// check at one state). A workspace the caller owns, as Pinocchio's Data: the
+// model's functions take the LinkTrig it returns and keep nothing. A hit
+// compares the bytes (so -0 is not +0) and returns sincos's own bits.
+class LinkTrigMemo {
+ public:
+  // link_trig(q); the reference holds until the next call.
+  const LinkTrig& operator()(const Vector5& q);
+
+ private:
+  Vector5 q_;
+  LinkTrig trig_;
+  bool filled_ = false;
+};
 
 }  // namespace gaitlab
