@@ -4,9 +4,9 @@
 // computed with Boost 1.74's own arithmetic so that every value has its bits;
 // what differs is that the five channels share the grid, so the argument's
 // place on it and the B3 basis weights there are computed once per time,
-// not once per joint. The right-hand side of a sampled-input trial asks for
-// all five torques at every stage, and the lookup was a sixth of it
-// (docs/performance.md).
+// not once per joint: the right-hand side of a sampled-input trial asks for
+// all five torques at every stage (docs/performance.md, "Measured reasons
+// behind the integrators' and model's design").
 #pragma once
 
 #include <vector>

@@ -63,10 +63,10 @@ struct FeedbackSettings {
   bool controller_knows_simulated_model = false;
   // The loop's rtol and atol are the run's times this factor (> 1 loosens).
   // A loop damps the integration error an open loop amplifies: at one
-  // tolerance the closed loop comes out ~100x more accurate than the open
-  // loop it is compared with and takes twice its steps, resolving transients
-  // far below anything reported. A factor of 100 gives it the open loop's
-  // accuracy (docs/feedback.md, "Performance"); each arm's floor says so.
+  // tolerance the closed loop comes out far more accurate than the open loop
+  // it is compared with, at more steps, resolving transients far below
+  // anything reported. A factor of 100 gives it the open loop's accuracy
+  // (docs/feedback.md, "Performance"); each arm's floor says so.
   double tolerance_factor = 1;
   // A loop runs when there is a law or a torque limit.
   bool active() const { return law != FeedbackLaw::none || torque_limit > 0; }

@@ -2,7 +2,7 @@
 // Runge-Kutta (erk_integrator) and CVODE's Adams and BDF (cvode_integrator),
 // with the settings that choose one and its tolerances. The walker started
 // from rest amplifies an error made early in the step some 1e7 times by
-// touchdown (docs/direct.md, "Numerical floor"), so the method's global
+// touchdown (docs/direct.md, "The numerical floor of a result"), so the method's global
 // error, not its cost per step, decides what a replay measures.
 #pragma once
 

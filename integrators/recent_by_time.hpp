@@ -1,9 +1,9 @@
 // What something that depends on the time alone answered for its last N
 // times. An explicit Runge-Kutta step asks for some times twice: Fehlberg
 // 7(8) has stages at c = 0, 1/6 and 1 twice each, up to 11 calls apart, and
-// the next step starts where this one ended (37 % of a model-error trial's
-// plan torques were repeats, counted). The plan's torques and the feedback
-// loop's plan terms keep their answers here.
+// the next step starts where this one ended (how often that repeats:
+// docs/performance.md). The plan's torques and the feedback loop's plan
+// terms keep their answers here.
 #pragma once
 
 #include <array>

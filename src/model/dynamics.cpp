@@ -34,9 +34,8 @@ Vector5 bias_terms(const FiveLinkModel& model, const LinkTrig& t, const Vector5&
 // Solves M x = b for the SPD M whose lower triangle is given (the upper is
 // never read), by Cholesky M = L L^T, overwriting that triangle with L. Written out for the fixed
 // 5x5 case because this is the ODE right-hand side's inner loop: Eigen::LLT<Matrix5> also estimates
-// the L1 norm and runs dynamic-size loops, 70-85 ns against 48 ns here (measured on the lab
-// machine); reciprocal pivots keep divisions out of the solves. A non-positive pivot yields NaN,
-// which callers treat as a failed step.
+// the L1 norm and runs dynamic-size loops (docs/performance.md); reciprocal pivots keep divisions
+// out of the solves. A non-positive pivot yields NaN, which callers treat as a failed step.
 Vector5 cholesky_solve(Matrix5& L, Vector5 x) {
   Vector5 inverse_pivot;
   for (Eigen::Index j = 0; j < 5; ++j) {
@@ -131,7 +130,7 @@ InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& mod
                                                         const LinkTrig& t, const Vector5& qd,
                                                         const Vector5& qdd) {
   // Q_j = sum_k C_jk [cos(d_jk) qdd_k + sin(d_jk) qd_k^2] + G_j cos th_j,
-  // d_jk = th_j - th_k. Differentiating (docs/model.md, "Derivatives"):
+  // d_jk = th_j - th_k. Differentiating (docs/model.md, "Equations of motion"):
   //   dQ_j/dqdd_k = C_jk cos d_jk = M_jk,   dQ_j/dqd_k = 2 C_jk sin d_jk qd_k,
   //   dQ_j/dth_l  = C_jl [sin d_jl qdd_l - cos d_jl qd_l^2]  (l != j),
   //   dQ_j/dth_j  = -sum_{l != j} dQ_j/dth_l - G_j sin th_j.

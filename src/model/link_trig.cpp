@@ -1,6 +1,6 @@
 #include "model/link_trig.hpp"
 
-#include <math.h>  // sincos (glibc): one call for both, ~2/3 the cost of sin + cos
+#include <math.h>  // sincos (glibc): one call for both, cheaper than sin + cos
 
 #include <cstring>
 

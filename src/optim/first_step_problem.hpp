@@ -73,7 +73,8 @@ struct Range {
   double upper;
 };
 
-// The search box (docs/optimizer.md, "Decision vector"). Angles in rad.
+// The search box (docs/optimizer.md, "The problem": its decision vector).
+// Angles in rad.
 struct SearchBounds {
   Range duration{0.2, 1.5};                                 // tf, s
   Range terminal_angle{20 * kRadPerDeg, 160 * kRadPerDeg};  // th1..th4 at tf, rad
@@ -117,7 +118,7 @@ struct FirstStepDefinition {
   int steady_steps = 0;
   SteadySpeed steady_speed = SteadySpeed::mean;
   double steady_speed_weight = 1e4;  // N^2 m s / (m/s)^2 per unit of J: least_squares only
-  // Physiological bounds (docs/optimizer.md, "Physiological bounds"), each
+  // Physiological bounds (docs/optimizer.md, "Physiological bounds and plausibility"), each
   // off when empty; they hold in every step of the problem.
   std::optional<TorqueLimits> torque_limits;
   std::optional<double> max_foot_height;   // m: the swing ankle's and toe's height on the path
