@@ -24,33 +24,6 @@
 namespace gaitlab {
 namespace {
 
-std::string flag_name(int flag) {
-  const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
-  return name ? std::string(name.get()) : "flag " + std::to_string(flag);
-}
-
-struct CvodeMemoryDeleter {
-  void operator()(void* mem) const { CVodeFree(&mem); }
-};
-
-// N_VCloneVectorArray's array, freed with its count.
-class VectorArray {
- public:
-  VectorArray(int count, N_Vector like)
-      : count_(count), vectors_(N_VCloneVectorArray(count, like)) {
-    if (!vectors_) throw std::runtime_error("SUNDIALS could not allocate the sensitivity vectors");
-  }
-  ~VectorArray() { N_VDestroyVectorArray(vectors_, count_); }
-  VectorArray(const VectorArray&) = delete;
-  VectorArray& operator=(const VectorArray&) = delete;
-  N_Vector* get() const { return vectors_; }
-  double* data(int i) const { return N_VGetArrayPointer(vectors_[i]); }
-
- private:
-  int count_;
-  N_Vector* vectors_;
-};
-
 // What the callbacks reach: the walker (rhs, Jacobian) and what df/dp needs.
 struct State : sundials_handles::CallbackState {
   const FiveLinkModel* model = nullptr;
@@ -73,7 +46,8 @@ struct State : sundials_handles::CallbackState {
     system->jacobian(t, yv, cached_a.data());
     const Eigen::Map<const Vector5> q(yv), qd(yv + 5);
     const Eigen::Map<const Vector5> qdd(ydot + 5);
-    const Eigen::LLT<Matrix5> M(mass_matrix(*model, q));
+    const LinkTrig trig = link_trig(q);  // every parameter's model at this one state
+    const Eigen::LLT<Matrix5> M(mass_matrix(*model, trig));
     const Vector5 torque = input->torque(t);
     forcing.resize(parameters->size());
     std::size_t model_index = 0;
@@ -83,8 +57,8 @@ struct State : sundials_handles::CallbackState {
         case SensitivityParameter::Kind::model: {
           // p dQ_id/dp by a central difference in ln p (exact for the
           // quadratic dependence, docs/sensitivity.md).
-          const Vector5 dq = inverse_dynamics_generalized(plus[model_index], q, qd, qdd) -
-                             inverse_dynamics_generalized(minus[model_index], q, qd, qdd);
+          const Vector5 dq = inverse_dynamics_generalized(plus[model_index], trig, qd, qdd) -
+                             inverse_dynamics_generalized(minus[model_index], trig, qd, qdd);
           forcing[k] = -M.solve(dq / (2 * relative_step));
           ++model_index;
           break;
@@ -115,14 +89,6 @@ struct State : sundials_handles::CallbackState {
         out.noalias() = s.cached_a * si;
         if (i >= 10) out.tail<5>() += s.forcing[static_cast<std::size_t>(i - 10)];
       }
-      return 0;
-    });
-  }
-
-  static int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
-                      N_Vector, N_Vector) {
-    return guarded(data, [&](CallbackState& st) {
-      st.system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));
       return 0;
     });
   }
@@ -217,15 +183,12 @@ SensitivityResult forward_sensitivities(const FiveLinkModel& model, const Torque
   x0 << q0, qd0;
   const double t0 = times.front();
   Vector y = serial_vector(10, context, x0.data());
-  std::unique_ptr<void, CvodeMemoryDeleter> memory(
-      CVodeCreate(is.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, context));
-  if (!memory) throw std::runtime_error("SUNDIALS could not allocate the CVODES memory");
+  const Memory memory =
+      owned_memory(kCvode, CVodeCreate(is.method == OdeMethod::bdf ? CV_BDF : CV_ADAMS, context),
+                   "the CVODES memory");
   void* mem = memory.get();
   const auto check = [&](int flag, const char* call) {
-    if (flag < 0) {
-      throw std::invalid_argument(std::string(call) + " failed: " + flag_name(flag) +
-                                  (s.last_message.empty() ? "" : " (" + s.last_message + ")"));
-    }
+    sundials_handles::check(kCvode, flag, call, s.last_message);
   };
   CallbackState* state = &s;
   check(CVodeSetErrHandlerFn(mem, &CallbackState::error_text, state), "CVodeSetErrHandlerFn");
@@ -246,7 +209,7 @@ SensitivityResult forward_sensitivities(const FiveLinkModel& model, const Torque
     linear_solver = owned<LinearSolverDeleter>(SUNLinSol_Dense(y.get(), matrix.get(), context),
                                                "a dense linear solver");
     check(CVodeSetLinearSolver(mem, linear_solver.get(), matrix.get()), "CVodeSetLinearSolver");
-    check(CVodeSetJacFn(mem, &State::jacobian), "CVodeSetJacFn");
+    check(CVodeSetJacFn(mem, &CallbackState::jacobian), "CVodeSetJacFn");
   }
 
   const int count = 10 + static_cast<int>(parameters.size());
@@ -298,7 +261,7 @@ SensitivityResult forward_sensitivities(const FiveLinkModel& model, const Torque
     s.end_call();
     if (flag < 0) {
       throw std::runtime_error("sensitivities: CVODES failed at t = " + std::to_string(t) + ": " +
-                               flag_name(flag) +
+                               flag_name(kCvode, flag) +
                                (s.last_message.empty() ? "" : " (" + s.last_message + ")"));
     }
     check(CVodeGetSens(mem, &t, yS.get()), "CVodeGetSens");

@@ -34,9 +34,8 @@ Vector5 bias_terms(const FiveLinkModel& model, const LinkTrig& t, const Vector5&
 // Solves M x = b for the SPD M whose lower triangle is given (the upper is
 // never read), by Cholesky M = L L^T, overwriting that triangle with L. Written out for the fixed
 // 5x5 case because this is the ODE right-hand side's inner loop: Eigen::LLT<Matrix5> also estimates
-// the L1 norm and runs dynamic-size loops, 70-85 ns against 48 ns here (measured on the lab
-// machine); reciprocal pivots keep divisions out of the solves. A non-positive pivot yields NaN,
-// which callers treat as a failed step.
+// the L1 norm and runs dynamic-size loops (docs/performance.md); reciprocal pivots keep divisions
+// out of the solves. A non-positive pivot yields NaN, which callers treat as a failed step.
 Vector5 cholesky_solve(Matrix5& L, Vector5 x) {
   Vector5 inverse_pivot;
   for (Eigen::Index j = 0; j < 5; ++j) {
@@ -65,15 +64,19 @@ Vector5 cholesky_solve(Matrix5& L, Vector5 x) {
 }  // namespace
 
 Matrix5 mass_matrix(const FiveLinkModel& model, const Vector5& q) {
-  return mass_matrix_from(model, recent_link_trig(q));
+  return mass_matrix_from(model, link_trig(q));
+}
+
+Matrix5 mass_matrix(const FiveLinkModel& model, const LinkTrig& t) {
+  return mass_matrix_from(model, t);
 }
 
 Vector5 velocity_terms(const FiveLinkModel& model, const Vector5& q, const Vector5& qd) {
-  return coupled(model, recent_link_trig(q), Vector5::Zero(), qd.cwiseAbs2());
+  return coupled(model, link_trig(q), Vector5::Zero(), qd.cwiseAbs2());
 }
 
 Vector5 gravity_terms(const FiveLinkModel& model, const Vector5& q) {
-  return model.gravity_moments().cwiseProduct(recent_link_trig(q).cos_q);
+  return model.gravity_moments().cwiseProduct(link_trig(q).cos_q);
 }
 
 Vector5 generalized_forces(const Vector5& T) {
@@ -104,7 +107,7 @@ Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const LinkTrig&
 
 Vector5 inverse_dynamics_generalized(const FiveLinkModel& model, const Vector5& q,
                                      const Vector5& qd, const Vector5& qdd) {
-  return inverse_dynamics_generalized(model, recent_link_trig(q), qd, qdd);
+  return inverse_dynamics_generalized(model, link_trig(q), qd, qdd);
 }
 
 Vector5 inverse_dynamics(const FiveLinkModel& model, const LinkTrig& t, const Vector5& qd,
@@ -114,20 +117,20 @@ Vector5 inverse_dynamics(const FiveLinkModel& model, const LinkTrig& t, const Ve
 
 Vector5 inverse_dynamics(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
                          const Vector5& qdd) {
-  return inverse_dynamics(model, recent_link_trig(q), qd, qdd);
+  return inverse_dynamics(model, link_trig(q), qd, qdd);
 }
 
 InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& model,
                                                         const Vector5& q, const Vector5& qd,
                                                         const Vector5& qdd) {
-  return inverse_dynamics_derivatives(model, recent_link_trig(q), qd, qdd);
+  return inverse_dynamics_derivatives(model, link_trig(q), qd, qdd);
 }
 
 InverseDynamicsDerivatives inverse_dynamics_derivatives(const FiveLinkModel& model,
                                                         const LinkTrig& t, const Vector5& qd,
                                                         const Vector5& qdd) {
   // Q_j = sum_k C_jk [cos(d_jk) qdd_k + sin(d_jk) qd_k^2] + G_j cos th_j,
-  // d_jk = th_j - th_k. Differentiating (docs/model.md, "Derivatives"):
+  // d_jk = th_j - th_k. Differentiating (docs/model.md, "Equations of motion"):
   //   dQ_j/dqdd_k = C_jk cos d_jk = M_jk,   dQ_j/dqd_k = 2 C_jk sin d_jk qd_k,
   //   dQ_j/dth_l  = C_jl [sin d_jl qdd_l - cos d_jl qd_l^2]  (l != j),
   //   dQ_j/dth_j  = -sum_{l != j} dQ_j/dth_l - G_j sin th_j.
@@ -161,7 +164,11 @@ const Matrix5& torque_map() {
 
 Vector5 forward_dynamics(const FiveLinkModel& model, const Vector5& q, const Vector5& qd,
                          const Vector5& torques) {
-  const LinkTrig t = recent_link_trig(q);
+  return forward_dynamics(model, link_trig(q), qd, torques);
+}
+
+Vector5 forward_dynamics(const FiveLinkModel& model, const LinkTrig& t, const Vector5& qd,
+                         const Vector5& torques) {
   const Vector5 rhs = generalized_forces(torques) - bias_terms(model, t, qd);
   // M is SPD for any valid parameter set (a positive kinetic energy for every
   // nonzero qd), so the unpivoted Cholesky factor exists.
