@@ -106,14 +106,14 @@ StudyArm arm_from(const std::string& name, const po::variables_map& vm) {
 
 // A section's entries into vm and checked (required keys, types); errors
 // name the file and the section.
-po::variables_map read_section(const std::filesystem::path& file, const std::string& section,
+po::variables_map read_section(const IniSections& ini, const std::string& section,
                                const po::options_description& options) {
   po::variables_map vm;
-  store_config_section(file, section, options, vm);
+  ini.store(section, options, vm);
   try {
     po::notify(vm);
   } catch (const po::error& e) {
-    throw FileError(file.string() + ": [" + section + "] " + safe_what(e));
+    throw FileError(ini.source() + ": [" + section + "] " + safe_what(e));
   }
   return vm;
 }
@@ -121,35 +121,36 @@ po::variables_map read_section(const std::filesystem::path& file, const std::str
 // f(), its errors (a bad value: OptionError; a rule the study breaks)
 // named with the file and the section.
 template <typename F>
-auto in_section(const std::filesystem::path& file, const std::string& section, F&& f) {
+auto in_section(const IniSections& ini, const std::string& section, F&& f) {
   try {
     return f();
   } catch (const OptionError& e) {
     std::string message = e.what();
     if (message.rfind("--" + e.option(), 0) == 0) message.erase(0, 2);  // a key, not an option
-    throw FileError(file.string() + ": [" + section + "] " + message);
+    throw FileError(ini.source() + ": [" + section + "] " + message);
   } catch (const std::invalid_argument& e) {
-    throw FileError(file.string() + ": [" + section + "] " + e.what());
+    throw FileError(ini.source() + ": [" + section + "] " + e.what());
   }
 }
 
 }  // namespace
 
-StudyFile load_study_file(const std::filesystem::path& file, const StudyOverrides& overrides) {
+StudyFile load_study(const IniSections& ini, const std::string& default_name,
+                     const StudyOverrides& overrides) {
   // Every section is one the study reads (issue 35, D8: "[arms.white]" was
   // ignored, and its arm with it).
-  for (const std::string& section : section_names(file, "")) {
+  for (const std::string& section : ini.names("")) {
     if (section == "study" || section == "scan" || section.rfind("arm.", 0) == 0) continue;
-    throw FileError(file.string() + ": [" + section +
+    throw FileError(ini.source() + ": [" + section +
                     "]: not a section of a study file ([study], [arm.NAME], and [scan] for "
                     "gain-scan)");
   }
-  const po::variables_map vm = read_section(file, "study", study_section_options());
+  const po::variables_map vm = read_section(ini, "study", study_section_options());
   StudyFile f;
   StudyDefinition& s = f.study;
-  in_section(file, "study", [&] {
+  in_section(ini, "study", [&] {
     s.name = vm["name"].as<std::string>();
-    if (s.name.empty()) s.name = file.stem().string();
+    if (s.name.empty()) s.name = default_name;
     s.levels = as_option_error(
         "levels", [&] { return parse_number_list(vm["levels"].as<std::string>(), "levels"); });
     s.trials = overrides.trials.value_or(vm["trials"].as<int>());
@@ -164,10 +165,10 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
     s.sample_rate = s.replay.sample_rate;
     return 0;
   });
-  for (const std::string& name : section_names(file, "arm.")) {
+  for (const std::string& name : ini.names("arm.")) {
     const std::string section = "arm." + name;
-    const po::variables_map arm = read_section(file, section, study_arm_options());
-    s.arms.push_back(in_section(file, section, [&] { return arm_from(name, arm); }));
+    const po::variables_map arm = read_section(ini, section, study_arm_options());
+    s.arms.push_back(in_section(ini, section, [&] { return arm_from(name, arm); }));
   }
   try {
     validate(s);
@@ -177,18 +178,22 @@ StudyFile load_study_file(const std::filesystem::path& file, const StudyOverride
     const auto colon = message.find(": ");
     if (colon != std::string::npos)
       message = "[" + message.substr(0, colon) + "]" + message.substr(colon + 1);
-    throw FileError(file.string() + ": " + message);
+    throw FileError(ini.source() + ": " + message);
   }
   if (overrides.plan) {
     f.plan.directory = *overrides.plan;
   } else {
     if (vm.count("plan") == vm.count("speed")) {
-      throw FileError(file.string() + ": [study] needs exactly one of plan and speed");
+      throw FileError(ini.source() + ": [study] needs exactly one of plan and speed");
     }
     if (vm.count("plan")) f.plan.directory = vm["plan"].as<std::string>();
     if (vm.count("speed")) f.plan.speed = vm["speed"].as<double>();
   }
   return f;
+}
+
+StudyFile load_study_file(const std::filesystem::path& file, const StudyOverrides& overrides) {
+  return load_study(IniSections::from_file(file), file.stem().string(), overrides);
 }
 
 po::options_description gain_scan_section_options() {
@@ -211,13 +216,14 @@ po::options_description gain_scan_section_options() {
 
 GainScanFile load_gain_scan_file(const std::filesystem::path& file,
                                  const StudyOverrides& overrides) {
-  if (!config_has_section(file, "scan")) {
+  const IniSections ini = IniSections::from_file(file);
+  if (!ini.has("scan")) {
     throw FileError(file.string() + ": no [scan] section (the omegas and delays to scan)");
   }
-  GainScanFile f{load_study_file(file, overrides), {}};
-  const po::variables_map vm = read_section(file, "scan", gain_scan_section_options());
+  GainScanFile f{load_study(ini, file.stem().string(), overrides), {}};
+  const po::variables_map vm = read_section(ini, "scan", gain_scan_section_options());
   GainScanSettings& s = f.scan;
-  in_section(file, "scan", [&] {
+  in_section(ini, "scan", [&] {
     s.feedback = feedback_settings_from(vm, false);
     s.omegas = as_option_error(
         "omegas", [&] { return parse_number_list(vm["omegas"].as<std::string>(), "omegas"); });

@@ -11,6 +11,7 @@
 
 #include "experiments/gain_scan.hpp"
 #include "experiments/study.hpp"
+#include "options/ini_sections.hpp"
 #include "options/option_values.hpp"
 
 namespace gaitlab {
@@ -35,6 +36,11 @@ struct StudyOverrides {
 };
 
 StudyFile load_study_file(const std::filesystem::path& file, const StudyOverrides& overrides = {});
+// The same from sections read elsewhere (the Python module's dict): every
+// error begins with ini.source(); a [study] without a name takes
+// `default_name`.
+StudyFile load_study(const IniSections& ini, const std::string& default_name,
+                     const StudyOverrides& overrides = {});
 
 // The sections' keys, for help texts and tests.
 po::options_description study_section_options();

@@ -338,14 +338,16 @@ py::dict deviation_dict(const ReplayDeviation& d) {
 
 // A study's definition from a dict of sections, written as the INI text a
 // study file holds ({"study": {...}, "arm.white": {...}}).
-std::string study_ini_text(const py::dict& sections) {
-  std::string text;
+// A study dict's sections as a study file would hold them: each value the
+// text of its entry (a list or tuple comma-separated, a bool true/false).
+IniSections study_dict_sections(const py::dict& sections) {
+  std::vector<std::pair<std::string, IniSections::Entries>> out;
   for (const auto& [name, keys] : sections) {
+    const std::string section = py::str(name).cast<std::string>();
     if (!py::isinstance<py::dict>(keys)) {
-      throw py::value_error("gaitlab study: section '" + py::str(name).cast<std::string>() +
-                            "' must be a dict of keys");
+      throw py::value_error("gaitlab study: section '" + section + "' must be a dict of keys");
     }
-    text += "[" + py::str(name).cast<std::string>() + "]\n";
+    IniSections::Entries entries;
     for (const auto& [key, value] : keys.cast<py::dict>()) {
       std::string v;
       if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
@@ -358,14 +360,15 @@ std::string study_ini_text(const py::dict& sections) {
       } else {
         v = py::repr(value).cast<std::string>();
       }
-      if (v.find('\n') != std::string::npos) {
-        throw py::value_error("gaitlab study: [" + py::str(name).cast<std::string>() + "] " +
+      if (v.find('\n') != std::string::npos) {  // its messages would span lines
+        throw py::value_error("gaitlab study: [" + section + "] " +
                               py::str(key).cast<std::string>() + " holds a line break");
       }
-      text += py::str(key).cast<std::string>() + " = " + v + "\n";
+      entries.emplace_back(py::str(key).cast<std::string>(), v);
     }
+    out.emplace_back(section, std::move(entries));
   }
-  return text;
+  return IniSections("study dict", std::move(out));
 }
 
 py::dict table_columns(const StudyTable& t) {
@@ -426,13 +429,9 @@ py::dict run_study(const py::object& config, std::optional<int> trials, unsigned
   return as_python_errors("study", [&] {
     const ScratchDirectory scratch;
     std::filesystem::path file;
-    bool from_dict = false;
+    std::optional<IniSections> dict;
     if (py::isinstance<py::dict>(config)) {
-      const py::dict sections = config.cast<py::dict>();
-      file = scratch.path() / "study.ini";
-      const std::string text = study_ini_text(sections);
-      write_file_atomically(file, [&](std::ostream& s) { s << text; });
-      from_dict = true;
+      dict = study_dict_sections(config.cast<py::dict>());
     } else if (py::isinstance<py::str>(config) || py::hasattr(config, "__fspath__")) {
       file = config.cast<std::filesystem::path>();
     } else {
@@ -458,17 +457,9 @@ py::dict run_study(const py::object& config, std::optional<int> trials, unsigned
         overrides.plan = plan.cast<std::filesystem::path>();
       }
     }
-    StudyFile definition;
-    try {
-      definition = load_study_file(file, overrides);
-    } catch (const FileError& e) {
-      if (!from_dict) throw;
-      // Name the dict, not the temporary file it was written to.
-      std::string message = e.what();
-      const std::string path = file.string();
-      if (message.rfind(path, 0) == 0) message = "study dict" + message.substr(path.size());
-      throw FileError(message);
-    }
+    const StudyFile definition =
+        dict ? load_study(*dict, "study", overrides) : load_study_file(file, overrides);
+    const bool from_dict = dict.has_value();
     const StudyDefinition& study = definition.study;
     std::vector<InputFile> inputs;
     if (!from_dict) inputs.push_back(input_file("study_file", file));

@@ -54,6 +54,61 @@ TEST(StudyFile, LoadsEverySectionIntoTheDefinition) {
   EXPECT_FALSE(f.plan.speed);
 }
 
+// The Python module's dict: the same sections in memory load the same
+// study, and their errors begin with the name given instead of a path.
+TEST(StudyFile, SectionsInMemoryLoadAsTheFilesDo) {
+  TempDir dir;
+  write_text(dir / "s.ini", kStudy);
+  const StudyFile from_file = load_study_file(dir / "s.ini");
+  const IniSections memory(
+      "study dict",
+      {{"study",
+        {{"plan", "results/first_step"},
+         {"levels", "0, 0.01"},
+         {"trials", "5"},
+         {"seed", "3"},
+         {"input", "sampled"},
+         {"rtol", "1e-10"},
+         {"atol", "1e-12"},
+         {"margin-before", "0.2"}}},
+       {"arm.noise", {{"side", "direct"}, {"torque-noise", "1"}}},
+       {"arm.spline",
+        {{"side", "inverse"}, {"differentiate", "spline"}, {"spline-order", "cubic"}}}});
+  const StudyFile from_memory = load_study(memory, "s");
+  const StudyDefinition &a = from_file.study, &b = from_memory.study;
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.levels, b.levels);
+  EXPECT_EQ(a.trials, b.trials);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.replay.input, b.replay.input);
+  EXPECT_EQ(a.replay.integrator.rtol, b.replay.integrator.rtol);
+  EXPECT_EQ(a.replay.integrator.atol, b.replay.integrator.atol);
+  EXPECT_EQ(a.margins.before, b.margins.before);
+  ASSERT_EQ(b.arms.size(), 2u);
+  EXPECT_EQ(b.arms[0].direct.torque_noise, 1);
+  EXPECT_EQ(b.arms[1].inverse.settings.spline.order, SplineOrder::cubic);
+  EXPECT_EQ(from_file.plan.directory, from_memory.plan.directory);
+
+  const IniSections unknown_key("study dict",
+                                {{"study", {{"levels", "0"}, {"plan", "p"}}},
+                                 {"arm.a", {{"side", "direct"}, {"torque-nosie", "1"}}}});
+  try {
+    load_study(unknown_key, "s");
+    FAIL() << "an unknown key was accepted";
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()), "study dict: [arm.a] torque-nosie: not an option of [arm.a]");
+  }
+  const IniSections bad_value("study dict",
+                              {{"study", {{"levels", "0"}, {"trials", "many"}, {"plan", "p"}}}});
+  try {
+    load_study(bad_value, "s");
+    FAIL() << "trials = many was accepted";
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("study dict: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("trials"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StudyFile, TheCommandLinesOverridesReplaceTrialsAndPlan) {
   TempDir dir;
   write_text(dir / "s.ini", kStudy);

@@ -97,6 +97,12 @@ def test_study_errors_name_the_dict_or_file(tmp_path, plan_dir):
     sections["arm.white"]["torque-nosie"] = 1
     with pytest.raises(gaitlab.FileError, match=r"^gaitlab study: study dict: .*torque-nosie"):
         gaitlab.study(sections)
+    # The dict's sections are read as a file's are: an unknown one is named.
+    misnamed = study_sections(plan_dir)
+    misnamed["arms.extra"] = misnamed["arm.white"]
+    with pytest.raises(gaitlab.FileError,
+                       match=r"^gaitlab study: study dict: \[arms.extra\]: not a section"):
+        gaitlab.study(misnamed)
     with pytest.raises(ValueError, match="gaitlab study: --trials must be at least 1"):
         gaitlab.study(study_sections(plan_dir), trials=0)
     with pytest.raises(gaitlab.FileError, match="missing.ini"):
