@@ -8,8 +8,8 @@
 
 #include "bench/spec_plan.hpp"
 #include "experiments/gain_scan.hpp"
-#include "options/study_file.hpp"
 #include "experiments/trial.hpp"
+#include "options/study_file.hpp"
 
 namespace gaitlab {
 namespace {

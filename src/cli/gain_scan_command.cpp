@@ -4,8 +4,8 @@
 
 #include "cli/command.hpp"
 #include "cli/study_inputs.hpp"
-#include "options/study_file.hpp"
 #include "io/result_directory.hpp"
+#include "options/study_file.hpp"
 #include "results/gain_scan_files.hpp"
 
 namespace gaitlab::cli {

@@ -1,6 +1,6 @@
 #include "cli/command.hpp"
-#include "options/parameter_file.hpp"
 #include "options/ini_sections.hpp"
+#include "options/parameter_file.hpp"
 #include "version.hpp"
 
 namespace gaitlab::cli {

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "cli/command.hpp"
-#include "options/reproduction_options.hpp"
 #include "io/result_directory.hpp"
+#include "options/reproduction_options.hpp"
 #include "results/reproduction_files.hpp"
 
 namespace gaitlab::cli {

@@ -3,12 +3,12 @@
 #include <filesystem>
 
 #include "cli/command.hpp"
-#include "options/study_file.hpp"
 #include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "model/units.hpp"
 #include "options/integrator_options.hpp"
 #include "options/linear_options.hpp"
+#include "options/study_file.hpp"
 #include "results/sensitivity_files.hpp"
 
 namespace gaitlab::cli {

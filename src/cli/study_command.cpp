@@ -9,9 +9,9 @@
 
 #include "cli/command.hpp"
 #include "cli/study_inputs.hpp"
-#include "options/study_file.hpp"
 #include "experiments/study_run.hpp"
 #include "io/result_directory.hpp"
+#include "options/study_file.hpp"
 #include "results/study_directory.hpp"
 
 namespace gaitlab::cli {

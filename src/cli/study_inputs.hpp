@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <string>
 
-#include "options/study_file.hpp"
 #include "io/plan_file.hpp"
 #include "io/result_directory.hpp"
 #include "io/result_record.hpp"
 #include "options/option_values.hpp"
+#include "options/study_file.hpp"
 
 namespace gaitlab::cli {
 

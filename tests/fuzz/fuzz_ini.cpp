@@ -1,10 +1,10 @@
 // The INI readers: a --config file's [optimize] section through a command's
 // options, a study file's [study] and [arm.NAME] sections, and a gain-scan
 // file's [scan] section.
-#include "options/study_file.hpp"
 #include "fuzz_input.hpp"
 #include "options/first_step_options.hpp"
 #include "options/ini_sections.hpp"
+#include "options/study_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gaitlab;

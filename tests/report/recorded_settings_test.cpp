@@ -13,8 +13,8 @@ namespace {
 // read back from what results writes, for every method.
 TEST(RecordedSettings, AnIntegratorsLabelReadsBackAsTheSettingsLabel) {
   std::vector<IntegratorSettings> all;
-  for (ErkTable t : {ErkTable::fehlberg_13_7_8, ErkTable::dormand_prince_7_4_5,
-                     ErkTable::verner_8_5_6}) {
+  for (ErkTable t :
+       {ErkTable::fehlberg_13_7_8, ErkTable::dormand_prince_7_4_5, ErkTable::verner_8_5_6}) {
     IntegratorSettings s;
     s.method = OdeMethod::erk;
     s.table = t;

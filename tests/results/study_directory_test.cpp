@@ -8,10 +8,10 @@
 #include <fstream>
 #include <new>
 
-#include "options/study_file.hpp"
 #include "experiments/study_run.hpp"
 #include "io/json_file.hpp"
 #include "io/text_csv.hpp"
+#include "options/study_file.hpp"
 #include "results/study_merge.hpp"
 #include "results/summary_csv.hpp"
 #include "results/trials_csv.hpp"
